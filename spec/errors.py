@@ -1,0 +1,55 @@
+"""Status codes shared by the Python reference and the generated C core.
+
+The order of STATUS_NAMES fixes the numeric C codes (index = code)."""
+
+from __future__ import annotations
+
+STATUS_NAMES: tuple[str, ...] = (
+    "ok",
+    "null_pointer",
+    "nonfinite",
+    "param_range",
+    "coordinate_range",
+    "forecast_count",
+    "too_many_cells",
+    "too_many_vertices",
+    "cell_degenerate",
+    "cell_nonconvex",
+    "degenerate_leg",
+    "leg_too_long",
+    "active_off_grid",
+    "active_unreachable",
+    "previous_invalid",
+    "internal",
+)
+
+STATUS_TEXT: dict[str, str] = {
+    "ok": "plan computed",
+    "null_pointer": "a required pointer argument is NULL",
+    "nonfinite": "a coordinate or parameter is NaN or infinite",
+    "param_range": "a parameter is outside its allowed range",
+    "coordinate_range": "a coordinate is outside its allowed range",
+    "forecast_count": "the number of weather sets is not 1..max_forecasts",
+    "too_many_cells": "a weather set holds more cells than the spec allows",
+    "too_many_vertices": "a cell holds more vertices than the spec allows",
+    "cell_degenerate": "a cell has fewer than 3 distinct vertices, a repeated vertex, a spike or no area",
+    "cell_nonconvex": "a cell is not convex or winds more than once",
+    "degenerate_leg": "source and target coincide",
+    "leg_too_long": "the leg needs a grid larger than the spec allows",
+    "active_off_grid": "the active waypoint is not a node of the leg's grid",
+    "active_unreachable": "no forward path leads from the active node to the target",
+    "previous_invalid": "previous waypoint coincides with active, or the radar rule was asked for without one",
+    "internal": "internal consistency check failed (never expected)",
+}
+
+STATUS_CODE: dict[str, int] = {name: i for i, name in enumerate(STATUS_NAMES)}
+
+
+class WxaError(ValueError):
+    """A bad input: `code` is a status name from STATUS_NAMES (or `bad_scenario`
+    / `bad_json` for structural problems), the message names the field."""
+
+    def __init__(self, code: str, field: str, detail: str) -> None:
+        self.code = code
+        self.field = field
+        super().__init__(f"{field}: {detail}")

@@ -1,0 +1,54 @@
+"""The requirement table: one ID and one sentence per planner behaviour.
+
+The code generator writes these IDs into the C trace comments, the tests tag
+the IDs they verify (``@pytest.mark.req``), and the traceability check reads
+all three. IDs are never reused; a withdrawn requirement keeps its number."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Requirement:
+    rid: str
+    text: str
+
+
+REQUIREMENTS: tuple[Requirement, ...] = (
+    Requirement("WXA-REQ-001", "Every API function checks its pointer arguments and answers NULL with status null_pointer, changing nothing else."),
+    Requirement("WXA-REQ-002", "Every coordinate and parameter is checked to be finite before use; NaN or infinity gives status nonfinite."),
+    Requirement("WXA-REQ-003", "Each parameter is checked against the closed or open range stated in the spec; a value outside gives status param_range."),
+    Requirement("WXA-REQ-004", "The number of weather sets must be 1..max_forecasts (forecast_count), of cells per set at most max_cells (too_many_cells), of vertices per cell at most max_vertices counting a closing vertex (too_many_vertices)."),
+    Requirement("WXA-REQ-005", "A cell ring whose last vertex equals its first has that closing vertex dropped; either orientation is accepted and normalised to counter-clockwise in the leg frame."),
+    Requirement("WXA-REQ-006", "A cell must have at least 3 vertices, no zero-length edge, no reversal and non-zero area (else cell_degenerate), turn one way only and wind exactly once (else cell_nonconvex), judged in the leg frame."),
+    Requirement("WXA-REQ-007", "Geographic inputs are longitudes in [-180, 180] and latitudes in [-90, 90] degrees, local inputs |x|, |y| <= 1e8 m; otherwise coordinate_range."),
+    Requirement("WXA-REQ-008", "Geographic points are mapped by the spherical azimuthal-equidistant projection (radius earth_radius_m) centred at the great-circle midpoint of source and target; outputs are mapped back by its exact inverse."),
+    Requirement("WXA-REQ-009", "The leg frame has its origin at the source, y along source->target and x to the right of track; a leg of zero length gives degenerate_leg."),
+    Requirement("WXA-REQ-010", "The grid side is n = max(ceil(L/d_corr)+1, 3) raised to the next odd number, spacing d = L/(n-1); n above max_grid_side gives leg_too_long."),
+    Requirement("WXA-REQ-011", "The active waypoint (default: the source) is matched to the nearest grid node within active_tol_m (else active_off_grid) and must reach the target by forward moves (else active_unreachable)."),
+    Requirement("WXA-REQ-012", "From a node only forward moves exist: next column, row change -1, 0 or +1 (0 deg or +-45 deg), staying on the grid and inside the cone from which the target is reachable."),
+    Requirement("WXA-REQ-013", "The twist cost of a move is sin(theta/2) for the turn angle theta from the incoming move; the first move is measured against previous->active when previous is given, else it costs 0."),
+    Requirement("WXA-REQ-014", "The corridor cost of a node is its perpendicular distance from the source-target line divided by d_corr."),
+    Requirement("WXA-REQ-015", "The obstacle cost of a move a->b is W when b lies inside or on a cell of the weather set in force for b (node test) or, in the default segment test, when the closed segment a->b touches such a cell; else 1."),
+    Requirement("WXA-REQ-016", "Cells whose area is below a_wmin_m2 are ignored by the obstacle test (weather filtering)."),
+    Requirement("WXA-REQ-017", "With a previous waypoint and the radar rule on, a node p with (p - (previous + (1+epsilon)(active-previous))) . (active-previous) < 0 makes every move into it cost W."),
+    Requirement("WXA-REQ-018", "A node k columns ahead of the active node is judged against weather set min(k, F) of the F sets given (1-based)."),
+    Requirement("WXA-REQ-019", "The cost of a move of length l is obst * (1 + zeta_c * corr(b) + zeta_t * twist) * l, evaluated in that order; the path cost is the sum of its move costs."),
+    Requirement("WXA-REQ-020", "The planner searches states (node, incoming heading) by A* with the Euclidean distance to the target as heuristic and returns a path of minimum path cost from the active node to the target; a path always exists."),
+    Requirement("WXA-REQ-021", "Ties are broken one way in both implementations: OPEN yields the state with the smallest (f, state id), state id = (col*n + row)*4 + heading, successors are generated in row change order -1, 0, +1 and a state's cost is replaced only by a strictly smaller one."),
+    Requirement("WXA-REQ-022", "The result holds the path (every node from active to target), the first n_intent nodes after active (planned), the turn points (active, every change of heading, target), the cost, whether any move on the path cost W, the number of states expanded, n, d and dT."),
+    Requirement("WXA-REQ-023", "The time to cross one column is dT = (sqrt(2)*d + d) / (2*v) seconds for speed v."),
+    Requirement("WXA-REQ-024", "The radar rule needs a previous waypoint distinct from active: radar rule without previous, or previous equal to active, gives previous_invalid."),
+    Requirement("WXA-REQ-025", "The planner uses no dynamic memory, no recursion and no mutable global state; all working storage is the caller's workspace and every loop is bounded by a spec constant."),
+    Requirement("WXA-REQ-026", "Inputs are validated in one fixed order (parameters, weather-set count, leg points, cells' counts and coordinates, leg, grid, active, previous, cell shapes) so both implementations name the same first error."),
+)
+
+REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}
+
+
+def check_ids(ids: tuple[str, ...] | list[str]) -> None:
+    """Raise ValueError when an ID is not in the table (typo guard for traces)."""
+    for rid in ids:
+        if rid not in REQ_BY_ID:
+            raise ValueError(f"trace: unknown requirement ID {rid!r}")
