@@ -47,16 +47,29 @@ def _plan(a: argparse.Namespace) -> int:
     return 0
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="wxavoid", description="weather-avoidance planner")
-    sub = ap.add_subparsers(dest="cmd", required=True)
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `plan` subcommand."""
     p = sub.add_parser("plan", help="plan one scenario")
     p.add_argument("scenario", help="scenario JSON file, or - for stdin")
     p.add_argument("--engine", choices=("c", "python"), default="c")
     p.add_argument("--spec", choices=sorted(SPECS), default="default")
     p.add_argument("--waypoints", action="store_true", help="print the turn points instead of JSON")
+    p.set_defaults(func=_plan)
+
+
+# Each subcommand module exposes register(sub) and sets `func` on its parser.
+SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli",)
+
+
+def main(argv: list[str] | None = None) -> int:
+    import importlib
+
+    ap = argparse.ArgumentParser(prog="wxavoid", description="weather-avoidance planner")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name in SUBCOMMAND_MODULES:
+        importlib.import_module(name).register(sub)
     a = ap.parse_args(argv)
-    return _plan(a)
+    return int(a.func(a))
 
 
 if __name__ == "__main__":

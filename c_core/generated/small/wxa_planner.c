@@ -585,7 +585,11 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
     uint32_t left = 0u;
     uint32_t right = 0u;
     uint32_t i;
-    if ((fmax(ax, bx) < c->xmin) || (fmin(ax, bx) > c->xmax) || (fmax(ay, by) < c->ymin) || (fmin(ay, by) > c->ymax)) {
+    const double xlo = (ax < bx) ? ax : bx;
+    const double xhi = (ax < bx) ? bx : ax;
+    const double ylo = (ay < by) ? ay : by;
+    const double yhi = (ay < by) ? by : ay;
+    if ((xhi < c->xmin) || (xlo > c->xmax) || (yhi < c->ymin) || (ylo > c->ymax)) {
         touch = 0u;
     }
     for (i = 0u; (i < WXA_MAX_VERTICES) && (i < c->n_vertices) && (touch != 0u); i++) {
@@ -625,17 +629,42 @@ static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, ui
         k = ws->n_forecasts;
     }
     k = k - 1u;
-    for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cells[k]) && (hit == 0u); c++) {
-        const wxa_pcell_t *cell = &ws->cells[k][c];
-        if (!(cell->area_m2 < s->params->a_wmin_m2)) {
-            if (s->params->obstacle_test == WXA_OBST_NODE) {
-                hit = point_in_cell(bx, by, cell);
-            } else {
-                hit = segment_touches_cell(ax, ay, bx, by, cell);
-            }
+    for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cand[k][col]) && (hit == 0u); c++) {
+        const wxa_pcell_t *cell = &ws->cells[k][ws->cand[k][col][c]];   /* area filter applied by index_cells */
+        if (s->params->obstacle_test == WXA_OBST_NODE) {
+            hit = point_in_cell(bx, by, cell);
+        } else {
+            hit = segment_touches_cell(ax, ay, bx, by, cell);
         }
     }
     return hit;
+}
+
+/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
+/* Index only: for the moves from column c to c+1, list the cells of each set
+ * whose y-range meets [y(c), y(c+1)] and whose area passes the filter. Both
+ * obstacle tests reject every other cell by their bounding-box test already,
+ * so the index changes no result, only the work. */
+static void index_cells(const search_t *s, wxa_workspace_t *ws)
+{
+    uint32_t k;
+    uint32_t col;
+    uint32_t c;
+    for (k = 0u; (k < WXA_MAX_FORECASTS) && (k < ws->n_forecasts); k++) {
+        for (col = 0u; (col < WXA_MAX_GRID_SIDE) && ((col + 1u) < s->n); col++) {
+            const double y0 = node_y(s, col);
+            const double y1 = node_y(s, col + 1u);
+            uint16_t m = 0u;
+            for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cells[k]); c++) {
+                const wxa_pcell_t *cell = &ws->cells[k][c];
+                if ((!(cell->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cell->ymin)) && (!(y0 > cell->ymax))) {
+                    ws->cand[k][col][m] = (uint16_t)c;
+                    m++;
+                }
+            }
+            ws->n_cand[k][col] = m;
+        }
+    }
 }
 
 /* Implements: WXA-REQ-017 */
@@ -816,12 +845,14 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
     uint32_t iter;
     uint32_t i;
     uint32_t searching = 1u;
-    for (i = 0u; (i < WXA_MAX_STATES) && (i < nstates); i++) {
+    const uint32_t nmoves = n * n * 3u;
+    for (i = 0u; i < ((nstates < WXA_MAX_STATES) ? nstates : WXA_MAX_STATES); i++) {
         ws->flags[i] = 0u;
     }
-    for (i = 0u; (i < WXA_MAX_MOVES) && (i < (n * n * 3u)); i++) {
+    for (i = 0u; i < ((nmoves < WXA_MAX_MOVES) ? nmoves : WXA_MAX_MOVES); i++) {
         ws->weather[i] = MOVE_UNKNOWN;
     }
+    index_cells(s, ws);
     ws->g[start] = 0.0;
     ws->f[start] = heuristic(s, s->col0, s->row0);
     ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);

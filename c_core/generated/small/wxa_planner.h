@@ -148,6 +148,8 @@ typedef struct {
     uint8_t flags[WXA_MAX_STATES];    /* bit 0: g valid, bit 1: in OPEN, bit 2: closed */
     uint8_t parent[WXA_MAX_STATES];   /* heading of the predecessor state */
     uint8_t weather[WXA_MAX_MOVES];   /* move cache: 0 unknown, 1 clear, 2 weather */
+    uint16_t n_cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE];  /* cells whose y-range meets column band c..c+1 */
+    uint16_t cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE][WXA_MAX_CELLS];
 } wxa_workspace_t;
 
 /** Fill params with the spec's defaults. */

@@ -1,0 +1,234 @@
+/* C tests of the generated core, spec-independent (sizes from wxa_config.h).
+ * Built and run under ASan + UBSan by `make test-c`. Prints "N passed, N failed". */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "wxa_planner.h"
+
+static unsigned g_pass = 0u;
+static unsigned g_fail = 0u;
+
+#define CHECK(cond)                                                        \
+    do {                                                                   \
+        if (cond) {                                                        \
+            g_pass++;                                                      \
+        } else {                                                           \
+            g_fail++;                                                      \
+            printf("FAIL %s:%d: %s\n", __FILE__, __LINE__, #cond);         \
+        }                                                                  \
+    } while (0)
+
+static wxa_problem_t pb;
+static wxa_workspace_t ws;
+static wxa_result_t res;
+static wxa_result_t res2;
+
+#define D 18520.0
+
+/* A 10-spacing leg north in the local frame with one square cell ahead. */
+static void base_problem(void)
+{
+    wxa_problem_init(&pb);
+    pb.frame = WXA_FRAME_LOCAL;
+    pb.source.x = 0.0;
+    pb.source.y = 0.0;
+    pb.target.x = 0.0;
+    pb.target.y = 10.0 * D;
+    pb.n_forecasts = 1u;
+    pb.forecasts[0].n_cells = 1u;
+    pb.forecasts[0].cells[0].n_vertices = 4u;
+    pb.forecasts[0].cells[0].x[0] = -D;
+    pb.forecasts[0].cells[0].y[0] = 3.0 * D;
+    pb.forecasts[0].cells[0].x[1] = D;
+    pb.forecasts[0].cells[0].y[1] = 3.0 * D;
+    pb.forecasts[0].cells[0].x[2] = D;
+    pb.forecasts[0].cells[0].y[2] = 5.0 * D;
+    pb.forecasts[0].cells[0].x[3] = -D;
+    pb.forecasts[0].cells[0].y[3] = 5.0 * D;
+}
+
+static void test_null_pointers(void)
+{
+    base_problem();
+    CHECK(wxa_plan(NULL, &ws, &res) == WXA_E_NULL_POINTER);
+    CHECK(wxa_plan(&pb, NULL, &res) == WXA_E_NULL_POINTER);
+    CHECK(wxa_plan(&pb, &ws, NULL) == WXA_E_NULL_POINTER);
+    CHECK(wxa_params_default(NULL) == WXA_E_NULL_POINTER);
+    CHECK(wxa_problem_init(NULL) == WXA_E_NULL_POINTER);
+}
+
+static void test_plan_around_a_cell(void)
+{
+    uint32_t i;
+    uint32_t forward = 1u;
+    base_problem();
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_OK);
+    CHECK(res.status == WXA_OK);
+    CHECK(res.n == 11u);
+    CHECK(res.n_path == 11u);
+    CHECK(res.through_weather == 0u);
+    CHECK(res.path_nodes[0].col == 0u && res.path_nodes[0].row == 5u);
+    CHECK(res.path_nodes[10].col == 10u && res.path_nodes[10].row == 5u);
+    for (i = 1u; i < res.n_path; i++) {
+        const int dr = (int)res.path_nodes[i].row - (int)res.path_nodes[i - 1u].row;
+        if ((res.path_nodes[i].col != res.path_nodes[i - 1u].col + 1u) || (dr < -1) || (dr > 1)) {
+            forward = 0u;
+        }
+    }
+    CHECK(forward == 1u);
+    CHECK(res.n_waypoints >= 4u);     /* it has to leave the leg and come back */
+    CHECK(res.n_planned == 1u);
+    CHECK(res.cost > 10.0 * D);
+    CHECK(fabs(res.path[10].y - 10.0 * D) < 1e-6);
+}
+
+static void test_repeatable_and_reentrant(void)
+{
+    base_problem();
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_OK);
+    /* dirty the workspace with another plan, then repeat */
+    pb.params.zeta_c = 3.0;
+    CHECK(wxa_plan(&pb, &ws, &res2) == WXA_OK);
+    pb.params.zeta_c = WXA_DEFAULT_ZETA_C;
+    CHECK(wxa_plan(&pb, &ws, &res2) == WXA_OK);
+    CHECK(res.cost == res2.cost);
+    CHECK(res.n_path == res2.n_path);
+    CHECK(memcmp(res.path_nodes, res2.path_nodes, sizeof(res.path_nodes[0]) * res.n_path) == 0);
+    CHECK(res.expanded == res2.expanded);
+}
+
+static void test_bad_inputs(void)
+{
+    base_problem();
+    pb.source.x = NAN;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_NONFINITE && res.status == WXA_E_NONFINITE);
+    base_problem();
+    pb.target.y = INFINITY;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_NONFINITE);
+    base_problem();
+    pb.target.y = 0.0;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_DEGENERATE_LEG);
+    base_problem();
+    pb.target.y = 1000.0 * D;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_LEG_TOO_LONG);
+    base_problem();
+    pb.forecasts[0].n_cells = WXA_MAX_CELLS + 1u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_TOO_MANY_CELLS);
+    base_problem();
+    pb.forecasts[0].cells[0].n_vertices = WXA_MAX_VERTICES + 1u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_TOO_MANY_VERTICES);
+    base_problem();
+    pb.forecasts[0].cells[0].n_vertices = 0xFFFFFFFFu;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_TOO_MANY_VERTICES);
+    base_problem();
+    pb.forecasts[0].cells[0].n_vertices = 2u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_CELL_DEGENERATE);
+    base_problem();
+    pb.forecasts[0].cells[0].x[1] = -0.5 * D;     /* reflex vertex */
+    pb.forecasts[0].cells[0].y[1] = 4.0 * D;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_CELL_NONCONVEX);
+    base_problem();
+    pb.n_forecasts = 0u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_FORECAST_COUNT);
+    base_problem();
+    pb.n_forecasts = WXA_MAX_FORECASTS + 1u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_FORECAST_COUNT);
+    base_problem();
+    pb.params.n_intent = 0u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE);
+    base_problem();
+    pb.params.obstacle_test = 7u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE);
+    base_problem();
+    pb.params.radar_rule = 9u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE);
+    base_problem();
+    pb.frame = 5u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE);
+    base_problem();
+    pb.params.epsilon = 0.0;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE);
+    base_problem();
+    pb.params.radar_rule = WXA_RADAR_ON;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PREVIOUS_INVALID);
+    base_problem();
+    pb.has_active = 1u;
+    pb.active.x = 0.3 * D;
+    pb.active.y = 2.0 * D;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_ACTIVE_OFF_GRID);
+    pb.active.x = -5.0 * D;
+    pb.active.y = 8.0 * D;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_ACTIVE_UNREACHABLE);
+    base_problem();
+    pb.frame = WXA_FRAME_GEO;
+    pb.source.x = 9.2;
+    pb.source.y = 91.0;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_COORDINATE_RANGE);
+}
+
+static void test_status_names(void)
+{
+    CHECK(strcmp(wxa_status_name(WXA_OK), "ok") == 0);
+    CHECK(strcmp(wxa_status_name(WXA_E_NONFINITE), "nonfinite") == 0);
+    CHECK(strcmp(wxa_status_name(-1), "unknown") == 0);
+    CHECK(strcmp(wxa_status_name(WXA_STATUS_COUNT), "unknown") == 0);
+    CHECK(strlen(wxa_spec_digest()) == 16u);
+}
+
+/* xorshift64: deterministic garbage */
+static uint64_t rng_state = 0x9E3779B97F4A7C15u;
+static uint64_t next_u64(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return rng_state;
+}
+
+/* Random bytes everywhere (with small counts half the time): any status, no UB. */
+static void test_garbage_never_crashes(void)
+{
+    unsigned i;
+    unsigned ok = 0u;
+    unsigned answered = 0u;
+    for (i = 0u; i < 300u; i++) {
+        unsigned char *p = (unsigned char *)&pb;
+        size_t k;
+        wxa_status_t st;
+        for (k = 0u; k < sizeof(pb); k += 8u) {
+            const uint64_t r = next_u64();
+            memcpy(p + k, &r, (sizeof(pb) - k) < 8u ? (sizeof(pb) - k) : 8u);
+        }
+        if ((i % 2u) == 0u) {
+            base_problem();
+            pb.source.x = (double)(int64_t)(next_u64() % 200001u) - 100000.0;
+            pb.target.y = (double)(next_u64() % 1000000u);
+            pb.params.n_intent = (uint32_t)(next_u64() % 10u);
+            pb.forecasts[0].cells[0].x[next_u64() % 4u] = (double)(int64_t)(next_u64() % 100000u) - 50000.0;
+        }
+        st = wxa_plan(&pb, &ws, &res);
+        if ((st >= 0) && (st < WXA_STATUS_COUNT) && (res.status == st)) {
+            answered++;
+        }
+        if (st == WXA_OK) {
+            ok++;
+        }
+    }
+    CHECK(answered == 300u);
+    CHECK(ok > 0u);
+    printf("garbage: %u of 300 planned, the rest rejected with a status\n", ok);
+}
+
+int main(void)
+{
+    test_null_pointers();
+    test_plan_around_a_cell();
+    test_repeatable_and_reentrant();
+    test_bad_inputs();
+    test_status_names();
+    test_garbage_never_crashes();
+    printf("spec %s: sizeof problem %zu, workspace %zu, result %zu bytes\n", WXA_SPEC_NAME, sizeof(pb), sizeof(ws), sizeof(res));
+    printf("%u passed, %u failed\n", g_pass, g_fail);
+    return (g_fail == 0u) ? 0 : 1;
+}

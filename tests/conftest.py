@@ -1,0 +1,14 @@
+"""Hypothesis profiles: `ci` (default, >= 300 examples per property) and
+`deep` (>= 10 000; `make test-deep`). Select with HYPOTHESIS_PROFILE."""
+
+from __future__ import annotations
+
+import os
+
+from hypothesis import HealthCheck, settings
+
+_COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large], derandomize=True)
+settings.register_profile("ci", max_examples=300, **_COMMON)
+settings.register_profile("deep", max_examples=10_000, **_COMMON)
+settings.register_profile("dev", max_examples=50, **_COMMON)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
