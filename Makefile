@@ -5,14 +5,19 @@ VPY := $(VENV)/bin/python
 SPECS := default small
 BUILD := build
 CC := gcc
-# Strict, bit-reproducible flags: no FMA contraction, no fast-math, no sincos fusion.
-CFLAGS_CORE := -std=c99 -O2 -fPIC -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror \
-               -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
+CLANG ?= clang-19
+# Bit-reproducible flags shared by every build: no FMA contraction, no fast-math, no sincos fusion.
+CFLAGS_BASE := -std=c99 -O2 -fPIC -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
+GCC_WARN := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
+# clang: everything, minus three justified in tests/evidence/compilers.py (padding, C++ buffer hardening, exact float ==).
+CLANG_WARN := -Weverything -Werror -Wno-padded -Wno-unsafe-buffer-usage -Wno-float-equal
+CFLAGS_CORE := $(CFLAGS_BASE) $(GCC_WARN)
+HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: all venv generate check-generated libs wrap demo test test-c test-py test-deep bench clean
+.PHONY: all venv generate check-generated libs wrap wrap-clang instrumented fms-example demo test test-c test-py test-deep bench evidence clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -45,8 +50,53 @@ $(BUILD)/%/.wrapped: $(BUILD)/%/libwxa.a pywrap/ffi_build.py
 	$(VPY) -m pywrap.ffi_build --spec $* --lib $<
 	touch $@
 
+# The same core built by clang-19 (strictest warnings), wrapped as pywrap._wxa_<spec>_clang.
+wrap-clang: $(foreach s,$(SPECS),$(BUILD)/$(s)-clang/.wrapped)
+$(BUILD)/%-clang/libwxa.a: c_core/generated/%/.stamp
+	mkdir -p $(@D)
+	$(CLANG) $(CFLAGS_BASE) $(CLANG_WARN) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
+	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
+$(BUILD)/%-clang/.wrapped: $(BUILD)/%-clang/libwxa.a pywrap/ffi_build.py
+	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant clang
+	touch $@
+
 demo: libs wrap
 	$(VENV)/bin/wxavoid plan examples/thesis_4_11.json --waypoints
+
+
+# Instrumented builds for structural coverage (make evidence): gcc --coverage and clang-19 MC/DC, at -O0.
+COV_FLAGS := -std=c99 -O0 -g -fPIC -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
+MCDC_FLAGS := $(COV_FLAGS) -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc
+$(BUILD)/%-cov/libwxa.a: c_core/generated/%/.stamp
+	mkdir -p $(@D)
+	$(CC) $(COV_FLAGS) $(GCC_WARN) --coverage -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
+	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
+$(BUILD)/%-cov/.wrapped: $(BUILD)/%-cov/libwxa.a pywrap/ffi_build.py
+	$(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant cov --ldflags=--coverage
+	touch $@
+$(BUILD)/%-mcdc/libwxa.a: c_core/generated/%/.stamp
+	mkdir -p $(@D)
+	$(CLANG) $(MCDC_FLAGS) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
+	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
+$(BUILD)/%-mcdc/.wrapped: $(BUILD)/%-mcdc/libwxa.a pywrap/ffi_build.py
+	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant mcdc --ldflags=-fprofile-instr-generate
+	touch $@
+# C tests and the FMS example linked against the instrumented cores.
+$(BUILD)/%-cov/test_wxa: $(BUILD)/%-cov/libwxa.a c_core/tests/test_wxa.c
+	$(CC) $(COV_FLAGS) --coverage -Ic_core/generated/$* c_core/tests/test_wxa.c $< -o $@ -lm
+$(BUILD)/%-mcdc/test_wxa: $(BUILD)/%-mcdc/libwxa.a c_core/tests/test_wxa.c
+	$(CLANG) $(MCDC_FLAGS) -Ic_core/generated/$* c_core/tests/test_wxa.c $< -o $@ -lm
+$(BUILD)/default-%/fms_example: $(BUILD)/default-%/libwxa.a c_core/examples/fms_loop.c c_core/examples/fms_main.c
+	$(if $(findstring mcdc,$*),$(CLANG) $(MCDC_FLAGS),$(CC) $(COV_FLAGS) --coverage) -Ic_core/generated/default \
+	  c_core/examples/fms_loop.c c_core/examples/fms_main.c $< -o $@ -lm
+instrumented: $(foreach s,$(SPECS),$(BUILD)/$(s)-cov/.wrapped $(BUILD)/$(s)-cov/test_wxa $(BUILD)/$(s)-mcdc/.wrapped $(BUILD)/$(s)-mcdc/test_wxa) \
+              $(BUILD)/default-cov/fms_example $(BUILD)/default-mcdc/fms_example
+
+# The FMS integration example: static library, scenario built in code, plan -> fly -> replan.
+$(BUILD)/default/fms_example: $(BUILD)/default/libwxa.a c_core/examples/fms_loop.c c_core/examples/fms_main.c
+	$(CC) $(CFLAGS_CORE) -Ic_core/generated/default c_core/examples/fms_loop.c c_core/examples/fms_main.c $< -o $@ -lm
+fms-example: $(BUILD)/default/fms_example
+	$(BUILD)/default/fms_example
 
 # C tests of each spec under ASan + UBSan.
 test-c: generate
@@ -57,10 +107,15 @@ test-c: generate
 	  echo "== C tests, spec $$s (ASan+UBSan)" && $(BUILD)/$$s/test_wxa_san || exit 1; \
 	done
 
-test-py: all
+test-py: all $(if $(HAVE_CLANG),wrap-clang)
 	$(VPY) -m pytest -q -p no:cacheprovider
 
-test: check-generated test-c test-py
+test: check-generated test-c fms-example test-py
+
+# Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
+FUZZ_SECONDS ?= 60
+evidence: all wrap-clang instrumented
+	$(VPY) -m tests.evidence.run --fuzz-seconds $(FUZZ_SECONDS)
 
 test-deep: all
 	HYPOTHESIS_PROFILE=deep $(VPY) -m pytest -q -p no:cacheprovider -m "deep or not deep"

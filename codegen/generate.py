@@ -15,7 +15,7 @@ from pathlib import Path
 
 import jinja2
 
-from codegen import CODEGEN_VERSION
+from codegen import codegen_version
 from spec.astar import SQRT2, TWIST
 from spec.errors import STATUS_NAMES, STATUS_TEXT
 from spec.frame import DEG2RAD, RAD2DEG
@@ -53,11 +53,12 @@ def render(spec: PlannerSpec) -> dict[str, str]:
         keep_trailing_newline=True,
     )
     digest = spec.digest()
+    version = codegen_version()
     ctx = {
         "spec": spec,
         "digest": digest,
-        "codegen_version": CODEGEN_VERSION,
-        "banner": f"/* generated from spec {digest} by codegen {CODEGEN_VERSION} \u2014 do not edit */",
+        "codegen_version": version,
+        "banner": f"/* generated from spec {digest} by codegen {version} \u2014 do not edit */",
         "ranges": list(PARAM_RANGES.items()),
         "status_names": STATUS_NAMES,
         "status_text": STATUS_TEXT,
@@ -67,7 +68,6 @@ def render(spec: PlannerSpec) -> dict[str, str]:
         "twist": TWIST,
         "deg2rad": DEG2RAD,
         "rad2deg": RAD2DEG,
-        "pi": math.pi,
         "c": c_double,
         "trace": trace,
     }

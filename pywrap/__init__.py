@@ -21,8 +21,14 @@ _local = threading.local()
 
 
 def c_engine(spec: str = "default", variant: str | None = None) -> Any:
-    """This thread's CEngine for a spec (created on first use)."""
+    """This thread's CEngine for a spec (created on first use). The default build
+    can be swapped for an instrumented one with WXA_C_VARIANT (e.g. cov, mcdc)."""
+    import os
+
     from pywrap.engine_c import CEngine
+
+    if variant is None:
+        variant = os.environ.get("WXA_C_VARIANT") or None
 
     key = (spec, variant)
     cache = getattr(_local, "engines", None)

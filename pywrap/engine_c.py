@@ -17,6 +17,8 @@ from spec.reference import format_result
 from spec.scenario import Scenario
 
 _OBST = {"segment": 0, "node": 1}
+# Per spec: number of successful plans and the largest `expanded` seen (evidence: observed work bound).
+STATS: dict[str, dict[str, int]] = {}
 _U32_MAX = 0xFFFFFFFF
 
 
@@ -105,6 +107,9 @@ class CEngine:
             if name == "too_many_cells":
                 where = f"forecasts[{r.err_forecast}]"
             raise WxaError(name, where, STATUS_TEXT.get(name, "unknown status") + " (C core)")
+        st_spec = STATS.setdefault(self.spec.name, {"calls": 0, "max_expanded": 0})
+        st_spec["calls"] += 1
+        st_spec["max_expanded"] = max(st_spec["max_expanded"], int(r.expanded))
         n_path = int(r.n_path)
         path = [[r.path[i].x, r.path[i].y] for i in range(n_path)]
         nodes = [[int(r.path_nodes[i].col), int(r.path_nodes[i].row)] for i in range(n_path)]

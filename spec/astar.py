@@ -44,8 +44,9 @@ def first_move_twist(p: Problem, dr: int) -> float:
 
 def in_radar_shadow(p: Problem, x: float, y: float) -> bool:
     """Node in the non-feasible half-plane behind the radar limit (WXA-REQ-017)."""
-    if not p.radar or p.vh is None or p.q is None:
+    if not p.radar:
         return False
+    assert p.vh is not None and p.q is not None        # radar on implies a previous waypoint
     return (x - p.q[0]) * p.vh[0] + (y - p.q[1]) * p.vh[1] < 0.0
 
 
@@ -87,7 +88,7 @@ def successors(p: Problem, col: int, row: int) -> list[int]:
     out = []
     for dr in (-1, 0, 1):
         r, c = row + dr, col + 1
-        if c <= p.n - 1 and 0 <= r <= p.n - 1 and abs(r - p.mid) <= p.n - 1 - c:
+        if 0 <= r <= p.n - 1 and abs(r - p.mid) <= p.n - 1 - c:      # c > n - 1 fails the cone test
             out.append(dr)
     return out
 

@@ -52,8 +52,7 @@ def make_cell(xs: list[float], ys: list[float]) -> Cell | str:
             turns_right = True
         elif ex * fx + ey * fy < 0.0:
             return "cell_degenerate"               # spike: the ring doubles back
-    if not turns_left and not turns_right:
-        return "cell_degenerate"                   # all vertices on one line
+    # (no turn at all cannot happen here: a closed ring without a turn doubles back, a spike)
     if turns_left and turns_right:
         return "cell_nonconvex"
     if _dx_sign_changes(xs) != 2:

@@ -46,7 +46,8 @@ class Aeqd:
         cosc = self.sin_lat0 * sp + self.cos_lat0 * cp * cdl
         s = math.sqrt(e * e + n * n)            # sin(c)
         if s == 0.0:
-            return (0.0, 0.0) if cosc > 0.0 else (0.0, math.pi * self.radius)
+            return (0.0, 0.0)                   # only the centre: for |lat| <= 90 nothing else gives s == 0
+
         k = math.atan2(s, cosc) / s * self.radius
         return (k * e, k * n)
 

@@ -59,8 +59,8 @@ def grid_side(length: float, d_corr: float, spec: PlannerSpec) -> int | None:
         return None
     n = max(int(q) + 1, 3)
     if n % 2 == 0:
-        n = n + 1
-    return n if n <= spec.max_grid_side else None
+        n = n + 1            # n even <= max - 1 (the max is odd): stays <= max
+    return n
 
 
 def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
@@ -107,8 +107,8 @@ def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
         hi = float(n) - 0.5
         if not (-0.5 <= fc < hi and -0.5 <= fr < hi):
             raise WxaError("active_off_grid", "active", "lies outside the leg's grid")
-        col0 = min(int(math.floor(fc + 0.5)), n - 1)
-        row0 = min(int(math.floor(fr + 0.5)), n - 1)
+        col0 = int(math.floor(fc + 0.5))      # <= n - 1: fc + 0.5 < n cannot round up to n
+        row0 = int(math.floor(fr + 0.5))
         nx, ny = float(row0 - mid) * d, float(col0) * d
         ex, ey = ax - nx, ay - ny
         if ex * ex + ey * ey > spec.active_tol_m * spec.active_tol_m:

@@ -12,3 +12,15 @@ settings.register_profile("ci", max_examples=300, **_COMMON)
 settings.register_profile("deep", max_examples=10_000, **_COMMON)
 settings.register_profile("dev", max_examples=50, **_COMMON)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """With WXA_OBSERVED_OUT set, record the C engine's largest expansion count per spec."""
+    out = os.environ.get("WXA_OBSERVED_OUT")
+    if out:
+        import json
+        import sys
+
+        mod = sys.modules.get("pywrap.engine_c")
+        with open(out, "w") as f:
+            json.dump(getattr(mod, "STATS", {}), f, indent=1, sort_keys=True)

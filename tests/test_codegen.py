@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from codegen import codegen_version
 from codegen.generate import OUTPUTS, c_double, render, trace
 from spec.params import SPECS, PlannerSpec
 from spec.requirements import REQ_BY_ID
@@ -30,7 +31,7 @@ def test_every_file_starts_with_the_do_not_edit_banner():
     spec = SPECS["default"]
     for f, text in render(spec).items():
         first = text.splitlines()[0]
-        assert first == f"/* generated from spec {spec.digest()} by codegen 1.0.0 \u2014 do not edit */", f
+        assert first == f"/* generated from spec {spec.digest()} by codegen {codegen_version()} \u2014 do not edit */", f
 
 
 def test_every_c_function_carries_a_trace_comment_with_known_ids():

@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0 — do not edit */
+/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0 — do not edit */
+/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -9,13 +9,11 @@
 #ifndef WXA_CONFIG_H
 #define WXA_CONFIG_H
 
-#define WXA_SPEC_NAME "default"
+#define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
 #define WXA_SPEC_DIGEST "d29535fde33ff892"
-#define WXA_CODEGEN_VERSION "1.0.0"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */
-#define WXA_MAX_NODES 4225u  /* WXA_MAX_GRID_SIDE^2 */
 #define WXA_MAX_STATES 16900u  /* nodes x 4 headings */
 #define WXA_MAX_MOVES 12675u  /* nodes x 3 forward moves */
 #define WXA_HEAP_DEPTH 16u  /* ceil(log2(WXA_MAX_STATES + 1)) + 1: sift loop bound */
@@ -23,7 +21,6 @@
 #define WXA_MAX_VERTICES 40u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
 #define WXA_MAX_INTENT 8u  /* largest n_intent */
-#define WXA_MAX_STACK_BYTES 4096u  /* bytes, stack bound per API call */
 
 /* ---- parameter defaults ---- */
 #define WXA_DEFAULT_D_CORR_M (18520.0)  /* m, corridor half-width */
@@ -61,6 +58,5 @@
 #define WXA_TWIST_90 (0.7071067811865475)  /* sin(pi/4): twist of a 90 deg turn */
 #define WXA_DEG2RAD (0.017453292519943295)  /* rad/deg */
 #define WXA_RAD2DEG (57.29577951308232)  /* deg/rad */
-#define WXA_PI (3.141592653589793)  /* pi */
 
 #endif /* WXA_CONFIG_H */

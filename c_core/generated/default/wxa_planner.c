@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0 — do not edit */
+/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -47,6 +47,15 @@ typedef struct {
     double qy;
     const wxa_params_t *params;
 } search_t;
+
+/* Every loop runs to a count capped by a spec constant (Power of Ten rule 2):
+ * counts are validated against the same constants, so the cap never bites
+ * on valid input, but no input can make a loop exceed its array. */
+/* Implements: WXA-REQ-025 */
+static uint32_t cap(uint32_t n, uint32_t bound)
+{
+    return (n < bound) ? n : bound;
+}
 
 /* Implements: WXA-REQ-002, WXA-REQ-003 */
 static wxa_status_t check_real(double v, double lo, double hi, uint32_t lo_open, uint32_t hi_open)
@@ -137,21 +146,21 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
     if ((st == WXA_OK) && (pb->has_previous != 0u)) {
         st = check_point(pb->previous, geo);
     }
-    for (k = 0u; (k < WXA_MAX_FORECASTS) && (k < pb->n_forecasts) && (st == WXA_OK); k++) {
+    for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *ws = &pb->forecasts[k];
         if (ws->n_cells > WXA_MAX_CELLS) {
             st = WXA_E_TOO_MANY_CELLS;
             res->err_forecast = k;
         }
-        for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cells) && (st == WXA_OK); c++) {
-            const wxa_cell_t *cell = &ws->cells[c];
-            if (cell->n_vertices > WXA_MAX_VERTICES) {
+        for (c = 0u; (c < cap(ws->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+            const wxa_cell_t *cp = &ws->cells[c];
+            if (cp->n_vertices > WXA_MAX_VERTICES) {
                 st = WXA_E_TOO_MANY_VERTICES;
             }
-            for (i = 0u; (i < WXA_MAX_VERTICES) && (i < cell->n_vertices) && (st == WXA_OK); i++) {
+            for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
                 wxa_point_t v;
-                v.x = cell->x[i];
-                v.y = cell->y[i];
+                v.x = cp->x[i];
+                v.y = cp->y[i];
                 st = check_point(v, geo);
             }
             if (st != WXA_OK) {
@@ -170,14 +179,14 @@ static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, dou
     const double dlam = (lon_deg * WXA_DEG2RAD) - fr->lon0;
     const double sp = sin(phi);
     const double cp = cos(phi);
-    const double cdl = cos(dlam);
+    const double cos_dlam = cos(dlam);
     const double e = cp * sin(dlam);
-    const double n = (fr->cos_lat0 * sp) - ((fr->sin_lat0 * cp) * cdl);
-    const double cosc = (fr->sin_lat0 * sp) + ((fr->cos_lat0 * cp) * cdl);
+    const double n = (fr->cos_lat0 * sp) - ((fr->sin_lat0 * cp) * cos_dlam);
+    const double cosc = (fr->sin_lat0 * sp) + ((fr->cos_lat0 * cp) * cos_dlam);
     const double s = sqrt((e * e) + (n * n));
     if (s == 0.0) {
-        *x = 0.0;
-        *y = (cosc > 0.0) ? 0.0 : (WXA_PI * fr->radius);
+        *x = 0.0;                 /* only the centre: for |lat| <= 90 no other point gives s == 0 exactly */
+        *y = 0.0;
     } else {
         const double k = (atan2(s, cosc) / s) * fr->radius;
         *x = k * e;
@@ -304,7 +313,8 @@ static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
 {
     wxa_status_t st = WXA_OK;
     const double q = ceil(length / d_corr);
-    if (q > (double)(WXA_MAX_GRID_SIDE - 1u)) {
+    const uint32_t q_max = WXA_MAX_GRID_SIDE - 1u;
+    if (q > (double)q_max) {
         st = WXA_E_LEG_TOO_LONG;
     } else {
         uint32_t m = (uint32_t)q + 1u;
@@ -312,13 +322,9 @@ static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
             m = 3u;
         }
         if ((m % 2u) == 0u) {
-            m = m + 1u;
+            m = m + 1u;                 /* m even <= max - 1 (max is odd): stays <= max */
         }
-        if (m > WXA_MAX_GRID_SIDE) {
-            st = WXA_E_LEG_TOO_LONG;
-        } else {
-            *n = m;
-        }
+        *n = m;
     }
     return st;
 }
@@ -326,7 +332,8 @@ static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
 /* Implements: WXA-REQ-012, WXA-REQ-014 */
 static double node_x(const search_t *s, uint32_t row)
 {
-    return (double)((int32_t)row - (int32_t)s->mid) * s->d;
+    const int32_t off = (int32_t)row - (int32_t)s->mid;
+    return (double)off * s->d;
 }
 
 /* Implements: WXA-REQ-012 */
@@ -353,17 +360,13 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
         if (!((fc >= -0.5) && (fc < hi) && (frw >= -0.5) && (frw < hi))) {
             st = WXA_E_ACTIVE_OFF_GRID;
         } else {
-            uint32_t col = (uint32_t)floor(fc + 0.5);
-            uint32_t row = (uint32_t)floor(frw + 0.5);
+            const double col_f = floor(fc + 0.5);     /* in [0, n]: range checked above */
+            const double row_f = floor(frw + 0.5);
+            const uint32_t col = (uint32_t)col_f;    /* <= n - 1: fc + 0.5 < n, and the sum cannot round up to n */
+            const uint32_t row = (uint32_t)row_f;
             double ex;
             double ey;
             int32_t dr;
-            if (col > (s->n - 1u)) {
-                col = s->n - 1u;
-            }
-            if (row > (s->n - 1u)) {
-                row = s->n - 1u;
-            }
             ex = ax - node_x(s, row);
             ey = ay - node_y(s, col);
             dr = (int32_t)row - (int32_t)s->mid;
@@ -388,7 +391,13 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
 {
     wxa_status_t st = WXA_OK;
     const uint32_t rule = pb->params.radar_rule;
-    s->radar = (rule == WXA_RADAR_ON) ? 1u : (((rule == WXA_RADAR_AUTO) && (pb->has_previous != 0u)) ? 1u : 0u);
+    if (rule == WXA_RADAR_ON) {
+        s->radar = 1u;
+    } else if ((rule == WXA_RADAR_AUTO) && (pb->has_previous != 0u)) {
+        s->radar = 1u;
+    } else {
+        s->radar = 0u;
+    }
     s->has_vh = 0u;
     s->vhx = 0.0;
     s->vhy = 0.0;
@@ -424,7 +433,7 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
     uint32_t first = 0u;
     uint32_t prev = 0u;
     uint32_t i;
-    for (i = 0u; (i < WXA_MAX_VERTICES) && (i < n); i++) {
+    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
         const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
         const double dx = xs[j] - xs[i];
         if (dx != 0.0) {
@@ -440,8 +449,8 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
             prev = sgn;
         }
     }
-    if ((have != 0u) && (prev != first)) {
-        changes++;
+    if (prev != first) {
+        changes++;                /* closes the cycle; with no non-zero step both stay 0 */
     }
     return changes;
 }
@@ -456,7 +465,7 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
     if (n < 3u) {
         st = WXA_E_CELL_DEGENERATE;
     }
-    for (i = 0u; (i < WXA_MAX_VERTICES) && (i < n) && (st == WXA_OK); i++) {
+    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
         const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
         const uint32_t k = ((j + 1u) < n) ? (j + 1u) : 0u;
         const double ex = xs[j] - xs[i];
@@ -477,9 +486,8 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
         }
     }
     if (st == WXA_OK) {
-        if ((left == 0u) && (right == 0u)) {
-            st = WXA_E_CELL_DEGENERATE;
-        } else if ((left != 0u) && (right != 0u)) {
+        /* no turn at all is impossible here: a closed ring without a turn doubles back (a spike, above) */
+        if ((left != 0u) && (right != 0u)) {
             st = WXA_E_CELL_NONCONVEX;
         } else if (dx_sign_changes(xs, n) != 2u) {
             st = WXA_E_CELL_NONCONVEX;
@@ -490,7 +498,7 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
     if (st == WXA_OK) {
         double twice = 0.0;
         out->n_vertices = n;
-        for (i = 0u; (i < WXA_MAX_VERTICES) && (i < n); i++) {
+        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
             const uint32_t src = (right != 0u) ? ((n - 1u) - i) : i;
             out->x[i] = xs[src];
             out->y[i] = ys[src];
@@ -499,7 +507,7 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
         out->xmax = out->x[0];
         out->ymin = out->y[0];
         out->ymax = out->y[0];
-        for (i = 0u; (i < WXA_MAX_VERTICES) && (i < n); i++) {
+        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
             const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
             twice = twice + ((out->x[i] * out->y[j]) - (out->x[j] * out->y[i]));
             if (out->x[i] < out->xmin) {
@@ -533,17 +541,17 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
     uint32_t c;
     uint32_t i;
     ws->n_forecasts = pb->n_forecasts;
-    for (k = 0u; (k < WXA_MAX_FORECASTS) && (k < pb->n_forecasts) && (st == WXA_OK); k++) {
+    for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *w = &pb->forecasts[k];
         ws->n_cells[k] = w->n_cells;
-        for (c = 0u; (c < WXA_MAX_CELLS) && (c < w->n_cells) && (st == WXA_OK); c++) {
-            const wxa_cell_t *cell = &w->cells[c];
-            uint32_t nv = cell->n_vertices;
-            if ((nv >= 2u) && (cell->x[0] == cell->x[nv - 1u]) && (cell->y[0] == cell->y[nv - 1u])) {
+        for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+            const wxa_cell_t *cp = &w->cells[c];
+            uint32_t nv = cp->n_vertices;
+            if ((nv >= 2u) && (cp->x[0] == cp->x[nv - 1u]) && (cp->y[0] == cp->y[nv - 1u])) {
                 nv = nv - 1u;
             }
-            for (i = 0u; (i < WXA_MAX_VERTICES) && (i < nv); i++) {
-                to_leg(fr, cell->x[i], cell->y[i], &xs[i], &ys[i]);
+            for (i = 0u; (i < cap(nv, WXA_MAX_VERTICES)); i++) {
+                to_leg(fr, cp->x[i], cp->y[i], &xs[i], &ys[i]);
             }
             st = make_cell(xs, ys, nv, &ws->cells[k][c]);
             if (st != WXA_OK) {
@@ -566,10 +574,10 @@ static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
 {
     uint32_t inside = 1u;
     uint32_t i;
-    if ((px < c->xmin) || (px > c->xmax) || (py < c->ymin) || (py > c->ymax)) {
-        inside = 0u;
+    if ((px < c->xmin) || (px > c->xmax) || (py > c->ymax)) {
+        inside = 0u;              /* py >= ymin: index_cells lists only such cells */
     }
-    for (i = 0u; (i < WXA_MAX_VERTICES) && (i < c->n_vertices) && (inside != 0u); i++) {
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (inside != 0u); i++) {
         const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
         if (orient(c->x[i], c->y[i], c->x[j], c->y[j], px, py) < 0.0) {
             inside = 0u;
@@ -587,19 +595,17 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
     uint32_t i;
     const double xlo = (ax < bx) ? ax : bx;
     const double xhi = (ax < bx) ? bx : ax;
-    const double ylo = (ay < by) ? ay : by;
-    const double yhi = (ay < by) ? by : ay;
-    if ((xhi < c->xmin) || (xlo > c->xmax) || (yhi < c->ymin) || (ylo > c->ymax)) {
-        touch = 0u;
+    if ((xhi < c->xmin) || (xlo > c->xmax)) {
+        touch = 0u;               /* the y-extent test is done exactly by index_cells */
     }
-    for (i = 0u; (i < WXA_MAX_VERTICES) && (i < c->n_vertices) && (touch != 0u); i++) {
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
         const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
         if ((orient(c->x[i], c->y[i], c->x[j], c->y[j], ax, ay) < 0.0) &&
             (orient(c->x[i], c->y[i], c->x[j], c->y[j], bx, by) < 0.0)) {
             touch = 0u;
         }
     }
-    for (i = 0u; (i < WXA_MAX_VERTICES) && (i < c->n_vertices) && (touch != 0u); i++) {
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
         const double o = orient(ax, ay, bx, by, c->x[i], c->y[i]);
         if (o >= 0.0) {
             left = 1u;
@@ -619,7 +625,8 @@ static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, ui
 {
     uint32_t hit = 0u;
     uint32_t k = (col + 1u) - s->col0;
-    const uint32_t brow = (uint32_t)((int32_t)row + dr);
+    const int32_t brow_s = (int32_t)row + dr;
+    const uint32_t brow = (uint32_t)brow_s;
     const double ax = node_x(s, row);
     const double ay = node_y(s, col);
     const double bx = node_x(s, brow);
@@ -629,35 +636,35 @@ static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, ui
         k = ws->n_forecasts;
     }
     k = k - 1u;
-    for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cand[k][col]) && (hit == 0u); c++) {
-        const wxa_pcell_t *cell = &ws->cells[k][ws->cand[k][col][c]];   /* area filter applied by index_cells */
+    for (c = 0u; (c < cap(ws->n_cand[k][col], WXA_MAX_CELLS)) && (hit == 0u); c++) {
+        const wxa_pcell_t *cp = &ws->cells[k][ws->cand[k][col][c]];   /* area filter applied by index_cells */
         if (s->params->obstacle_test == WXA_OBST_NODE) {
-            hit = point_in_cell(bx, by, cell);
+            hit = point_in_cell(bx, by, cp);
         } else {
-            hit = segment_touches_cell(ax, ay, bx, by, cell);
+            hit = segment_touches_cell(ax, ay, bx, by, cp);
         }
     }
     return hit;
 }
 
-/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
 /* Index only: for the moves from column c to c+1, list the cells of each set
  * whose y-range meets [y(c), y(c+1)] and whose area passes the filter. Both
- * obstacle tests reject every other cell by their bounding-box test already,
+ * obstacle tests reject every other cp by their bounding-box test already,
  * so the index changes no result, only the work. */
+/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
 static void index_cells(const search_t *s, wxa_workspace_t *ws)
 {
     uint32_t k;
     uint32_t col;
     uint32_t c;
-    for (k = 0u; (k < WXA_MAX_FORECASTS) && (k < ws->n_forecasts); k++) {
-        for (col = 0u; (col < WXA_MAX_GRID_SIDE) && ((col + 1u) < s->n); col++) {
+    for (k = 0u; (k < cap(ws->n_forecasts, WXA_MAX_FORECASTS)); k++) {
+        for (col = 0u; (col + 1u) < cap(s->n, WXA_MAX_GRID_SIDE); col++) {
             const double y0 = node_y(s, col);
             const double y1 = node_y(s, col + 1u);
             uint16_t m = 0u;
-            for (c = 0u; (c < WXA_MAX_CELLS) && (c < ws->n_cells[k]); c++) {
-                const wxa_pcell_t *cell = &ws->cells[k][c];
-                if ((!(cell->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cell->ymin)) && (!(y0 > cell->ymax))) {
+            for (c = 0u; (c < cap(ws->n_cells[k], WXA_MAX_CELLS)); c++) {
+                const wxa_pcell_t *cp = &ws->cells[k][c];
+                if ((!(cp->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cp->ymin)) && (!(y0 > cp->ymax))) {
                     ws->cand[k][col][m] = (uint16_t)c;
                     m++;
                 }
@@ -671,7 +678,7 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
 static uint32_t in_radar_shadow(const search_t *s, double x, double y)
 {
     uint32_t shadow = 0u;
-    if ((s->radar != 0u) && (s->has_vh != 0u)) {
+    if (s->radar != 0u) {         /* radar on implies a previous waypoint (prepare_previous) */
         shadow = ((((x - s->qx) * s->vhx) + ((y - s->qy) * s->vhy)) < 0.0) ? 1u : 0u;
     }
     return shadow;
@@ -706,7 +713,8 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
 /* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019 */
 static double move_cost(const search_t *s, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
 {
-    const double bx = node_x(s, (uint32_t)((int32_t)row + dr));
+    const int32_t brow_s = (int32_t)row + dr;
+    const double bx = node_x(s, (uint32_t)brow_s);
     const double by = node_y(s, col + 1u);
     const double obst = ((weather != 0u) || (in_radar_shadow(s, bx, by) != 0u)) ? s->params->w_obstacle : 1.0;
     const double corr = fabs(bx) / s->params->d_corr_m;
@@ -726,7 +734,9 @@ static double heuristic(const search_t *s, uint32_t col, uint32_t row)
 /* Implements: WXA-REQ-021 */
 static uint32_t heap_less(const wxa_workspace_t *ws, uint32_t a, uint32_t b)
 {
-    return ((ws->f[a] < ws->f[b]) || ((ws->f[a] == ws->f[b]) && (a < b))) ? 1u : 0u;
+    const double fa = ws->f[a];
+    const double fb = ws->f[b];
+    return ((fa < fb) || ((fa == fb) && (a < b))) ? 1u : 0u;
 }
 
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
@@ -790,7 +800,7 @@ static uint32_t move_allowed(const search_t *s, uint32_t col, uint32_t row, int3
     const int32_t r = (int32_t)row + dr;
     const int32_t c = (int32_t)col + 1;
     const int32_t n1 = (int32_t)s->n - 1;
-    if ((c <= n1) && (r >= 0) && (r <= n1)) {
+    if ((r >= 0) && (r <= n1)) {      /* c > n1 fails the cone test below */
         int32_t off = r - (int32_t)s->mid;
         if (off < 0) {
             off = -off;
@@ -808,9 +818,12 @@ static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, u
     const uint32_t heading = u % 4u;
     const uint32_t col = node / n;
     const uint32_t row = node % n;
-    const uint32_t brow = (uint32_t)((int32_t)row + dr);
-    const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + (uint32_t)(dr + 1);
-    const uint32_t mv = (node * 3u) + (uint32_t)(dr + 1);
+    const int32_t brow_s = (int32_t)row + dr;
+    const int32_t head_s = dr + 1;
+    const uint32_t brow = (uint32_t)brow_s;
+    const uint32_t head = (uint32_t)head_s;
+    const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + head;
+    const uint32_t mv = (node * 3u) + head;
     if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
         double cost;
         if (ws->weather[mv] == MOVE_UNKNOWN) {
@@ -846,10 +859,10 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
     uint32_t i;
     uint32_t searching = 1u;
     const uint32_t nmoves = n * n * 3u;
-    for (i = 0u; i < ((nstates < WXA_MAX_STATES) ? nstates : WXA_MAX_STATES); i++) {
+    for (i = 0u; i < cap(nstates, WXA_MAX_STATES); i++) {
         ws->flags[i] = 0u;
     }
-    for (i = 0u; i < ((nmoves < WXA_MAX_MOVES) ? nmoves : WXA_MAX_MOVES); i++) {
+    for (i = 0u; i < cap(nmoves, WXA_MAX_MOVES); i++) {
         ws->weather[i] = MOVE_UNKNOWN;
     }
     index_cells(s, ws);
@@ -898,7 +911,7 @@ static void build_result(const search_t *s, const frames_t *fr, const wxa_worksp
     res->cost = ws->g[goal];
     res->n_path = len;
     res->through_weather = 0u;
-    for (i = 0u; (i < WXA_MAX_GRID_SIDE) && (i < len); i++) {
+    for (i = 0u; (i < cap(len, WXA_MAX_GRID_SIDE)); i++) {
         const uint32_t idx = (len - 1u) - i;
         const uint32_t node = st / 4u;
         const uint32_t heading = st % 4u;
@@ -908,7 +921,8 @@ static void build_result(const search_t *s, const frames_t *fr, const wxa_worksp
         res->path_nodes[idx].row = (uint16_t)row;
         from_leg(fr, node_x(s, row), node_y(s, col), &res->path[idx]);
         if (heading != HEADING_START) {
-            const uint32_t prow = (uint32_t)((int32_t)row - ((int32_t)heading - 1));
+            const int32_t prow_s = (int32_t)row - ((int32_t)heading - 1);
+            const uint32_t prow = (uint32_t)prow_s;
             const uint32_t pnode = ((col - 1u) * n) + prow;
             if ((ws->weather[(pnode * 3u) + heading] == MOVE_WEATHER) ||
                 (in_radar_shadow(s, node_x(s, row), node_y(s, col)) != 0u)) {
@@ -918,11 +932,11 @@ static void build_result(const search_t *s, const frames_t *fr, const wxa_worksp
         }
     }
     res->n_planned = (s->params->n_intent < (len - 1u)) ? s->params->n_intent : (len - 1u);
-    for (i = 0u; (i < WXA_MAX_INTENT) && (i < res->n_planned); i++) {
+    for (i = 0u; (i < cap(res->n_planned, WXA_MAX_INTENT)); i++) {
         res->planned[i] = res->path[i + 1u];
     }
     res->n_waypoints = 0u;
-    for (i = 0u; (i < WXA_MAX_GRID_SIDE) && (i < len); i++) {
+    for (i = 0u; (i < cap(len, WXA_MAX_GRID_SIDE)); i++) {
         uint32_t turn = ((i == 0u) || (i == (len - 1u))) ? 1u : 0u;
         if (turn == 0u) {
             const int32_t din = (int32_t)res->path_nodes[i].row - (int32_t)res->path_nodes[i - 1u].row;
@@ -954,6 +968,7 @@ static void clear_result(wxa_result_t *res)
     res->n_waypoints = 0u;
 }
 
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-003 */
 wxa_status_t wxa_params_default(wxa_params_t *params)
 {
@@ -974,6 +989,7 @@ wxa_status_t wxa_params_default(wxa_params_t *params)
     return st;
 }
 
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001 */
 wxa_status_t wxa_problem_init(wxa_problem_t *problem)
 {
@@ -1000,6 +1016,7 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)
     return st;
 }
 
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026 */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
 {
@@ -1024,8 +1041,9 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             }
         }
         if (st == WXA_OK) {
-            s.mid = (s.n - 1u) / 2u;
-            s.d = fr.length / (double)(s.n - 1u);
+            const uint32_t spans = s.n - 1u;
+            s.mid = spans / 2u;
+            s.d = fr.length / (double)spans;
             st = match_active(problem, &fr, &s);
         }
         if (st == WXA_OK) {
@@ -1049,6 +1067,7 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
     return st;
 }
 
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001 */
 const char *wxa_status_name(wxa_status_t status)
 {
@@ -1077,6 +1096,7 @@ const char *wxa_status_name(wxa_status_t status)
     return out;
 }
 
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001 */
 const char *wxa_spec_digest(void)
 {

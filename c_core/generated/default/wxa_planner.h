@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0 — do not edit */
+/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.

@@ -1,4 +1,4 @@
-/* generated from spec 0309da4f58696ece by codegen 1.0.0 — do not edit */
+/* generated from spec 0309da4f58696ece by codegen 1.0.0+859f2858 — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec 0309da4f58696ece by codegen 1.0.0 — do not edit */
+/* generated from spec 0309da4f58696ece by codegen 1.0.0+859f2858 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -9,13 +9,11 @@
 #ifndef WXA_CONFIG_H
 #define WXA_CONFIG_H
 
-#define WXA_SPEC_NAME "small"
+#define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
 #define WXA_SPEC_DIGEST "0309da4f58696ece"
-#define WXA_CODEGEN_VERSION "1.0.0"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */
-#define WXA_MAX_NODES 225u  /* WXA_MAX_GRID_SIDE^2 */
 #define WXA_MAX_STATES 900u  /* nodes x 4 headings */
 #define WXA_MAX_MOVES 675u  /* nodes x 3 forward moves */
 #define WXA_HEAP_DEPTH 11u  /* ceil(log2(WXA_MAX_STATES + 1)) + 1: sift loop bound */
@@ -23,7 +21,6 @@
 #define WXA_MAX_VERTICES 12u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
 #define WXA_MAX_INTENT 4u  /* largest n_intent */
-#define WXA_MAX_STACK_BYTES 4096u  /* bytes, stack bound per API call */
 
 /* ---- parameter defaults ---- */
 #define WXA_DEFAULT_D_CORR_M (18520.0)  /* m, corridor half-width */
@@ -61,6 +58,5 @@
 #define WXA_TWIST_90 (0.7071067811865475)  /* sin(pi/4): twist of a 90 deg turn */
 #define WXA_DEG2RAD (0.017453292519943295)  /* rad/deg */
 #define WXA_RAD2DEG (57.29577951308232)  /* deg/rad */
-#define WXA_PI (3.141592653589793)  /* pi */
 
 #endif /* WXA_CONFIG_H */

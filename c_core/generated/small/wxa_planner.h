@@ -1,4 +1,4 @@
-/* generated from spec 0309da4f58696ece by codegen 1.0.0 — do not edit */
+/* generated from spec 0309da4f58696ece by codegen 1.0.0+859f2858 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.

@@ -1,0 +1,184 @@
+"""No heap, no recursion, bounded stack and bounded work, checked on the built
+objects: undefined symbols (nm), the call graph and frame sizes from gcc's
+-fcallgraph-info=su -fstack-usage, sizeof from a probe, loop bounds from the
+spec, and the largest expansion count the test suite observed."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+from codegen.generate import render
+from spec.params import SIZE_LIMITS, SPECS, PlannerSpec
+from tests.evidence.common import CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
+
+HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
+ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy"}
+API = ("wxa_plan", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest")
+# Stack allowed for one call into libm/libc leaf routines (not visible to -fstack-usage): an assumption
+# stated in the report; glibc's double-precision sin/cos/atan2/asin keep a few hundred bytes at most.
+EXTERNAL_STACK_ALLOWANCE = 512
+
+
+def parse_callgraph(ci: Path) -> tuple[dict[str, int | None], dict[str, set[str]]]:
+    """Frame bytes per function (None for externals) and call edges from a .ci (VCG) file."""
+    frames: dict[str, int | None] = {}
+    edges: dict[str, set[str]] = {}
+    for line in ci.read_text().splitlines():
+        m = re.match(r'node: \{ title: "([^"]+)" label: "([^"]*)"', line)
+        if m:
+            name = m.group(1).split(":")[-1]
+            b = re.search(r"\\n(\d+) bytes \((static|dynamic[^)]*)\)", m.group(2))
+            if b and b.group(2) != "static":
+                raise ValueError(f"{name}: dynamic stack frame ({b.group(2)})")
+            frames[name] = int(b.group(1)) if b else None
+            continue
+        e = re.match(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', line)
+        if e:
+            edges.setdefault(e.group(1).split(":")[-1], set()).add(e.group(2).split(":")[-1])
+    return frames, edges
+
+
+def find_cycle(edges: dict[str, set[str]]) -> list[str] | None:
+    """A call cycle, if any (iterative DFS; white/grey/black)."""
+    colour: dict[str, int] = {}
+    for root in edges:
+        if colour.get(root):
+            continue
+        stack = [(root, iter(sorted(edges.get(root, ()))))]
+        path = [root]
+        colour[root] = 1
+        while stack:
+            node, it = stack[-1]
+            nxt = next(it, None)
+            if nxt is None:
+                colour[node] = 2
+                stack.pop()
+                path.pop()
+            elif colour.get(nxt) == 1:
+                return path[path.index(nxt):] + [nxt]
+            elif not colour.get(nxt):
+                colour[nxt] = 1
+                path.append(nxt)
+                stack.append((nxt, iter(sorted(edges.get(nxt, ())))))
+    return None
+
+
+def worst_stack(fn: str, frames: dict[str, int | None], edges: dict[str, set[str]]) -> tuple[int, list[str]]:
+    """Deepest frame sum from fn (graph is acyclic), with the path."""
+    memo: dict[str, tuple[int, list[str]]] = {}
+    order = [fn]
+    seen = {fn}
+    i = 0
+    while i < len(order):                      # collect reachable nodes
+        for c in edges.get(order[i], ()):
+            if c not in seen:
+                seen.add(c)
+                order.append(c)
+        i += 1
+    changed = True
+    while changed:                              # longest path on a DAG by relaxation (small graph)
+        changed = False
+        for node in order:
+            own = frames.get(node)
+            own_b = EXTERNAL_STACK_ALLOWANCE if own is None else own
+            best, best_path = 0, []
+            for c in edges.get(node, ()):
+                if c in memo and memo[c][0] > best:
+                    best, best_path = memo[c]
+            val = (own_b + best, [node] + best_path)
+            if memo.get(node) != val:
+                memo[node] = val
+                changed = True
+    return memo[fn]
+
+
+def sizeof_probe(ctx: Context, name: str, include: Path) -> dict[str, int]:
+    d = ctx.dir(f"structure/{name}")
+    probe = d / "probe.c"
+    probe.write_text('#include <stdio.h>\n#include "wxa_planner.h"\nint main(void){printf("%zu %zu %zu\\n", '
+                     'sizeof(wxa_problem_t), sizeof(wxa_workspace_t), sizeof(wxa_result_t)); return 0;}\n')
+    sh([GCC, *CORE_FLAGS, f"-I{include}", str(probe), "-o", str(d / "probe")], check=True)
+    a, b, c = map(int, sh([str(d / "probe")], check=True).stdout.split())
+    return {"problem": a, "workspace": b, "result": c}
+
+
+def largest_spec() -> PlannerSpec:
+    kw = {k: hi for k, (lo, hi) in SIZE_LIMITS.items()}
+    return PlannerSpec(name="largest", **kw)
+
+
+def run(ctx: Context) -> Check:
+    ok = True
+    rows_sym, rows_stack, rows_size, notes = [], [], [], []
+    figures: dict[str, object] = {}
+    for spec in SPEC_NAMES:
+        d = ctx.dir(f"structure/{spec}")
+        obj = d / "wxa_planner.o"
+        sh([GCC, *CORE_FLAGS, "-O2", "-fcallgraph-info=su", "-fstack-usage", f"-I{gen_dir(spec)}", "-c",
+            str(core_source(spec)), "-o", str(obj)], cwd=d, check=True)
+        undefined = set(sh(["nm", "-u", str(obj)], check=True).stdout.split()) - {"U"}
+        heap = sorted(undefined & HEAP)
+        other = sorted(undefined - ALLOWED_EXTERNAL - HEAP)
+        ok &= not heap and not other
+        rows_sym.append([spec, ", ".join(sorted(undefined)), ", ".join(heap) or "none", ", ".join(other) or "none"])
+        frames, edges = parse_callgraph(d / "wxa_planner.ci")
+        cycle = find_cycle(edges)
+        ok &= cycle is None
+        if cycle:
+            notes.append(f"{spec}: call cycle {' -> '.join(cycle)}")
+        for fn in API:
+            depth, path = worst_stack(fn, frames, edges)
+            limit = SPECS[spec].max_stack_bytes
+            ok &= depth <= limit
+            rows_stack.append([spec, fn, depth, limit, " -> ".join(path)])
+            figures[f"stack_{spec}_{fn}"] = depth
+        figures[f"acyclic_{spec}"] = cycle is None
+    for name, include in (("default", gen_dir("default")), ("small", gen_dir("small"))):
+        rows_size.append([name, *sizeof_probe(ctx, name, include).values()])
+    big = largest_spec()
+    big_dir = ctx.dir("structure/largest-gen")
+    for fname, text in render(big).items():
+        (big_dir / fname).write_text(text)
+    rows_size.append(["largest allowed (" + ", ".join(f"{k}={hi}" for k, (lo, hi) in SIZE_LIMITS.items()) + ")",
+                      *sizeof_probe(ctx, "largest", big_dir).values()])
+    figures["workspace_default"] = rows_size[0][2]
+    observed = {}
+    obs_file = ctx.out / "observed_bounds.json"
+    if obs_file.exists():
+        observed = json.loads(obs_file.read_text())
+    rows_bound = []
+    for spec in SPEC_NAMES:
+        n = SPECS[spec].max_grid_side
+        bound = 3 * n * n + 1
+        seen = observed.get(spec, {}).get("max_expanded", "not recorded")
+        calls = observed.get(spec, {}).get("calls", 0)
+        if isinstance(seen, int):
+            ok &= seen <= bound
+        rows_bound.append([spec, n, bound, 4 * n * n, seen, calls])
+    figures["stack_bound_bytes"] = SPECS["default"].max_stack_bytes
+    body = [
+        "Objects built by gcc with the shipped flags (-O2) plus `-fcallgraph-info=su -fstack-usage`.", "",
+        "**Undefined symbols** (no heap allocator may appear; only the listed libm/libc leaf routines are allowed):", "",
+        md_table(["spec", "undefined symbols", "heap", "unexpected"], rows_sym), "",
+        "**Call graph**: " + ("acyclic for both specs (no recursion)." if not notes else "; ".join(notes)), "",
+        f"**Worst-case stack depth** per API function (frame sizes from -fstack-usage summed along the deepest call path; "
+        f"each call into libm/libc counted as {EXTERNAL_STACK_ALLOWANCE} bytes, an allowance, since their frames are not visible), "
+        "against the spec's bound `max_stack_bytes`:", "",
+        md_table(["spec", "function", "bytes", "bound", "deepest path"], rows_stack), "",
+        "**Storage** (sizeof, bytes; all caller-owned):", "",
+        md_table(["spec", "wxa_problem_t", "wxa_workspace_t", "wxa_result_t"], rows_size), "",
+        "**Work bounds** per wxa_plan call derived from the spec: states (node, heading) = 3n²+1 reachable at most, so at most "
+        "that many expansions; the search loop is bounded by WXA_MAX_STATES = 4n² iterations, each heap sift by "
+        "WXA_HEAP_DEPTH steps, every other loop by a size constant. Observed: the largest `expanded` over all C-engine plans "
+        "of the test suite (coverage run).", "",
+        md_table(["spec", "n max", "expansion bound", "loop bound", "max observed", "plans observed"], rows_bound),
+    ]
+    return Check("No heap, no recursion, stack and work bounds", ok, figures, "\n".join(body))
+
+
+if __name__ == "__main__":
+    c = run(Context())
+    print(c.body)
+    raise SystemExit(0 if c.passed else 1)
