@@ -17,7 +17,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: all venv generate check-generated libs wrap wrap-clang instrumented fms-example demo test test-c test-py test-deep bench evidence clean
+.PHONY: all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -62,7 +62,11 @@ $(BUILD)/%-clang/.wrapped: $(BUILD)/%-clang/libwxa.a pywrap/ffi_build.py
 
 demo: libs wrap
 	$(VENV)/bin/wxavoid plan examples/thesis_4_11.json --waypoints
+	@$(MAKE) --no-print-directory simulate-demo
 
+# One closed-loop run of the §4.11 case (cell moving NW at 50 km/h), with its picture.
+simulate-demo: libs wrap
+	$(VENV)/bin/wxavoid simulate examples/sim_4_11.json --plot $(BUILD)/simulate_4_11.png --json $(BUILD)/simulate_4_11.json
 
 # Instrumented builds for structural coverage (make evidence): gcc --coverage and clang-19 MC/DC, at -O0.
 COV_FLAGS := -std=c99 -O0 -g -fPIC -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
@@ -114,7 +118,12 @@ test: check-generated test-c fms-example test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60
-evidence: all wrap-clang instrumented
+EVIDENCE_STAMP := $(VENV)/.evidence-stamp
+evidence-venv: $(EVIDENCE_STAMP)
+$(EVIDENCE_STAMP): requirements-evidence.txt $(STAMP)
+	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-evidence.txt
+	touch $@
+evidence: all wrap-clang instrumented $(EVIDENCE_STAMP)
 	$(VPY) -m tests.evidence.run --fuzz-seconds $(FUZZ_SECONDS)
 
 test-deep: all
@@ -125,3 +134,7 @@ bench: all
 
 clean:
 	rm -rf $(BUILD) pywrap/_wxa_*.so c_core/generated/*/.stamp
+
+# Planner time complexity (thesis §4.8, §4.9): A*, RRT-A*, NLP end to end; NLP time vs N_ext.
+bench-planners: all
+	$(VENV)/bin/wxavoid bench-planners

@@ -60,6 +60,8 @@ def render(spec: PlannerSpec) -> dict[str, str]:
         "codegen_version": version,
         "banner": f"/* generated from spec {digest} by codegen {version} \u2014 do not edit */",
         "ranges": list(PARAM_RANGES.items()),
+        "kinds": {k: ("o" if r.lo_open else "c") + ("o" if r.hi_open else "c") for k, r in PARAM_RANGES.items()},
+        "range_kinds": sorted({("o" if r.lo_open else "c") + ("o" if r.hi_open else "c") for r in PARAM_RANGES.values()}),
         "status_names": STATUS_NAMES,
         "status_text": STATUS_TEXT,
         "heap_depth": math.ceil(math.log2(spec.max_states + 1)) + 1,

@@ -51,4 +51,16 @@ def plan(scenario: dict[str, Any], engine: str = "c", spec: str = "default") -> 
     return c_engine(spec).plan(scn)
 
 
-__all__ = ["plan", "c_engine", "ENGINES", "WxaError"]
+def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
+             gate_mps: float = 40.0, engine: str = "c", spec: str = "default") -> list[list[Any]]:
+    """Thesis Alg. 7 forecast (spec.forecast rules) with the chosen engine."""
+    if engine == "python":
+        from spec.forecast import forecast as py_forecast
+
+        return py_forecast(scan1, scan2, T_s, dT_s, n=n, lead_s=lead_s, gate_mps=gate_mps)
+    if engine != "c":
+        raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
+    return c_engine(spec).forecast(scan1, scan2, T_s, dT_s, n, lead_s, gate_mps)
+
+
+__all__ = ["plan", "forecast", "c_engine", "ENGINES", "WxaError"]

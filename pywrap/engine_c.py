@@ -93,6 +93,42 @@ class CEngine:
         q.obstacle_test = _OBST.get(p.obstacle_test, _U32_MAX)
         q.radar_rule = lib.WXA_RADAR_AUTO if p.radar_rule is None else (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)
 
+    def _weather(self, dst: Any, cells: Any) -> None:
+        dst.n_cells = _u32(len(cells))
+        for c, ring in enumerate(list(cells)[: self.max_c]):
+            self._ring(dst.cells[c], np.asarray(ring, dtype=np.float64).reshape(-1, 2))
+
+    def forecast(self, scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3,
+                 lead_s: float = 0.0, gate_mps: float = 40.0) -> list[list[np.ndarray]]:
+        """wxa_forecast() on two scans of (k, 2) arrays (metres); the same contract as spec.forecast."""
+        ffi, lib = self.mod.ffi, self.mod.lib
+        if not hasattr(self, "_scans"):
+            self._scans = ffi.new("wxa_weather_t[2]")
+            self._fout = ffi.new("wxa_weather_t[]", self.max_f)
+            self._fp = ffi.new("wxa_forecast_params_t *")
+        self._weather(self._scans[0], scan1)
+        self._weather(self._scans[1], scan2)
+        fp = self._fp
+        fp.t_s, fp.dt_s, fp.lead_s, fp.gate_mps = float(T_s), float(dT_s), float(lead_s), float(gate_mps)
+        fp.n = _u32(n) if isinstance(n, int) and not isinstance(n, bool) else _U32_MAX
+        st = int(lib.wxa_forecast(ffi.addressof(self._scans[0]), ffi.addressof(self._scans[1]), fp, self._fout))
+        if st != 0:
+            name = STATUS_NAMES[st] if 0 <= st < len(STATUS_NAMES) else "internal"
+            raise WxaError(name, "forecast", STATUS_TEXT.get(name, "unknown status") + " (C core)")
+        out = []
+        for k in range(int(n)):
+            ws = self._fout[k]
+            cells = []
+            for c in range(int(ws.n_cells)):
+                cell = ws.cells[c]
+                m = int(cell.n_vertices)
+                arr = np.empty((m, 2), dtype=np.float64)
+                arr[:, 0] = np.frombuffer(ffi.buffer(cell.x, 8 * m), dtype=np.float64)
+                arr[:, 1] = np.frombuffer(ffi.buffer(cell.y, 8 * m), dtype=np.float64)
+                cells.append(arr)
+            out.append(cells)
+        return out
+
     def run(self) -> int:
         """Call wxa_plan on the filled problem; return the status code."""
         return int(self.mod.lib.wxa_plan(self.problem, self.workspace, self.result))

@@ -34,9 +34,16 @@ Rules, in the order they are applied:
    gets vx = vy = 0.0, i.e. it is kept where it is.
 4. Forecast N_t = 1..n: every vertex of scan-2 cell i is moved by
        h = lead_s + float(N_t) * dT_s;   x' = x + h*vx;   y' = y + h*vy
-   (lead_s = 0 is Alg. 7 exactly: the forecasts hold for t2 + N_t*dT). Output
+   (lead_s = 0 is Alg. 7 exactly: the forecasts hold for t2 + N_t*dT; lead_s
+   may be negative down to -dT_s, so that h >= 0 for every forecast). Output
    forecast N_t holds the cells in scan-2 order, each with scan 2's vertices in
    their order.
+
+Input checks (ValueError naming the argument; in C, status codes), in this
+order: T_s and dT_s finite and > 0; lead_s finite and lead_s + dT_s >= 0;
+gate_mps > 0 (not NaN; +inf disables the gate); n an integer in 1..3; every
+cell of scan 1, then of scan 2, a (k, 2) array with k >= 3 and finite vertices.
+Convexity is not required: the rules hold for any ring.
 """
 
 from __future__ import annotations
@@ -112,8 +119,8 @@ def _check(T_s: float, dT_s: float, n: int, lead_s: float, gate_mps: float,
     for name, v in (("T_s", T_s), ("dT_s", dT_s)):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0.0):
             raise ValueError(f"{name}: must be a finite number > 0, got {v!r}")
-    if not (isinstance(lead_s, (int, float)) and math.isfinite(lead_s) and lead_s >= 0.0):
-        raise ValueError(f"lead_s: must be a finite number >= 0, got {lead_s!r}")
+    if not (isinstance(lead_s, (int, float)) and math.isfinite(lead_s) and lead_s + dT_s >= 0.0):
+        raise ValueError(f"lead_s: must be a finite number >= -dT_s (every horizon >= 0), got {lead_s!r}")
     if not (isinstance(gate_mps, (int, float)) and not math.isnan(gate_mps) and gate_mps > 0.0):
         raise ValueError(f"gate_mps: must be > 0 (math.inf disables the gate), got {gate_mps!r}")
     if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_FORECASTS:

@@ -47,7 +47,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, Sequence
 
 import numpy as np
@@ -93,6 +93,9 @@ class NlpStats:
     infeasible: int = 0            # solves whose result breaks a constraint by more than 1e-6 d
 
 
+SIGMA_MIN = 0.05                 # units of d: the narrowest weather "mountain" (needle cells)
+
+
 @dataclass(frozen=True)
 class Mountains:
     """Gaussian parameters of one weather set, units of d."""
@@ -110,8 +113,12 @@ class Mountains:
             mu = pts.mean(axis=0)
             dev = pts - mu
             cov = dev.T @ dev / float(len(pts) - 1)          # eq. 14
+            # a needle-thin cell has a (nearly) singular covariance: floor its spread at
+            # SIGMA_MIN (units of d) in every direction; ordinary cells are unchanged
+            w, v = np.linalg.eigh(cov)
+            w = np.maximum(w, SIGMA_MIN * SIGMA_MIN)
             mus.append(mu)
-            icovs.append(np.linalg.inv(cov))
+            icovs.append((v / w) @ v.T)
         if not mus:
             return Mountains(np.zeros((0, 2)), np.zeros((0, 2, 2)))
         return Mountains(np.array(mus), np.array(icovs))
@@ -264,6 +271,12 @@ def _first_moves(p: Problem, pos: np.ndarray) -> list[int]:
     return out
 
 
+def forecast_index(steps_done: int, i: int, n_forecasts: int) -> int:
+    """Alg. 16: node i (1-based; 0 = the active node) of a step taken after
+    `steps_done` committed moves uses forecast min(steps_done + i, F), 1-based."""
+    return min(max(steps_done + i, 1), n_forecasts)
+
+
 def plan_step(p: Problem, pos: np.ndarray, inc: np.ndarray | None, steps_done: int,
               mountains: Sequence[Mountains], opts: NlpOptions, stats: NlpStats) -> Step:
     """Alg. 18 from `pos` (units of d): three extended paths, the best by eq. 20."""
@@ -273,7 +286,7 @@ def plan_step(p: Problem, pos: np.ndarray, inc: np.ndarray | None, steps_done: i
     n_f = len(mountains)
 
     def objective(i: int) -> Objective:
-        return Objective(length, p.params.zeta_c, mountains[min(max(steps_done + i, 1), n_f) - 1])
+        return Objective(length, p.params.zeta_c, mountains[forecast_index(steps_done, i, n_f) - 1])
 
     candidates = _first_moves(p, pos) if opts.standardized else [0, 1, 2]
     paths = []

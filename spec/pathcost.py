@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any, Sequence
 
-from spec.astar import START, first_move_twist, in_radar_shadow, move_cost, weather_on_move
+from spec.astar import START, in_radar_shadow, move_cost, weather_on_move
 from spec.cells import point_in_cell, segment_touches_cell
 from spec.problem import Problem
 from spec.reference import column_time, format_result, turn_points
@@ -94,4 +94,4 @@ def polyline_result(p: Problem, pts: Sequence[tuple[float, float]], expanded: in
                          expanded, p.n, p.d, column_time(p.d, p.params.speed_mps))
 
 
-__all__ = ["grid_path_cost", "polyline_cost", "polyline_hits", "grid_result", "polyline_result", "first_move_twist"]
+__all__ = ["grid_path_cost", "polyline_cost", "polyline_hits", "grid_result", "polyline_result"]

@@ -42,6 +42,10 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-024", "The radar rule needs a previous waypoint distinct from active: radar rule without previous, or previous equal to active, gives previous_invalid."),
     Requirement("WXA-REQ-025", "The planner uses no dynamic memory, no recursion and no mutable global state; all working storage is the caller's workspace and every loop is bounded by a spec constant."),
     Requirement("WXA-REQ-026", "Inputs are validated in one fixed order (parameters, weather-set count, leg points, cells' counts and coordinates, leg, grid, active, previous, cell shapes) so both implementations name the same first error."),
+    Requirement("WXA-REQ-027", "The forecast takes each cell's centroid as its shoelace area centroid relative to vertex 0 (the vertex mean when the area sum is zero), in index order (thesis Alg. 7)."),
+    Requirement("WXA-REQ-028", "The forecast pairs each cell of the second scan with the first-scan cell of nearest centroid within gate_mps * T (lowest index on ties, not one-to-one); an unpaired cell gets zero velocity."),
+    Requirement("WXA-REQ-029", "Forecast N_t = 1..n moves every vertex of each second-scan cell by (lead + N_t * dT) * v, v = centroid displacement / T, keeping cell and vertex order."),
+    Requirement("WXA-REQ-030", "The forecast checks T and dT finite and > 0, lead finite with lead + dT >= 0, the gate > 0 and not NaN, n in 1..max_forecasts, then every cell of scan 1 and scan 2 (counts within the spec, at least 3 vertices, finite), answering a status code."),
 )
 
 REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}

@@ -47,6 +47,7 @@ from spec.problem import Problem
 
 DUP_TOL = 1.0e-6                 # duplicate-node tolerance, units of d
 SAMPLE_OFFSETS = (0.0, -1.0, 1.0)  # lateral offsets of the three samples (nodes 1, 2, 3 of §3.3.1)
+UNSET_STEPS = 2 ** 62              # a new node's time cost before its first parent ("infinity")
 
 
 @dataclass
@@ -55,7 +56,7 @@ class Node:
     y: float                     # leg frame, units of d (along track)
     g: float = math.inf
     h: float = 0.0
-    k: int = 0                   # time cost in steps of dT (sys.maxsize while unset)
+    k: int = 0                   # time cost in steps of dT (UNSET_STEPS while unset)
     parent: int = -1
     open: bool = True
 
@@ -205,7 +206,7 @@ def search(p: Problem, max_iter: int | None = None, relax_duplicates: bool = Tru
                 continue
             j = nl.find(sx, sy)
             if j < 0:
-                cand = Node(sx, sy, h=h(sx, sy), k=2 ** 62)
+                cand = Node(sx, sy, h=h(sx, sy), k=UNSET_STEPS)
                 neigh = [wi for wi in nl.near(sx, sy, radius) if nl.nodes[wi].open]
                 j = nl.add(cand)
                 for wi in neigh:

@@ -16,7 +16,9 @@ those cells describe (the forecast measures velocities over data times).
           a sector of at most ±90° keeps the coverage convex, so every clipped
           cell stays convex. The arc is replaced by an inscribed polygon
           (`arc_step_deg` per edge), i.e. the radar sees slightly less than
-          the true disc sector, never more.
+          the true disc sector, never more. Cells cut by the coverage's edge
+          are flagged `partial`: their centroids move with the coverage, not
+          with the weather, so the forecast takes no velocity from them.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from typing import Protocol
 
 import numpy as np
 
-from spec.weather import MovingCell, clip_convex, snapshot
+from spec.weather import MovingCell, clip_convex, signed_area, snapshot
 
 SENSORS = ("radar", "ground", "truth")
 
@@ -38,6 +40,10 @@ class Scan:
     data_time_s: float            # the time the cells describe
     cells: tuple[np.ndarray, ...]
     coverage: np.ndarray | None = None   # CCW ring of what the radar saw; None: everything
+    partial: tuple[bool, ...] = ()       # per cell: only part of it was in view (radar)
+
+    def is_partial(self, i: int) -> bool:
+        return bool(self.partial) and self.partial[i]
 
 
 class Sensor(Protocol):
@@ -114,12 +120,13 @@ class Radar:
 
     def scan(self, t: float, pos: tuple[float, float], heading: float) -> Scan:
         cov = self.coverage(pos, heading)
-        seen = []
+        seen, partial = [], []
         for ring in snapshot(self.cells, t):
             part = clip_convex(ring, cov)
             if part is not None:
                 seen.append(part)
-        return Scan(t, t, tuple(seen), cov)
+                partial.append(signed_area(part) < (1.0 - 1e-9) * abs(signed_area(ring)))
+        return Scan(t, t, tuple(seen), cov, tuple(partial))
 
 
 def make_sensor(name: str, cells: tuple[MovingCell, ...], *, radar_range_m: float = 60000.0,

@@ -31,8 +31,22 @@ One run:
    (now - data time) + ETA(start node) + k·ΔT, ETA along the frozen chain.
    Velocities come from the two scans' data times; when those are equal (a
    ground snapshot seen twice) nothing is known of motion and the cells are
-   kept where they are.
-5. Radar: the planner's half-plane rule (DESIGN §6) is on when sim.radar_rule
+   kept where they are. So are radar cells cut by the coverage's edge (their
+   centroids move with the coverage).
+5. Sweep (sim.sweep, default on): the planner checks the move into column k
+   against set k alone, i.e. where a cell is when the end node is reached, so
+   an aircraft passing just behind a cell that moves off its segment would be
+   missed; set k is widened to the hull of the cell at the start and at the
+   end of that move (forecasts at h - ΔT and h), which holds the cell at every
+   moment of the move.
+6. Defaults: T = min(20 s, d / 6v), checked against 5Tv < d so that each
+   waypoint's 3Tv and 2Tv bands are crossed once, one step each; K = 8. With
+   K = 3 the law turns so slowly after a 90° switch (K v / r at r ≈ d) that
+   the track strays up to 6 km from the plan, which is what caught the
+   aircraft in 5 of the 100 §4.11 runs with forecasts; with K = 8 the track
+   stays within about 1.5 km of the plan (fly-by corners) and the fastest
+   turn on the §4.11 grid is about the standard rate (3°/s).
+7. Radar: the planner's half-plane rule (DESIGN §6) is on when sim.radar_rule
    is; each newly frozen waypoint is checked against the coverage of the scan
    it was planned from ("blind" when the radar could not see it).
 """
@@ -53,8 +67,9 @@ from spec.params import SPECS
 from spec.problem import grid_side
 from spec.reference import column_time
 from spec.sensors import Radar, Scan, make_sensor
-from spec.sim_metrics import Metrics, heading_changes
+from spec.sim_metrics import Metrics, heading_changes, max_track_error
 from spec.simscenario import KMH_TO_MPS, SimScenario
+from spec.weather import convex_clean, fit_vertices
 
 Point = tuple[float, float]
 
@@ -75,7 +90,9 @@ class PlanRecord:
     path: np.ndarray            # (k, 2) local, start .. target
     path_nodes: list[tuple[int, int]]
     weather_sets: list[list[np.ndarray]]
-    scan: Scan
+    scan: Scan                  # scan 2 (the plan's weather)
+    scan1: Scan
+    eta_start_s: float          # when the plan's start node is reached, from t_s
     new_waypoints: list[Waypoint]
     blind: bool | None          # radar: was a new waypoint outside the coverage?
     plan_time_s: float
@@ -108,6 +125,7 @@ class SimResult:
     leg: LegFrame
     blind_waypoints: int = 0
     summary: dict[str, Any] = field(default_factory=dict)
+    algorithm: str = "astar"
 
 
 def wrap_pi(a: float) -> float:
@@ -150,11 +168,21 @@ def default_step(grid: dict[str, Any], speed_mps: float) -> float:
 
 
 class _Loop:
-    def __init__(self, scn: SimScenario, engine: str) -> None:
+    def __init__(self, scn: SimScenario, engine: str, algorithm: str = "astar") -> None:
         import pywrap
+        from spec import planners
 
-        self.plan_fn = pywrap.plan
+        planners.planner(algorithm)                          # ValueError naming the algorithm
+        # A* runs on the chosen engine; the other planners are Python references only
+        self.plan_fn = pywrap.plan if algorithm == "astar" else (
+            lambda doc, engine, spec: planners.plan(doc, algorithm, SPECS[spec]))
         self.scn, self.cfg, self.engine = scn, scn.config, engine
+        spec_name = scn.config.spec
+        # the forecast runs on the chosen engine too: spec.forecast (Python) or wxa_forecast (C)
+        self.forecast_fn: Callable[..., list[list[np.ndarray]]] = (
+            forecast if engine == "python" else
+            (lambda s1, s2, T, dT, n=3, lead_s=0.0, gate_mps=40.0:
+             pywrap.forecast(s1, s2, T, dT, n=n, lead_s=lead_s, gate_mps=gate_mps, engine="c", spec=spec_name)))
         self.grid = leg_grid(scn)
         self.v, self.K = scn.speed_mps, scn.config.gain_k
         self.T = scn.config.step_s if scn.config.step_s is not None else default_step(self.grid, self.v)
@@ -171,6 +199,14 @@ class _Loop:
         self.intent: list[IntentEntry] = []
 
     def _doc(self, start: Point, previous: Point, sets: list[list[np.ndarray]]) -> dict[str, Any]:
+        spec = SPECS[self.cfg.spec]
+        for k, cells in enumerate(sets):
+            if len(cells) > spec.max_cells:
+                raise ValueError(f"weather: {len(cells)} cells in weather set {k}, spec {spec.name!r} "
+                                 f"plans with at most {spec.max_cells}")
+        # radar clipping and sweeping add vertices: refit (outward) to the spec's limit
+        sets = [[r if len(r) <= spec.max_vertices else fit_vertices(r, spec.max_vertices) for r in cells]
+                for cells in sets]
         params = dict(self.scn.params)
         params["n_intent"] = self.cfg.n_intent
         params["radar_rule"] = self.radar_rule
@@ -191,9 +227,31 @@ class _Loop:
             return [list(s2.cells)]
         lead = (now - s2.data_time_s) + eta_start
         gap = s2.data_time_s - s1.data_time_s
-        earlier = list(s1.cells) if gap > 0.0 else []        # no motion known: kept where they are
-        return forecast(earlier, list(s2.cells), gap if gap > 0.0 else 1.0, dt_col, n=3, lead_s=lead,
-                        gate_mps=self.cfg.gate_kmh * KMH_TO_MPS)
+        # Velocities come from whole cells only: a cell cut by the radar's coverage
+        # (in either scan) is kept where it is, like a cell without a partner.
+        earlier = [c for i, c in enumerate(s1.cells) if not s1.is_partial(i)] if gap > 0.0 else []
+        whole = [c for i, c in enumerate(s2.cells) if not s2.is_partial(i)]
+        kept = [c for i, c in enumerate(s2.cells) if s2.is_partial(i)]
+        gap = gap if gap > 0.0 else 1.0
+        gate = self.cfg.gate_kmh * KMH_TO_MPS
+        # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
+        lim = SPECS[self.cfg.spec].max_vertices
+        earlier = [r if len(r) <= lim else fit_vertices(r, lim) for r in earlier]
+        whole = [r if len(r) <= lim else fit_vertices(r, lim) for r in whole]
+        sets = self.forecast_fn(earlier, whole, gap, dt_col, n=3, lead_s=lead, gate_mps=gate)
+        if self.cfg.sweep:
+            # The planner tests the move into column k against set k only, i.e. where the
+            # cell is when the end node is reached; a cell moving off the segment meanwhile
+            # is missed. Set k is therefore widened to the hull of the cell's positions at
+            # the start and the end of that move (it holds the cell at every moment between).
+            before = self.forecast_fn(earlier, whole, gap, dt_col, n=1, lead_s=lead - dt_col, gate_mps=gate)[0]
+            swept = []
+            for cells in sets:
+                hulls = [convex_clean(np.vstack([a, b])) for a, b in zip(before, cells)]
+                swept.append([h for h in hulls if h is not None])
+                before = cells
+            sets = swept
+        return [cells + kept for cells in sets]
 
     def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
              s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
@@ -209,7 +267,7 @@ class _Loop:
         blind = None
         if isinstance(self.sensor, Radar):
             blind = any(not self.sensor.sees(w.xy, pos, gamma) for w in new)
-        rec = PlanRecord(t, pos, gamma, start, previous, path, nodes, sets, s2, new, blind, elapsed,
+        rec = PlanRecord(t, pos, gamma, start, previous, path, nodes, sets, s2, s1, eta_start, new, blind, elapsed,
                          bool(res["through_weather"]))
         self.plans.append(rec)
         return rec
@@ -225,10 +283,11 @@ def _eta(pos: Point, chain: list[Waypoint], v: float) -> list[float]:
     return out
 
 
-def simulate(scn: SimScenario, engine: str = "c", progress: Callable[[float], None] | None = None) -> SimResult:
-    """Fly one scenario in closed loop; see the module docstring."""
+def simulate(scn: SimScenario, engine: str = "c", progress: Callable[[float], None] | None = None,
+             algorithm: str = "astar") -> SimResult:
+    """Fly one scenario in closed loop with a planner of spec.planners; see the module docstring."""
     cfg = scn.config
-    loop = _Loop(scn, engine)
+    loop = _Loop(scn, engine, algorithm)
     v, T, K = loop.v, loop.T, loop.K
     leg = loop.leg
     S, G = scn.source, scn.target
@@ -300,6 +359,7 @@ def simulate(scn: SimScenario, engine: str = "c", progress: Callable[[float], No
     res = SimResult(scn, engine, status, T, np.array(times), np.array(track), np.array(heads), loop.plans,
                     loop.intent, flown, metrics, loop.grid, leg)
     res.blind_waypoints = sum(1 for p in loop.plans if p.blind)
+    res.algorithm = algorithm
     res.summary = summarize(res)
     return res
 
@@ -313,6 +373,7 @@ def summarize(res: SimResult) -> dict[str, Any]:
     return {
         "status": res.status,
         "engine": res.engine,
+        "algorithm": res.algorithm,
         "sensor": scn.config.sensor,
         "forecast": scn.config.forecast,
         "n_intent": scn.config.n_intent,
@@ -321,13 +382,14 @@ def summarize(res: SimResult) -> dict[str, Any]:
         "time_in_weather_s": m.time_in_weather_s,
         "distance_in_weather_m": m.distance_in_weather_m,
         "cell_entries": len(m.entries),
-        "entries": [{"cell": e.cell, "t_s": e.t_s, "at": list(scn.to_output(e.pos))} for e in m.entries],
+        "entries": [{"cell": e.cell, "t_s": float(e.t_s), "at": list(scn.to_output(e.pos))} for e in m.entries],
         "max_corridor_violation_m": m.max_corridor_violation_m,
         "corridor_violation_m2": m.corridor_violation_m2,
         "path_length_m": m.flown_m,
         "direct_leg_m": direct,
         "path_ratio": m.flown_m / direct,
         "heading_changes": heading_changes([w.node for w in res.flown_waypoints]),
+        "max_track_error_m": max_track_error(res.track, np.array([w.xy for w in res.flown_waypoints])),
         "plans": len(res.plans),
         "plan_time_s": {"mean": sum(times) / len(times), "max": max(times), "per_call": times},
         "blind_waypoints": res.blind_waypoints if scn.config.sensor == "radar" else None,

@@ -127,3 +127,19 @@ def heading_changes(nodes: list[tuple[int, int]]) -> int:
     """Turns along a waypoint sequence of grid nodes (row step changes)."""
     steps = [b[1] - a[1] for a, b in zip(nodes, nodes[1:]) if b != a]
     return sum(1 for s, u in zip(steps, steps[1:]) if s != u)
+
+
+def max_track_error(track: "np.ndarray", waypoints: "np.ndarray") -> float:
+    """Largest distance (m) from a flown track point to the polyline of the waypoints:
+    how far the guidance strays from the plan (pure pursuit cuts fly-by corners)."""
+    import numpy as np
+
+    a, b = waypoints[:-1], waypoints[1:]
+    ab = b - a
+    L2 = np.maximum(np.sum(ab * ab, axis=1), 1e-300)
+    worst = 0.0
+    for p in track:
+        s = np.clip(np.sum((p - a) * ab, axis=1) / L2, 0.0, 1.0)
+        q = a + s[:, None] * ab
+        worst = max(worst, float(np.min(np.hypot(q[:, 0] - p[0], q[:, 1] - p[1]))))
+    return worst

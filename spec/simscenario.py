@@ -49,12 +49,13 @@ class SimConfig:
     forecast: bool = True
     n_intent: int = 1
     step_s: float | None = None      # T: guidance step and scan spacing; None: min(20 s, d / 6v)
-    gain_k: float = 3.0              # K > 2 (eq. 9)
+    gain_k: float = 8.0              # K > 2 (eq. 9); 8: flies within ~1.5 km of the plan, turns near standard rate
     radar_range_km: float = 60.0
     radar_half_angle_deg: float = 60.0
     radar_rule: bool = True          # the half-plane rule, with radar data only
     ground_period_s: float = 900.0
     ground_phase_s: float = 0.0
+    sweep: bool = True               # forecast k covers the cell's motion during the move into column k
     gate_kmh: float = 144.0          # forecast matching gate (spec.forecast.GATE_MPS)
     max_time_s: float | None = None  # default: 3 x direct-leg time + 1 h
     spec: str = "default"
@@ -67,7 +68,7 @@ class SimConfig:
         mx = SPECS[self.spec].max_intent
         if isinstance(self.n_intent, bool) or not isinstance(self.n_intent, int) or not 1 <= self.n_intent <= mx:
             raise _bad("sim.n_intent", f"{self.n_intent!r} outside 1..{mx} (integer)")
-        for name in ("forecast", "radar_rule"):
+        for name in ("forecast", "radar_rule", "sweep"):
             if not isinstance(getattr(self, name), bool):
                 raise _bad(f"sim.{name}", "must be true or false")
         if self.step_s is not None:

@@ -34,54 +34,81 @@ def signed_area(ring: np.ndarray) -> float:
 
 
 def convex_clean(points: np.ndarray | Sequence[Sequence[float]]) -> np.ndarray | None:
-    """The convex hull of `points` as a counter-clockwise ring whose vertices are
-    at least MIN_EDGE_M apart and each turn by more than MIN_TURN_SIN, so that
-    the planner's convexity check (exact orientation signs) accepts it after any
-    rigid motion; None when less than a cell remains."""
-    pts = sorted({(float(p[0]), float(p[1])) for p in points})
-    while True:
-        hull = _hull(pts)
-        merged = _merge_close(hull)
-        if len(merged) == len(hull):
-            break
-        pts = sorted(merged)
-    if len(hull) < 3:
+    """The convex hull of `points` as a counter-clockwise ring, then made robust:
+    vertices closer than MIN_EDGE_M are merged and vertices that barely turn
+    (|sin| of the turn <= MIN_TURN_SIN: nearly straight, or the tip of a needle)
+    are dropped, until none is left. Dropping a vertex of a convex ring keeps it
+    convex and inside the hull; the planner's exact convexity check then accepts
+    the ring after any rigid motion. None when less than a cell remains."""
+    ring = _hull(sorted({(float(p[0]), float(p[1])) for p in points}))
+    changed = True
+    while changed and len(ring) >= 3:
+        changed = False
+        k = len(ring)
+        for i in range(k):
+            o, a, b = ring[i - 1], ring[i], ring[(i + 1) % k]
+            if math.hypot(a[0] - o[0], a[1] - o[1]) < MIN_EDGE_M or not _turns_left(o, a, b):
+                del ring[i]
+                changed = True
+                break
+    if len(ring) < 3:
         return None
-    ring = np.array(hull, dtype=np.float64)
-    return ring if signed_area(ring) >= MIN_AREA_M2 else None
+    out = np.array(ring, dtype=np.float64)
+    return out if signed_area(out) >= MIN_AREA_M2 else None
 
 
 def _turns_left(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """o -> a -> b turns left by more than MIN_TURN_SIN (sine of the turn)."""
     ex, ey = a[0] - o[0], a[1] - o[1]
     fx, fy = b[0] - a[0], b[1] - a[1]
     return ex * fy - ey * fx > MIN_TURN_SIN * math.hypot(ex, ey) * math.hypot(fx, fy)
 
 
 def _hull(pts: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """Andrew's monotone chain (CCW), dropping vertices that barely turn."""
+    """Andrew's monotone chain, exact: a CCW ring without collinear vertices."""
     if len(pts) < 3:
         return list(pts)
-    lower: list[tuple[float, float]] = []
-    for p in pts:
-        while len(lower) >= 2 and not _turns_left(lower[-2], lower[-1], p):
-            lower.pop()
-        lower.append(p)
-    upper: list[tuple[float, float]] = []
-    for p in reversed(pts):
-        while len(upper) >= 2 and not _turns_left(upper[-2], upper[-1], p):
-            upper.pop()
-        upper.append(p)
-    return lower[:-1] + upper[:-1]
+
+    def chain(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
+        out: list[tuple[float, float]] = []
+        for p in seq:
+            while len(out) >= 2 and _cross(out[-2], out[-1], p) <= 0.0:
+                out.pop()
+            out.append(p)
+        return out
+
+    return chain(pts)[:-1] + chain(pts[::-1])[:-1]
 
 
-def _merge_close(ring: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    out: list[tuple[float, float]] = []
-    for p in ring:
-        if out and math.hypot(p[0] - out[-1][0], p[1] - out[-1][1]) < MIN_EDGE_M:
-            continue
-        out.append(p)
-    if len(out) > 1 and math.hypot(out[0][0] - out[-1][0], out[0][1] - out[-1][1]) < MIN_EDGE_M:
-        out.pop()
+def fit_vertices(ring: np.ndarray, max_vertices: int) -> np.ndarray:
+    """A convex CCW ring with at most `max_vertices` vertices that contains `ring`:
+    repeatedly, the edge whose two neighbouring edges, extended, meet adding the
+    least area is replaced by their meeting point (never shrinks the cell)."""
+    pts = [tuple(map(float, p)) for p in ring]
+    while len(pts) > max_vertices:
+        k = len(pts)
+        best = None
+        for i in range(k):
+            a, b, c, d = pts[i - 1], pts[i], pts[(i + 1) % k], pts[(i + 2) % k]
+            e = (b[0] - a[0], b[1] - a[1])
+            f = (d[0] - c[0], d[1] - c[1])
+            den = e[0] * f[1] - e[1] * f[0]
+            if den <= 0.0:
+                continue                      # the extended edges do not meet ahead
+            t = ((c[0] - a[0]) * f[1] - (c[1] - a[1]) * f[0]) / den
+            p = (a[0] + t * e[0], a[1] + t * e[1])
+            added = 0.5 * abs(_cross(b, p, c))
+            if best is None or added < best[0]:
+                best = (added, i, p)
+        if best is None:
+            raise ValueError("cannot reduce the ring's vertex count")
+        _, i, p = best
+        k = len(pts)
+        pts[i] = p
+        del pts[(i + 1) % k]
+    out = convex_clean(pts)
+    if out is None or len(out) > max_vertices:
+        raise ValueError("cannot reduce the ring's vertex count")
     return out
 
 

@@ -7,7 +7,9 @@ import os
 
 from hypothesis import HealthCheck, settings
 
-_COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large], derandomize=True)
+# derandomize + no example database: every run draws the same examples (reproducible evidence).
+_COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large], derandomize=True,
+               database=None)
 settings.register_profile("ci", max_examples=300, **_COMMON)
 settings.register_profile("deep", max_examples=10_000, **_COMMON)
 settings.register_profile("dev", max_examples=50, **_COMMON)

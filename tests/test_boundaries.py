@@ -137,3 +137,20 @@ def test_exactly_the_maximum_counts_are_accepted():
     assert isinstance(res, dict)
     over = {**BASE, "forecasts": [cells + cells[:1]]}
     assert _both(over) == "too_many_cells"
+
+
+@pytest.mark.req("WXA-REQ-001")
+@pytest.mark.parametrize("spec", sorted(SPECS))
+def test_null_pointers_answer_null_pointer_and_touch_nothing(spec):
+    eng = pywrap.c_engine(spec)
+    ffi, lib = eng.mod.ffi, eng.mod.lib
+    code = lib.WXA_STATUS_COUNT
+    assert ffi.string(lib.wxa_status_name(1)).decode() == "null_pointer"
+    eng.result.status = 77
+    assert lib.wxa_plan(ffi.NULL, eng.workspace, eng.result) == 1
+    assert eng.result.status == 77                       # nothing written
+    assert lib.wxa_plan(eng.problem, ffi.NULL, eng.result) == 1
+    assert lib.wxa_plan(eng.problem, eng.workspace, ffi.NULL) == 1
+    assert lib.wxa_params_default(ffi.NULL) == 1 and lib.wxa_problem_init(ffi.NULL) == 1
+    assert ffi.string(lib.wxa_status_name(code)).decode() == "unknown"
+    assert ffi.string(lib.wxa_status_name(-5)).decode() == "unknown"

@@ -48,6 +48,7 @@ static void base_problem(void)
     pb.forecasts[0].cells[0].y[3] = 5.0 * D;
 }
 
+/* Verifies: WXA-REQ-001 */
 static void test_null_pointers(void)
 {
     base_problem();
@@ -58,6 +59,7 @@ static void test_null_pointers(void)
     CHECK(wxa_problem_init(NULL) == WXA_E_NULL_POINTER);
 }
 
+/* Verifies: WXA-REQ-012, WXA-REQ-020, WXA-REQ-022 */
 static void test_plan_around_a_cell(void)
 {
     uint32_t i;
@@ -83,6 +85,7 @@ static void test_plan_around_a_cell(void)
     CHECK(fabs(res.path[10].y - 10.0 * D) < 1e-6);
 }
 
+/* Verifies: WXA-REQ-025 */
 static void test_repeatable_and_reentrant(void)
 {
     base_problem();
@@ -98,6 +101,7 @@ static void test_repeatable_and_reentrant(void)
     CHECK(res.expanded == res2.expanded);
 }
 
+/* Verifies: WXA-REQ-002, WXA-REQ-003, WXA-REQ-004, WXA-REQ-006, WXA-REQ-007, WXA-REQ-010, WXA-REQ-011, WXA-REQ-024 */
 static void test_bad_inputs(void)
 {
     base_problem();
@@ -167,6 +171,7 @@ static void test_bad_inputs(void)
     CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_COORDINATE_RANGE);
 }
 
+/* Verifies: WXA-REQ-001 */
 static void test_status_names(void)
 {
     CHECK(strcmp(wxa_status_name(WXA_OK), "ok") == 0);
@@ -187,6 +192,7 @@ static uint64_t next_u64(void)
 }
 
 /* Random bytes everywhere (with small counts half the time): any status, no UB. */
+/* Verifies: WXA-REQ-001, WXA-REQ-002, WXA-REQ-025 */
 static void test_garbage_never_crashes(void)
 {
     unsigned i;

@@ -24,7 +24,8 @@ BUILD = ROOT / "build"
 
 def _pytest(variant: str, env_extra: dict[str, str], log: Path) -> subprocess.Popen:
     env = dict(os.environ, WXA_C_VARIANT=variant, **env_extra)
-    return subprocess.Popen([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests"], cwd=ROOT, env=env,
+    targets = os.environ.get("WXA_COVERAGE_TESTS", "tests").split()     # override only to iterate faster
+    return subprocess.Popen([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", *targets], cwd=ROOT, env=env,
                             stdout=log.open("w"), stderr=subprocess.STDOUT)
 
 

@@ -14,7 +14,7 @@ from spec.params import SIZE_LIMITS, SPECS, PlannerSpec
 from tests.evidence.common import CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
-ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy"}
+ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
 API = ("wxa_plan", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest")
 # Stack allowed for one call into libm/libc leaf routines (not visible to -fstack-usage): an assumption
 # stated in the report; glibc's double-precision sin/cos/atan2/asin keep a few hundred bytes at most.

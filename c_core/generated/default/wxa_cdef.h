@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
+/* generated from spec 44cd26b2b60759e9 by codegen 1.0.0+aada3959 — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -71,8 +71,17 @@ typedef struct {
     wxa_point_t waypoints[65];
 } wxa_result_t;
 typedef struct { ...; } wxa_workspace_t;
+typedef struct {
+    double t_s;
+    double dt_s;
+    double lead_s;
+    double gate_mps;
+    uint32_t n;
+} wxa_forecast_params_t;
 wxa_status_t wxa_params_default(wxa_params_t *params);
 wxa_status_t wxa_problem_init(wxa_problem_t *problem);
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
+                          const wxa_forecast_params_t *params, wxa_weather_t *out);
 const char *wxa_status_name(wxa_status_t status);
 const char *wxa_spec_digest(void);

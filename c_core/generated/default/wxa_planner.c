@@ -1,4 +1,4 @@
-/* generated from spec d29535fde33ff892 by codegen 1.0.0+859f2858 — do not edit */
+/* generated from spec 44cd26b2b60759e9 by codegen 1.0.0+aada3959 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -58,15 +58,27 @@ static uint32_t cap(uint32_t n, uint32_t bound)
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003 */
-static wxa_status_t check_real(double v, double lo, double hi, uint32_t lo_open, uint32_t hi_open)
+static wxa_status_t check_range_cc(double v, double lo, double hi)
 {
     wxa_status_t st = WXA_OK;
     if (isfinite(v) == 0) {
         st = WXA_E_NONFINITE;
-    } else if ((lo_open != 0u) ? (v <= lo) : (v < lo)) {
-        st = WXA_E_PARAM_RANGE;
-    } else if ((hi_open != 0u) ? (v >= hi) : (v > hi)) {
-        st = WXA_E_PARAM_RANGE;
+    } else if ((v < lo) || (v > hi)) {
+        st = WXA_E_PARAM_RANGE;     /* range [lo, hi] */
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003 */
+static wxa_status_t check_range_oc(double v, double lo, double hi)
+{
+    wxa_status_t st = WXA_OK;
+    if (isfinite(v) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((v <= lo) || (v > hi)) {
+        st = WXA_E_PARAM_RANGE;     /* range (lo, hi] */
     } else {
         st = WXA_OK;
     }
@@ -76,15 +88,24 @@ static wxa_status_t check_real(double v, double lo, double hi, uint32_t lo_open,
 /* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026 */
 static wxa_status_t validate_params(const wxa_params_t *p)
 {
-    wxa_status_t st = WXA_OK;
-    const double v[7] = { p->d_corr_m, p->zeta_c, p->zeta_t, p->w_obstacle, p->epsilon, p->a_wmin_m2, p->speed_mps };
-    const double lo[7] = { WXA_D_CORR_M_MIN, WXA_ZETA_C_MIN, WXA_ZETA_T_MIN, WXA_W_OBSTACLE_MIN, WXA_EPSILON_MIN, WXA_A_WMIN_M2_MIN, WXA_SPEED_MPS_MIN };
-    const double hi[7] = { WXA_D_CORR_M_MAX, WXA_ZETA_C_MAX, WXA_ZETA_T_MAX, WXA_W_OBSTACLE_MAX, WXA_EPSILON_MAX, WXA_A_WMIN_M2_MAX, WXA_SPEED_MPS_MAX };
-    const uint32_t lo_open[7] = { 0u, 0u, 0u, 0u, 1u, 0u, 0u };
-    const uint32_t hi_open[7] = { 0u, 0u, 0u, 0u, 0u, 0u, 0u };
-    uint32_t i;
-    for (i = 0u; (i < 7u) && (st == WXA_OK); i++) {
-        st = check_real(v[i], lo[i], hi[i], lo_open[i], hi_open[i]);
+    wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+    if (st == WXA_OK) {
+        st = check_range_cc(p->zeta_c, WXA_ZETA_C_MIN, WXA_ZETA_C_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->zeta_t, WXA_ZETA_T_MIN, WXA_ZETA_T_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->w_obstacle, WXA_W_OBSTACLE_MIN, WXA_W_OBSTACLE_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_oc(p->epsilon, WXA_EPSILON_MIN, WXA_EPSILON_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->a_wmin_m2, WXA_A_WMIN_M2_MIN, WXA_A_WMIN_M2_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->speed_mps, WXA_SPEED_MPS_MIN, WXA_SPEED_MPS_MAX);
     }
     if (st == WXA_OK) {
         if ((p->n_intent < 1u) || (p->n_intent > WXA_MAX_INTENT)) {
@@ -1063,6 +1084,168 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             build_result(&s, &fr, workspace, goal, result);
         }
         result->status = st;
+    }
+    return st;
+}
+
+/* ---- Forecast from two scans (thesis Alg. 7; mirrors spec/forecast.py) ---- */
+
+/* Implements: WXA-REQ-027 */
+static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
+{
+    const uint32_t k = cap(cp->n_vertices, WXA_MAX_VERTICES);
+    const double x0 = cp->x[0];
+    const double y0 = cp->y[0];
+    double a2 = 0.0;
+    double sx = 0.0;
+    double sy = 0.0;
+    uint32_t i;
+    for (i = 0u; i < k; i++) {
+        const uint32_t j = ((i + 1u) < k) ? (i + 1u) : 0u;
+        const double xi = cp->x[i] - x0;
+        const double yi = cp->y[i] - y0;
+        const double xj = cp->x[j] - x0;
+        const double yj = cp->y[j] - y0;
+        const double c = (xi * yj) - (xj * yi);
+        a2 = a2 + c;
+        sx = sx + ((xi + xj) * c);
+        sy = sy + ((yi + yj) * c);
+    }
+    if (a2 != 0.0) {
+        *cx = x0 + (sx / (3.0 * a2));
+        *cy = y0 + (sy / (3.0 * a2));
+    } else {
+        double mx = 0.0;
+        double my = 0.0;
+        for (i = 0u; i < k; i++) {
+            mx = mx + (cp->x[i] - x0);
+            my = my + (cp->y[i] - y0);
+        }
+        *cx = x0 + (mx / (double)k);
+        *cy = y0 + (my / (double)k);
+    }
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030 */
+static wxa_status_t check_scan(const wxa_weather_t *w)
+{
+    wxa_status_t st = WXA_OK;
+    uint32_t c;
+    uint32_t i;
+    if (w->n_cells > WXA_MAX_CELLS) {
+        st = WXA_E_TOO_MANY_CELLS;
+    }
+    for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+        const wxa_cell_t *cp = &w->cells[c];
+        if (cp->n_vertices > WXA_MAX_VERTICES) {
+            st = WXA_E_TOO_MANY_VERTICES;
+        } else if (cp->n_vertices < 3u) {
+            st = WXA_E_CELL_DEGENERATE;
+        } else {
+            for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
+                if ((isfinite(cp->x[i]) == 0) || (isfinite(cp->y[i]) == 0)) {
+                    st = WXA_E_NONFINITE;
+                }
+            }
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030 */
+static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp)
+{
+    wxa_status_t st = WXA_OK;
+    if ((isfinite(fp->t_s) == 0) || (isfinite(fp->dt_s) == 0) || (isfinite(fp->lead_s) == 0) || (isnan(fp->gate_mps) != 0)) {
+        st = WXA_E_NONFINITE;
+    } else if ((fp->t_s <= 0.0) || (fp->dt_s <= 0.0) || ((fp->lead_s + fp->dt_s) < 0.0) || (fp->gate_mps <= 0.0)) {
+        st = WXA_E_PARAM_RANGE;
+    } else if ((fp->n < 1u) || (fp->n > WXA_MAX_FORECASTS)) {
+        st = WXA_E_PARAM_RANGE;
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-028 */
+static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, double t_s, double g2, double *vx, double *vy)
+{
+    double c2x;
+    double c2y;
+    double best_x = 0.0;
+    double best_y = 0.0;
+    double best_d2 = 0.0;
+    uint32_t found = 0u;
+    uint32_t j;
+    centroid(cp, &c2x, &c2y);
+    for (j = 0u; j < cap(scan1->n_cells, WXA_MAX_CELLS); j++) {
+        double c1x;
+        double c1y;
+        double dx;
+        double dy;
+        double d2;
+        centroid(&scan1->cells[j], &c1x, &c1y);
+        dx = c2x - c1x;
+        dy = c2y - c1y;
+        d2 = (dx * dx) + (dy * dy);
+        if ((d2 <= g2) && ((found == 0u) || (d2 < best_d2))) {
+            found = 1u;
+            best_d2 = d2;
+            best_x = c1x;
+            best_y = c1y;
+        }
+    }
+    if (found != 0u) {
+        *vx = (c2x - best_x) / t_s;
+        *vy = (c2y - best_y) / t_s;
+    } else {
+        *vx = 0.0;
+        *vy = 0.0;
+    }
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030 */
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if ((scan1 != NULL) && (scan2 != NULL) && (params != NULL) && (out != NULL)) {
+        st = check_forecast_params(params);
+        if (st == WXA_OK) {
+            st = check_scan(scan1);
+        }
+        if (st == WXA_OK) {
+            st = check_scan(scan2);
+        }
+        if (st == WXA_OK) {
+            const double g = params->gate_mps * params->t_s;
+            const double g2 = g * g;
+            const uint32_t nc = cap(scan2->n_cells, WXA_MAX_CELLS);
+            uint32_t c;
+            uint32_t k;
+            uint32_t i;
+            for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
+                out[k].n_cells = nc;
+            }
+            for (c = 0u; c < nc; c++) {
+                const wxa_cell_t *cp = &scan2->cells[c];
+                const uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);
+                double vx;
+                double vy;
+                cell_velocity(scan1, cp, params->t_s, g2, &vx, &vy);
+                for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
+                    const uint32_t nt = k + 1u;
+                    const double h = params->lead_s + ((double)nt * params->dt_s);
+                    wxa_cell_t *dst = &out[k].cells[c];
+                    dst->n_vertices = nv;
+                    for (i = 0u; i < nv; i++) {
+                        dst->x[i] = cp->x[i] + (h * vx);
+                        dst->y[i] = cp->y[i] + (h * vy);
+                    }
+                }
+            }
+        }
     }
     return st;
 }

@@ -1,4 +1,4 @@
-/* generated from spec 0309da4f58696ece by codegen 1.0.0+859f2858 — do not edit */
+/* generated from spec e983830f1a25aaba by codegen 1.0.0+aada3959 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -152,6 +152,15 @@ typedef struct {
     uint16_t cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE][WXA_MAX_CELLS];
 } wxa_workspace_t;
 
+/** Parameters of wxa_forecast() (thesis Alg. 7). */
+typedef struct {
+    double t_s;           /* s, time between the two scans, > 0 */
+    double dt_s;          /* s, dT: time per grid column, > 0 */
+    double lead_s;        /* s, offset of the first horizon, >= -dt_s */
+    double gate_mps;      /* m/s, largest credible cell speed for pairing (> 0; +inf: no gate) */
+    uint32_t n;           /* forecasts to make, 1..WXA_MAX_FORECASTS */
+} wxa_forecast_params_t;
+
 /** Fill params with the spec's defaults. */
 wxa_status_t wxa_params_default(wxa_params_t *params);
 
@@ -160,6 +169,11 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem);
 
 /** Plan a path; result->status repeats the returned status. */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
+
+/** Forecasts for t2 + lead + N_t dT, N_t = 1..n, from scans at t2 - T (scan1) and t2 (scan2).
+ *  Scans and output in one planar frame (metres); out points to WXA_MAX_FORECASTS weather sets. */
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
+                          const wxa_forecast_params_t *params, wxa_weather_t *out);
 
 /** Name of a status code ("ok", "nonfinite", ...; "unknown" if out of range). */
 const char *wxa_status_name(wxa_status_t status);

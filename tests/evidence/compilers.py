@@ -1,0 +1,46 @@
+"""Two compilers: gcc 12 (strict warnings) and clang-19 (-Weverything minus three
+justified groups), both with -Werror, over both specs and the FMS loop; then the
+equivalence suite runs on the clang build, and gcc == clang == Python is checked."""
+
+from __future__ import annotations
+
+import os
+
+from tests.evidence.common import CLANG, CORE_FLAGS, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source, gen_dir, md_table, sh
+
+CLANG_WARN = ["-Weverything", "-Werror", "-Wno-padded", "-Wno-unsafe-buffer-usage", "-Wno-float-equal"]
+JUSTIFIED = {
+    "-Wno-padded": "struct layout is fixed by the spec and the ABI; padding is reported, not a defect",
+    "-Wno-unsafe-buffer-usage": "clang's C++ buffer-hardening diagnostic flags every array subscript; each index is bounded "
+                                "by a spec constant (cap()), checked by the sanitizer builds and the fuzzer",
+    "-Wno-float-equal": "exact comparisons are intended: closing-vertex detection (WXA-REQ-005), zero-length tests "
+                        "and the tie-break on equal f (WXA-REQ-021)",
+}
+
+
+def run(ctx: Context) -> Check:
+    rows, ok = [], True
+    out = ctx.dir("compilers")
+    example = ROOT / "c_core" / "examples" / "fms_loop.c"
+    for spec in SPECS:
+        for name, cc, warn in (("gcc", GCC, GCC_WARN), ("clang-19", CLANG, CLANG_WARN)):
+            for src in (core_source(spec), example):
+                r = sh([cc, *CORE_FLAGS, "-O2", *warn, f"-I{gen_dir(spec)}", "-c", src, "-o", out / f"{name}-{spec}-{src.stem}.o"])
+                ok &= r.returncode == 0
+                warnings = (r.stdout + r.stderr).count("warning:") + (r.stdout + r.stderr).count("error:")
+                rows.append([spec, name, src.name, "pass" if r.returncode == 0 else "FAIL", warnings])
+    env = dict(os.environ)
+    eq = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_equivalence.py", "tests/test_boundaries.py"],
+            env={"WXA_C_VARIANT": "clang"}, timeout=3600)
+    same = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_compilers.py"], timeout=3600)
+    (out / "equivalence-clang.log").write_text(eq.stdout + eq.stderr)
+    (out / "gcc-vs-clang.log").write_text(same.stdout + same.stderr)
+    tail = lambda r: (r.stdout.strip().splitlines() or ["(no output)"])[-1]
+    skipped = "skipped" in tail(same) and "passed" not in tail(same)
+    ok &= eq.returncode == 0 and same.returncode == 0 and not skipped
+    body = [f"gcc: `{' '.join(GCC_WARN)}`; clang-19: `{' '.join(CLANG_WARN)}`; both with `{' '.join(CORE_FLAGS)} -O2`.", "",
+            "Disabled clang groups and why:", ""] + [f"- `{k}`: {v}" for k, v in JUSTIFIED.items()] + ["",
+            md_table(["spec", "compiler", "file", "result", "warnings"], rows), "",
+            f"- equivalence and boundary suites on the clang build (WXA_C_VARIANT=clang): {tail(eq)}",
+            f"- gcc build == clang build == Python, bit for bit (tests/test_compilers.py): {tail(same)}"]
+    return Check("Compilers: gcc 12 and clang-19, -Werror", ok, {"builds": len(rows), "clang_equivalence": tail(eq), "gcc_eq_clang": tail(same)}, "\n".join(body))
