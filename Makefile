@@ -126,6 +126,21 @@ $(EVIDENCE_STAMP): requirements-evidence.txt $(STAMP)
 evidence: all wrap-clang instrumented $(EVIDENCE_STAMP)
 	$(VPY) -m tests.evidence.run --fuzz-seconds $(FUZZ_SECONDS)
 
+# libFuzzer on the default spec's public API (clang-19): `make fuzz SECONDS=N`. Runs on a copy of the
+# committed seeds (new inputs go to build/fuzz/corpus, never into the repo); crashes to build/fuzz/artifacts/
+# (save them in c_core/fuzz/regressions/). Same flags as tests/evidence/fuzz.py.
+SECONDS ?= 60
+FUZZ_CFLAGS := -std=c99 -ffp-contract=off -fno-builtin-sin -fno-builtin-cos -Wall -Wextra -g -O1 \
+               -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+$(BUILD)/fuzz/fuzz_plan: c_core/fuzz/fuzz_plan.c $(wildcard c_core/generated/default/wxa_*.[ch])
+	mkdir -p $(@D)
+	$(CLANG) $(FUZZ_CFLAGS) -Ic_core/generated/default c_core/generated/default/wxa_planner.c c_core/fuzz/fuzz_plan.c -o $@ -lm
+fuzz: $(BUILD)/fuzz/fuzz_plan
+	mkdir -p $(BUILD)/fuzz/corpus $(BUILD)/fuzz/artifacts
+	cp c_core/fuzz/corpus/* $(BUILD)/fuzz/corpus/
+	$(BUILD)/fuzz/fuzz_plan -max_total_time=$(SECONDS) -timeout=10 -max_len=8192 -print_final_stats=1 \
+	  -artifact_prefix=$(BUILD)/fuzz/artifacts/ $(BUILD)/fuzz/corpus
+
 test-deep: all
 	HYPOTHESIS_PROFILE=deep $(VPY) -m pytest -q -p no:cacheprovider -m "deep or not deep"
 

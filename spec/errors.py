@@ -38,7 +38,7 @@ STATUS_TEXT: dict[str, str] = {
     "leg_too_long": "the leg needs a grid larger than the spec allows",
     "active_off_grid": "the active waypoint is not a node of the leg's grid",
     "active_unreachable": "no forward path leads from the active node to the target",
-    "previous_invalid": "previous waypoint coincides with active, or the radar rule was asked for without one",
+    "previous_invalid": "previous waypoint within active_tol_m of active, or the radar rule was asked for without one",
     "internal": "internal consistency check failed (never expected)",
 }
 

@@ -124,8 +124,8 @@ def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
         px, py = leg.to_leg(*local(scn.previous))
         nx, ny = float(row0 - mid) * d, float(col0) * d
         vh = (nx - px, ny - py)
-        if vh[0] == 0.0 and vh[1] == 0.0:
-            raise WxaError("previous_invalid", "previous", "coincides with active")
+        if vh[0] * vh[0] + vh[1] * vh[1] <= spec.active_tol_m * spec.active_tol_m:
+            raise WxaError("previous_invalid", "previous", f"within {spec.active_tol_m} m of active: no incoming heading")
         s = 1.0 + params.epsilon
         q = (px + s * vh[0], py + s * vh[1])
 

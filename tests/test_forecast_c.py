@@ -90,8 +90,9 @@ def test_c_forecast_rejects_bad_cells_and_counts(name):
 
 
 @pytest.mark.req("WXA-REQ-001")
-def test_c_forecast_null_pointers():
-    eng = pywrap.c_engine()
+@pytest.mark.parametrize("spec", sorted(SPECS))
+def test_c_forecast_null_pointers(spec):
+    eng = pywrap.c_engine(spec)
     ffi, lib = eng.mod.ffi, eng.mod.lib
     w = ffi.new("wxa_weather_t[4]")
     fp = ffi.new("wxa_forecast_params_t *")

@@ -1,4 +1,4 @@
-/* generated from spec 44cd26b2b60759e9 by codegen 1.0.0+aada3959 — do not edit */
+/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+95f9343c — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -33,7 +33,7 @@ typedef int32_t wxa_status_t;
 #define WXA_E_LEG_TOO_LONG ((wxa_status_t)11)  /* the leg needs a grid larger than the spec allows */
 #define WXA_E_ACTIVE_OFF_GRID ((wxa_status_t)12)  /* the active waypoint is not a node of the leg's grid */
 #define WXA_E_ACTIVE_UNREACHABLE ((wxa_status_t)13)  /* no forward path leads from the active node to the target */
-#define WXA_E_PREVIOUS_INVALID ((wxa_status_t)14)  /* previous waypoint coincides with active, or the radar rule was asked for without one */
+#define WXA_E_PREVIOUS_INVALID ((wxa_status_t)14)  /* previous waypoint within active_tol_m of active, or the radar rule was asked for without one */
 #define WXA_E_INTERNAL ((wxa_status_t)15)  /* internal consistency check failed (never expected) */
 #define WXA_STATUS_COUNT 16
 

@@ -1,4 +1,4 @@
-/* generated from spec e983830f1a25aaba by codegen 1.0.0+aada3959 — do not edit */
+/* generated from spec 1a87302987812c98 by codegen 1.0.0+95f9343c — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -432,8 +432,8 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
         to_leg(fr, pb->previous.x, pb->previous.y, &px, &py);
         s->vhx = node_x(s, s->row0) - px;
         s->vhy = node_y(s, s->col0) - py;
-        if ((s->vhx == 0.0) && (s->vhy == 0.0)) {
-            st = WXA_E_PREVIOUS_INVALID;
+        if (((s->vhx * s->vhx) + (s->vhy * s->vhy)) <= (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
+            st = WXA_E_PREVIOUS_INVALID;    /* no usable heading; also keeps |vh|^2 from underflowing */
         } else {
             const double sc = 1.0 + pb->params.epsilon;
             s->has_vh = 1u;
@@ -567,7 +567,7 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
         ws->n_cells[k] = w->n_cells;
         for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
             const wxa_cell_t *cp = &w->cells[c];
-            uint32_t nv = cp->n_vertices;
+            uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);     /* validated; capped at the point of use */
             if ((nv >= 2u) && (cp->x[0] == cp->x[nv - 1u]) && (cp->y[0] == cp->y[nv - 1u])) {
                 nv = nv - 1u;
             }
@@ -926,7 +926,7 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
 static void build_result(const search_t *s, const frames_t *fr, const wxa_workspace_t *ws, uint32_t goal, wxa_result_t *res)
 {
     const uint32_t n = s->n;
-    const uint32_t len = n - s->col0;
+    const uint32_t len = cap(n - s->col0, WXA_MAX_GRID_SIDE);   /* n <= max: the cap makes idx < max evident */
     uint32_t st = goal;
     uint32_t i;
     res->cost = ws->g[goal];

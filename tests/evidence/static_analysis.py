@@ -1,0 +1,357 @@
+"""Static analysis of the generated C core: clang-19 --analyze, gcc -fanalyzer, Frama-C Eva.
+
+Targets: the generated planner of each spec (c_core/generated/<spec>/wxa_planner.c)
+and the hand-written FMS integration example (c_core/examples/fms_loop.c,
+included against the default spec).
+
+Gate: clang's analyzer and gcc's analyzer report nothing on any target (every
+diagnostic counts, compiler warnings included), and both still report every
+seeded defect of c_core/evidence/sa_canary.c (so a clean report cannot come
+from a tool that stopped looking).
+
+Stretch (Frama-C Eva, sound abstract interpretation): the drivers of
+c_core/evidence/eva_main.c on the small spec. It joins the gate only when
+EVA_IN_GATE is True (set it once the analysis reaches 0 alarms); until then
+its alarms are reported and the gate does not depend on them.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+from .common import (CLANG, CORE_FLAGS, GCC, GCC_WARN, ROOT, Check, Context, core_source, gen_dir, md_table, sh,
+                     version_of)
+
+NAME = "static_analysis"
+
+CLANG_CHECKERS = ",".join([
+    "core", "deadcode", "unix", "security", "nullability", "optin.portability",
+    "security.FloatLoopCounter",            # not on by default in the security package
+    "alpha.security.ArrayBoundV2",          # array bounds, the defect class that matters most here
+    "alpha.core.CastSize", "alpha.core.Conversion", "alpha.core.IdenticalExpr", "alpha.core.PointerArithm",
+    "alpha.core.TestAfterDivZero", "alpha.deadcode.UnreachableCode", "alpha.unix.cstring.OutOfBounds",
+])
+GCC_LEVELS = ("-O0", "-O2")     # the analyzer sees different GIMPLE at each level; the canary needs both
+CANARY = ROOT / "c_core" / "evidence" / "sa_canary.c"
+EVA_DRIVER = ROOT / "c_core" / "evidence" / "eva_main.c"
+EVA_SPEC = "small"
+# (entry point, -eva-precision): see eva_main.c for the input ranges of each entry. Precision 3 is the
+# lowest at which the drivers' own loops stay precise; plevel 2000 keeps every cell vertex of the small
+# problem a separate location (576 doubles). The two runs go in parallel, each bounded by EVA_TIMEOUT_S.
+EVA_RUNS = (("eva_local_y", 3), ("eva_leg", 3))
+EVA_OPTS = ["-eva-plevel", "2000"]
+EVA_TIMEOUT_S = 330.0
+EVA_IN_GATE = False
+
+_DIAG = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):(?P<col>\d+): (?P<kind>warning|error): (?P<msg>.*)$")
+
+
+def targets() -> list[tuple[str, Path, Path]]:
+    """(label, source, include dir)."""
+    out = [(f"planner ({s})", core_source(s), gen_dir(s)) for s in ("default", "small")]
+    out.append(("fms_loop.c (default)", ROOT / "c_core" / "examples" / "fms_loop.c", gen_dir("default")))
+    return out
+
+
+def diagnostics(text: str) -> list[dict]:
+    out = []
+    for line in text.splitlines():
+        m = _DIAG.match(line.strip())
+        if m:
+            out.append(m.groupdict())
+    return out
+
+
+def rel(p: Path | str) -> str:
+    try:
+        return str(Path(p).resolve().relative_to(ROOT))
+    except ValueError:
+        return str(p)
+
+
+def includes(src: Path, inc: Path) -> list[str]:
+    dirs = [rel(inc)] + ([rel(src.parent)] if src.parent.resolve() != inc.resolve() else [])
+    return [f"-I{d}" for d in dirs]
+
+
+def clang_cmd(src: Path, inc: Path) -> list[str]:
+    return [CLANG, "--analyze", *CORE_FLAGS, *includes(src, inc),
+            "--analyzer-output", "text", "-Xanalyzer", f"-analyzer-checker={CLANG_CHECKERS}",
+            "-o", "/dev/null", rel(src)]
+
+
+def gcc_cmd(src: Path, inc: Path, level: str, obj: Path) -> list[str]:
+    warn = [w for w in GCC_WARN if w != "-Werror"]      # count them instead: every diagnostic is a finding
+    return [GCC, "-fanalyzer", "-Wanalyzer-too-complex", "-fdiagnostics-plain-output", *CORE_FLAGS, *warn, level,
+            *includes(src, inc), "-c", rel(src), "-o", str(obj)]
+
+
+def run_clang(src: Path, inc: Path, log: Path) -> dict:
+    cmd = clang_cmd(src, inc)
+    r = sh(cmd, timeout=600)
+    log.write_text(f"$ {' '.join(cmd)}\n# exit {r.returncode}\n{r.stdout}{r.stderr}")
+    d = diagnostics(r.stderr)
+    return {"cmd": cmd, "rc": r.returncode, "findings": d}
+
+
+def run_gcc(src: Path, inc: Path, out: Path, tag: str) -> dict:
+    findings, truncated, cmds, rcs = [], set(), [], []
+    text = []
+    for level in GCC_LEVELS:
+        cmd = gcc_cmd(src, inc, level, out / f"{tag}{level}.o")
+        r = sh(cmd, timeout=600)
+        cmds.append(cmd)
+        rcs.append(r.returncode)
+        text.append(f"$ {' '.join(cmd)}\n# exit {r.returncode}\n{r.stdout}{r.stderr}")
+        for d in diagnostics(r.stderr):
+            if "[-Wanalyzer-too-complex]" in d["msg"]:
+                truncated.add((d["file"], d["line"]))
+            else:
+                d["level"] = level
+                findings.append(d)
+    (out / f"gcc_{tag}.txt").write_text("\n".join(text))
+    return {"cmd": cmds, "rc": max(rcs), "findings": findings, "truncated": sorted(truncated)}
+
+
+def canary_lines() -> set[int]:
+    return {i for i, line in enumerate(CANARY.read_text().splitlines(), 1) if "CANARY:" in line}
+
+
+def canary_check(out: Path) -> tuple[bool, str]:
+    want = canary_lines()
+    c = run_clang(CANARY, CANARY.parent, out / "clang_canary.txt")
+    g = run_gcc(CANARY, CANARY.parent, out, "canary")
+    seen_c = {int(d["line"]) for d in c["findings"]}
+    seen_g = {int(d["line"]) for d in g["findings"]}
+    ok = bool(want) and want <= seen_c and want <= seen_g
+    rows = [[ln, "yes" if ln in seen_c else "**no**", "yes" if ln in seen_g else "**no**"] for ln in sorted(want)]
+    return ok, md_table(["seeded defect (line of sa_canary.c)", "clang --analyze", "gcc -fanalyzer"], rows)
+
+
+# ---- Frama-C Eva ------------------------------------------------------------
+
+_ALARM = re.compile(r"^\[eva:alarm\] (?P<loc>\S+?):(?P<line>\d+): Warning:\s*$")
+_SUMMARY_ALARMS = re.compile(r"^\s*(\d+) alarms? generated by the analysis")
+_SUMMARY_KIND = re.compile(r"^\s+(\d+) (.+)$")
+_COVERAGE = re.compile(r"(\d+) functions analyzed \(out of (\d+)\)|(\d+) statements reached \(out of (\d+)\)")
+
+
+def eva_cmd(entry: str, precision: int) -> list[str]:
+    inc = rel(gen_dir(EVA_SPEC))
+    return ["frama-c", "-machdep", "x86_64", f"-cpp-extra-args=-I{inc}",
+            rel(core_source(EVA_SPEC)), rel(EVA_DRIVER), "-main", entry,
+            "-eva", "-eva-precision", str(precision), *EVA_OPTS, "-eva-no-show-progress", "-eva-print-callstacks"]
+
+
+def parse_eva(text: str) -> dict:
+    lines = text.splitlines()
+    alarms, kinds, coverage = None, {}, []
+    listed = []
+    for i, line in enumerate(lines):
+        m = _ALARM.match(line)
+        if m:
+            what = lines[i + 1].strip() if i + 1 < len(lines) else ""
+            listed.append(f"{Path(m.group('loc')).name}:{m.group('line')}: {what}")
+        m = _SUMMARY_ALARMS.match(line)
+        if m:
+            alarms = int(m.group(1))
+            for k in lines[i + 1:]:
+                mk = _SUMMARY_KIND.match(k)
+                if not mk or k.strip().startswith("-"):
+                    break
+                kinds[mk.group(2).strip()] = int(mk.group(1))
+        for mc in _COVERAGE.finditer(line):
+            coverage.append(mc.group(0))
+    return {"alarms": alarms, "kinds": kinds, "listed": listed, "coverage": coverage,
+            "finished": "====== ANALYSIS SUMMARY ======" in text}
+
+
+def run_eva(out: Path) -> dict:
+    """The Eva runs in parallel (each is single-threaded), each with its own timeout."""
+    if shutil.which("frama-c") is None:
+        return {"available": False, "runs": []}
+    procs = []
+    for entry, precision in EVA_RUNS:
+        cmd = eva_cmd(entry, precision)
+        log = out / f"eva_{entry}.txt"
+        fh = log.open("w")
+        procs.append((entry, precision, cmd, log, fh, time.monotonic(),
+                      subprocess.Popen(cmd, cwd=ROOT, stdout=fh, stderr=subprocess.STDOUT, text=True)))
+    ends: dict[str, tuple[int, float]] = {}
+    while len(ends) < len(procs):
+        for entry, _, _, _, _, t0, p in procs:
+            if entry in ends:
+                continue
+            rc = p.poll()
+            if rc is None and time.monotonic() - t0 > EVA_TIMEOUT_S:
+                p.kill()
+                p.wait()
+                rc = -9
+            if rc is not None:
+                ends[entry] = (rc, time.monotonic() - t0)
+        time.sleep(0.5)
+    runs = []
+    for entry, precision, cmd, log, fh, _, _ in procs:
+        rc, dt = ends[entry]
+        fh.close()
+        text = log.read_text()
+        log.write_text(f"$ {' '.join(cmd)}\n# exit {rc}, {dt:.1f} s\n{text}")
+        r = parse_eva(text)
+        r.update({"entry": entry, "precision": precision, "cmd": cmd, "rc": rc, "seconds": round(dt, 1),
+                  "timed_out": rc == -9})
+        runs.append(r)
+    return {"available": True, "runs": runs}
+
+
+def eva_canary(out: Path) -> tuple[bool, list[int]]:
+    """Eva on each seeded defect of sa_canary.c (-lib-entry: arguments unknown): an alarm on every CANARY line."""
+    if shutil.which("frama-c") is None:
+        return False, []
+    seen: set[int] = set()
+    text = []
+    for fn in ("canary_null", "canary_uninit", "canary_index"):
+        cmd = ["frama-c", "-machdep", "x86_64", rel(CANARY), "-main", fn, "-lib-entry", "-eva", "-eva-no-show-progress"]
+        r = sh(cmd, timeout=120)
+        text.append(f"$ {' '.join(cmd)}\n# exit {r.returncode}\n{r.stdout}{r.stderr}")
+        for line in (r.stdout + r.stderr).splitlines():
+            m = _ALARM.match(line)
+            if m and Path(m.group("loc")).name == CANARY.name:
+                seen.add(int(m.group("line")))
+    (out / "eva_canary.txt").write_text("\n".join(text))
+    want = canary_lines()
+    return bool(want) and want <= seen, sorted(seen)
+
+
+def eva_clean(eva: dict) -> bool:
+    return (eva["available"] and bool(eva["runs"])
+            and all(r["rc"] == 0 and r["finished"] and r["alarms"] == 0 for r in eva["runs"]))
+
+
+# ---- the check ----------------------------------------------------------------
+
+def fmt_findings(fs: list[dict], limit: int = 30) -> str:
+    rows = [f"- `{rel(d['file'])}:{d['line']}` {d.get('level', '')} {d['kind']}: {d['msg']}" for d in fs[:limit]]
+    if len(fs) > limit:
+        rows.append(f"- ... {len(fs) - limit} more (see the logs)")
+    return "\n".join(rows)
+
+
+def run(ctx: Context) -> Check:
+    out = ctx.dir(NAME)
+    versions = {
+        "clang": version_of([CLANG, "--version"]),
+        "gcc": version_of([GCC, "--version"]),
+        "frama-c": version_of(["frama-c", "-version"]),
+    }
+    ctx.tool_versions.update({f"static_analysis/{k}": v for k, v in versions.items()})
+
+    rows, problems, details = [], [], []
+    n_clang = n_gcc = n_trunc = 0
+    for i, (label, src, inc) in enumerate(targets()):
+        tag = f"t{i}_{src.stem}"
+        c = run_clang(src, inc, out / f"clang_{tag}.txt")
+        g = run_gcc(src, inc, out, tag)
+        n_clang += len(c["findings"])
+        n_gcc += len(g["findings"])
+        n_trunc += len(g["truncated"])
+        if c["rc"] != 0:
+            problems.append(f"clang --analyze exited {c['rc']} on {label}")
+        if g["rc"] != 0:
+            problems.append(f"gcc -fanalyzer exited {g['rc']} on {label}")
+        rows.append([label, f"`{rel(src)}`", len(c["findings"]), len(g["findings"]), len(g["truncated"])])
+        if c["findings"]:
+            details.append(f"**clang --analyze, {label}:**\n\n{fmt_findings(c['findings'])}")
+        if g["findings"]:
+            details.append(f"**gcc -fanalyzer, {label}:**\n\n{fmt_findings(g['findings'])}")
+
+    canary_ok, canary_table = canary_check(out)
+    if not canary_ok:
+        problems.append("an analyzer missed a seeded defect of sa_canary.c")
+
+    eva = run_eva(out)
+    eva_canary_ok, eva_canary_lines = eva_canary(out)
+    eva_ok = eva_clean(eva) and eva_canary_ok
+    eva_alarms = sum((r["alarms"] or 0) for r in eva["runs"]) if eva["available"] else None
+    eva_seconds = max((r["seconds"] for r in eva["runs"]), default=None) if eva["available"] else None
+
+    passed = n_clang == 0 and n_gcc == 0 and canary_ok and not problems
+    if EVA_IN_GATE:
+        passed = passed and eva_ok
+
+    body = [
+        "Two bug-finding analyzers on every target; every diagnostic is a finding and fails the gate. "
+        "A seeded-defect file proves each analyzer, as configured, still reports what it should.",
+        "",
+        md_table(["target", "source", "clang --analyze findings", "gcc -fanalyzer findings",
+                  "gcc: program points not fully explored"], rows),
+        "",
+        f"- clang: `{versions['clang']}`; checkers `{CLANG_CHECKERS}`.",
+        f"- gcc: `{versions['gcc']}`; analyzer run at {' and '.join(GCC_LEVELS)} with "
+        f"`{' '.join(w for w in GCC_WARN if w != '-Werror')}`; diagnostics counted, not -Werror.",
+        "- gcc's analyzer explores paths with a budget per program point; the last column counts the points "
+        "where it stopped exploring (`-Wanalyzer-too-complex`, reported, not a finding). It is a bug finder, "
+        "not a proof; the proof attempt is Eva below.",
+        "",
+        "Command lines (per target; logs under `build/evidence/static_analysis/`):",
+        "",
+        "```",
+        " ".join(clang_cmd(*targets()[0][1:])),
+        *(" ".join(gcc_cmd(*targets()[0][1:], lv, Path("out.o"))) for lv in GCC_LEVELS),
+        "```",
+        "",
+        "Seeded defects (`c_core/evidence/sa_canary.c`): " + ("all reported." if canary_ok else "**missed**."),
+        "",
+        canary_table,
+    ]
+    if details:
+        body += ["", "### Findings", "", *details]
+    if problems:
+        body += ["", "### Problems", "", *(f"- {p}" for p in problems)]
+
+    body += ["", "### Frama-C Eva (stretch)", ""]
+    if not eva["available"]:
+        body.append("frama-c not found: not run.")
+    else:
+        failed = [r["entry"] for r in eva["runs"] if r["rc"] != 0 or not r["finished"] or r["alarms"] is None]
+        if eva_ok:
+            status = "**met**: 0 alarms"
+        elif failed:
+            status = f"**stretch not met**: analysis did not complete for {', '.join(failed)} (see the logs)"
+        else:
+            status = f"**stretch not met**: {eva_alarms} alarm(s)"
+        body += [
+            f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `{EVA_SPEC}` spec "
+            f"(input ranges in the driver's header comment). {status}; runs in parallel, {eva_seconds} s wall. "
+            + ("Part of the gate." if EVA_IN_GATE else "Not part of the gate (EVA_IN_GATE is False)."),
+            "",
+            md_table(["entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
+                     [[r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],
+                       ", ".join(f"{v} {k}" for k, v in r["kinds"].items()) or "-",
+                       "; ".join(r["coverage"]) or "-", r["seconds"], r["rc"]] for r in eva["runs"]]),
+            "",
+            "```",
+            *(" ".join(r["cmd"]) for r in eva["runs"]),
+            "```",
+            "",
+            "Seeded defects for Eva (`sa_canary.c`, `-lib-entry`): alarms on lines "
+            f"{eva_canary_lines or 'none'} of {sorted(canary_lines())}: "
+            + ("all reported." if eva_canary_ok else "**missed**."),
+        ]
+        listed = [f"- {r['entry']}: {a}" for r in eva["runs"] for a in r["listed"]]
+        if listed:
+            body += ["", "Alarms:", "", *listed[:60]]
+    figures = {
+        "clang_findings": n_clang,
+        "gcc_findings": n_gcc,
+        "gcc_truncated_points": n_trunc,
+        "canary_detected": canary_ok,
+        "eva_canary_detected": eva_canary_ok,
+        "eva_alarms": eva_alarms,
+        "eva_seconds": eva_seconds,
+        "eva_in_gate": EVA_IN_GATE,
+    }
+    return Check(NAME, passed, figures, "\n".join(body))
