@@ -52,10 +52,14 @@ def in_radar_shadow(p: Problem, x: float, y: float) -> bool:
 
 def weather_on_move(p: Problem, col: int, row: int, dr: int) -> bool:
     """Does the move from (col, row) by dr meet weather in force for its end node?"""
-    k = min(col + 1 - p.col0, len(p.forecasts))          # WXA-REQ-018
     ax, ay = p.node_xy(col, row)
     bx, by = p.node_xy(col + 1, row + dr)
-    for cell in p.forecasts[k - 1]:
+    return weather_between(p, col + 1 - p.col0, ax, ay, bx, by)
+
+
+def weather_between(p: Problem, k: int, ax: float, ay: float, bx: float, by: float) -> bool:
+    """Obstacle test of the move a -> b against weather set min(k, F) (WXA-REQ-015, -016, -018)."""
+    for cell in p.forecasts[min(k, len(p.forecasts)) - 1]:
         if cell.area < p.params.a_wmin_m2:              # WXA-REQ-016
             continue
         if p.params.obstacle_test == "node":

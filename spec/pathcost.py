@@ -12,8 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any, Sequence
 
-from spec.astar import START, in_radar_shadow, move_cost, weather_on_move
-from spec.cells import point_in_cell, segment_touches_cell
+from spec.astar import START, in_radar_shadow, move_cost, weather_between, weather_on_move
 from spec.problem import Problem
 from spec.reference import column_time, format_result, turn_points
 
@@ -44,16 +43,7 @@ def _twist(inc: tuple[float, float] | None, mx: float, my: float) -> float:
 
 def polyline_hits(p: Problem, k: int, ax: float, ay: float, bx: float, by: float) -> bool:
     """Weather (forecast min(k, F)) or the radar shadow on the move a -> b, leg frame m."""
-    ws = p.forecasts[min(max(k, 1), len(p.forecasts)) - 1]
-    for cell in ws:
-        if cell.area < p.params.a_wmin_m2:
-            continue
-        if p.params.obstacle_test == "node":
-            if point_in_cell(bx, by, cell):
-                return True
-        elif segment_touches_cell(ax, ay, bx, by, cell):
-            return True
-    return in_radar_shadow(p, bx, by)
+    return weather_between(p, max(k, 1), ax, ay, bx, by) or in_radar_shadow(p, bx, by)
 
 
 def polyline_cost(p: Problem, pts: Sequence[tuple[float, float]]) -> tuple[float, bool]:

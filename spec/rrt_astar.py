@@ -40,8 +40,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from spec.astar import in_radar_shadow
-from spec.cells import point_in_cell, segment_touches_cell
+from spec.astar import in_radar_shadow, weather_between
 from spec.pathcost import grid_path_cost, grid_result
 from spec.problem import Problem
 
@@ -141,17 +140,7 @@ def _twist(p: Problem, nl: NodeList, w: Node, u: Node) -> float:
 
 def _weather(p: Problem, k: int, w: Node, u: Node) -> bool:
     """Weather of forecast min(k, F) on the move w -> u (obstacle test as in A*)."""
-    ws = p.forecasts[min(k, len(p.forecasts)) - 1]
-    ax, ay, bx, by = w.x * p.d, w.y * p.d, u.x * p.d, u.y * p.d
-    for cell in ws:
-        if cell.area < p.params.a_wmin_m2:
-            continue
-        if p.params.obstacle_test == "node":
-            if point_in_cell(bx, by, cell):
-                return True
-        elif segment_touches_cell(ax, ay, bx, by, cell):
-            return True
-    return False
+    return weather_between(p, k, w.x * p.d, w.y * p.d, u.x * p.d, u.y * p.d)
 
 
 def _edge_cost(p: Problem, nl: NodeList, w: Node, u: Node, k: int) -> float:
