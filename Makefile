@@ -28,7 +28,7 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $@
 
 # Generated C is committed (it is the reviewed artefact); regenerate it from the spec.
-GEN_SRC := $(wildcard spec/*.py codegen/*.py codegen/templates/*.j2)
+GEN_SRC := $(wildcard spec/core/*.py codegen/*.py codegen/templates/*.j2)
 generate: $(foreach s,$(SPECS),c_core/generated/$(s)/.stamp)
 c_core/generated/%/.stamp: $(GEN_SRC) $(STAMP)
 	$(VPY) -m codegen.generate --spec $* --out c_core/generated/$*
@@ -145,7 +145,7 @@ test-deep: all
 	HYPOTHESIS_PROFILE=deep $(VPY) -m pytest -q -p no:cacheprovider -m "deep or not deep"
 
 bench: all
-	$(VPY) -m tests.bench
+	$(VPY) -m tests.studies.bench
 
 clean:
 	rm -rf $(BUILD) pywrap/_wxa_*.so c_core/generated/*/.stamp

@@ -16,11 +16,10 @@ from pathlib import Path
 import jinja2
 
 from codegen import codegen_version
-from spec.astar import SQRT2, TWIST
-from spec.errors import STATUS_NAMES, STATUS_TEXT
-from spec.frame import DEG2RAD, RAD2DEG
-from spec.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, SPECS, PlannerSpec
-from spec.requirements import REQ_BY_ID, check_ids
+from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
+from spec.core.errors import STATUS_NAMES, STATUS_TEXT
+from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, SPECS, PlannerSpec
+from spec.core.requirements import REQ_BY_ID, check_ids
 
 TEMPLATES = Path(__file__).with_name("templates")
 OUTPUTS = ("wxa_config.h", "wxa_planner.h", "wxa_planner.c", "wxa_cdef.h")

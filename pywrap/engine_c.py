@@ -11,10 +11,11 @@ from typing import Any
 
 import numpy as np
 
-from spec.errors import STATUS_NAMES, STATUS_TEXT, WxaError
-from spec.params import SPECS
-from spec.reference import format_result
-from spec.scenario import Scenario
+from spec.core.constants import GATE_MPS
+from spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
+from spec.core.params import SPECS
+from spec.core.result import format_result
+from spec.core.scenario import Scenario
 
 _OBST = {"segment": 0, "node": 1}
 # Per spec: number of successful plans and the largest `expanded` seen (evidence: observed work bound).
@@ -99,7 +100,7 @@ class CEngine:
             self._ring(dst.cells[c], np.asarray(ring, dtype=np.float64).reshape(-1, 2))
 
     def forecast(self, scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3,
-                 lead_s: float = 0.0, gate_mps: float = 40.0) -> list[list[np.ndarray]]:
+                 lead_s: float = 0.0, gate_mps: float = GATE_MPS) -> list[list[np.ndarray]]:
         """wxa_forecast() on two scans of (k, 2) arrays (metres); the same contract as spec.forecast."""
         ffi, lib = self.mod.ffi, self.mod.lib
         if not hasattr(self, "_scans"):

@@ -30,9 +30,9 @@ def run(ctx: Context) -> Check:
                 warnings = (r.stdout + r.stderr).count("warning:") + (r.stdout + r.stderr).count("error:")
                 rows.append([spec, name, src.name, "pass" if r.returncode == 0 else "FAIL", warnings])
     env = dict(os.environ)
-    eq = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_equivalence.py", "tests/test_boundaries.py"],
+    eq = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/core/test_equivalence.py", "tests/core/test_boundaries.py"],
             env={"WXA_C_VARIANT": "clang"}, timeout=3600)
-    same = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/test_compilers.py"], timeout=3600)
+    same = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/evidence/test_compilers.py"], timeout=3600)
     (out / "equivalence-clang.log").write_text(eq.stdout + eq.stderr)
     (out / "gcc-vs-clang.log").write_text(same.stdout + same.stderr)
     tail = lambda r: (r.stdout.strip().splitlines() or ["(no output)"])[-1]
@@ -42,5 +42,5 @@ def run(ctx: Context) -> Check:
             "Disabled clang groups and why:", ""] + [f"- `{k}`: {v}" for k, v in JUSTIFIED.items()] + ["",
             md_table(["spec", "compiler", "file", "result", "warnings"], rows), "",
             f"- equivalence and boundary suites on the clang build (WXA_C_VARIANT=clang): {tail(eq)}",
-            f"- gcc build == clang build == Python, bit for bit (tests/test_compilers.py): {tail(same)}"]
+            f"- gcc build == clang build == Python, bit for bit (tests/evidence/test_compilers.py): {tail(same)}"]
     return Check("Compilers: gcc 12 and clang-19, -Werror", ok, {"builds": len(rows), "clang_equivalence": tail(eq), "gcc_eq_clang": tail(same)}, "\n".join(body))

@@ -10,7 +10,7 @@ import re
 from pathlib import Path
 
 from codegen.generate import render
-from spec.params import SIZE_LIMITS, SPECS, PlannerSpec
+from spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
 from tests.evidence.common import CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}

@@ -1,0 +1,124 @@
+"""`wxavoid train-dql` (thesis §4.12) and `wxavoid bench-planners` (§4.8, §4.9).
+
+    wxavoid train-dql [--iterations 3000] [--seed 0] [--hidden 1000,500] [--plot OUT.png]
+                      [--out POLICY.npz] [--eval 500]
+    wxavoid bench-planners [--cases 10] [--solver trust-constr|slsqp] [--next-max 10]"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any
+
+
+def _hidden(text: str) -> tuple[int, ...]:
+    try:
+        sizes = tuple(int(t) for t in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--hidden: {text!r} is not a comma-separated list of integers") from None
+    if not sizes or min(sizes) < 1:
+        raise argparse.ArgumentTypeError(f"--hidden: {text!r} needs positive layer sizes")
+    return sizes
+
+
+def turned_positive(mean_reward: list[float], window: int = 10) -> int | None:
+    """Index of the first log point from which the running mean over `window`
+    log points stays positive to the end, or None."""
+    if len(mean_reward) < window:
+        return None
+    runs = [sum(mean_reward[i - window + 1:i + 1]) / window for i in range(window - 1, len(mean_reward))]
+    first = None
+    for i, v in enumerate(runs):
+        if v > 0.0:
+            if first is None:
+                first = i + window - 1
+        else:
+            first = None
+    return first
+
+
+def plot_training(log: Any, path: str, title: str) -> None:
+    """Fig. 68: mean batch Q, batch error and mean reward against moves."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(3, 1, figsize=(7.0, 8.0), sharex=True)
+    for a, ys, label in zip(ax, (log.batch_q, log.batch_error, log.mean_reward),
+                            ("mean max Q of the batch", "batch error E", f"mean reward per move")):
+        a.plot(log.moves, ys, lw=0.8)
+        a.set_ylabel(label)
+        a.grid(alpha=0.3)
+    ax[1].set_yscale("log")
+    ax[2].axhline(0.0, color="k", lw=0.6)
+    ax[2].set_xlabel("moves")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _train_dql(a: argparse.Namespace) -> int:
+    from spec.planners import dql
+
+    cfg = dql.DqlConfig(n=a.n, n_cols=a.cols, hidden=a.hidden, iterations=a.iterations, seed=a.seed,
+                        obstacle_test=a.obstacle_test).validated()
+    sizes = "x".join(str(s) for s in (cfg.n_cols * cfg.n,) + cfg.hidden + (3,))
+    print(f"DQL (§4.12): {cfg.n * cfg.n} nodes, {cfg.n_cols} columns ({cfg.n_cols * cfg.n} inputs), network {sizes}, "
+          f"{cfg.iterations} iterations, seed {cfg.seed}, obstacle test {cfg.obstacle_test}")
+    t0 = time.perf_counter()
+    policy, log = dql.train(cfg)
+    dt = time.perf_counter() - t0
+    print(f"trained in {dt:.1f} s, {log.moves[-1] if log.moves else 0} moves")
+    k = max(1, len(log.moves) // 10)
+    print("   moves   mean batch Q   batch error   mean reward/move")
+    for i in list(range(0, len(log.moves), k)) + ([len(log.moves) - 1] if log.moves else []):
+        print(f"{log.moves[i]:8d}   {log.batch_q[i]:12.2f}   {log.batch_error[i]:11.2f}   {log.mean_reward[i]:16.2f}")
+    tail = log.mean_reward[-10:]
+    at = turned_positive(log.mean_reward)
+    print(f"mean reward per move over the last {len(tail)} log points: {sum(tail) / max(len(tail), 1):.2f}; "
+          + (f"positive from move {log.moves[at]} on" if at is not None else "NOT positive at the end"))
+    if a.plot:
+        plot_training(log, a.plot, f"DQL training, {sizes}, seed {cfg.seed}")
+        print(f"plot: {a.plot}")
+    if a.out:
+        policy.save(a.out)
+        print(f"policy: {a.out}")
+    if a.eval:
+        for test in ("node", "segment"):
+            ev = dql.evaluate(policy, a.eval, a.eval_seed, test)
+            base = dql.random_policy_evaluation(cfg.n, a.eval, a.eval_seed, test, cfg.zeta_c)
+            print(f"held-out ({a.eval} random single-cell scenarios, seed {a.eval_seed}, {test} test): "
+                  f"success {ev.success}/{ev.eligible} = {ev.success_rate:.3f} where A* avoids weather "
+                  f"(random agent {base.success_rate:.3f}); equal to A*'s cost {ev.astar_equal_cost}; "
+                  f"masked moves {ev.masked_moves}")
+    return 0
+
+
+def _bench(a: argparse.Namespace) -> int:
+    from pywrap.cli import bench_planners
+
+    return bench_planners.run(a)
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add `train-dql` and `bench-planners`."""
+    t = sub.add_parser("train-dql", help="train the DQL agent (thesis §4.12) and report its success rate")
+    t.add_argument("--iterations", type=int, default=3000)
+    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--hidden", type=_hidden, default=(1000, 500), help="hidden layer sizes (default 1000,500)")
+    t.add_argument("--n", type=int, default=7, help="grid side (default 7: 49 nodes)")
+    t.add_argument("--cols", type=int, default=4, help="state columns (default 4)")
+    t.add_argument("--obstacle-test", choices=("node", "segment"), default="node")
+    t.add_argument("--plot", metavar="OUT.png", help="plot mean batch Q, batch error and mean reward")
+    t.add_argument("--out", metavar="POLICY.npz", help="save the trained policy")
+    t.add_argument("--eval", type=int, default=500, metavar="N", help="held-out scenarios to measure (0: none)")
+    t.add_argument("--eval-seed", type=int, default=10_000)
+    t.set_defaults(func=_train_dql)
+
+    from pywrap.cli import bench_planners
+
+    b = sub.add_parser("bench-planners", help="time A*, RRT-A* and NLP end to end (thesis §4.8, §4.9)")
+    bench_planners.add_arguments(b)
+    b.set_defaults(func=_bench)

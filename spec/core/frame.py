@@ -1,0 +1,94 @@
+"""Coordinate frames (WXA-REQ-008, WXA-REQ-009).
+
+geo (lon, lat degrees) --AEQD--> local (x east, y north, metres)
+local --rotation--> leg frame (x right of track, y along track, origin at source).
+
+Every formula here is mirrored operation by operation in the generated C, so
+the two agree bit for bit; `math` (the platform libm) is used, never numpy."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from spec.core.constants import DEG2RAD, RAD2DEG
+
+
+@dataclass(frozen=True)
+class Aeqd:
+    """Spherical azimuthal-equidistant projection centred at (lon0, lat0) radians."""
+
+    lon0: float
+    sin_lat0: float
+    cos_lat0: float
+    radius: float
+
+    @staticmethod
+    def at_midpoint(src: tuple[float, float], dst: tuple[float, float], radius: float) -> "Aeqd":
+        """Centre at the great-circle midpoint of two (lon, lat) points in degrees."""
+        lam1, phi1 = src[0] * DEG2RAD, src[1] * DEG2RAD
+        lam2, phi2 = dst[0] * DEG2RAD, dst[1] * DEG2RAD
+        mx = math.cos(phi1) * math.cos(lam1) + math.cos(phi2) * math.cos(lam2)
+        my = math.cos(phi1) * math.sin(lam1) + math.cos(phi2) * math.sin(lam2)
+        mz = math.sin(phi1) + math.sin(phi2)
+        lat0 = math.atan2(mz, math.sqrt(mx * mx + my * my))
+        lon0 = math.atan2(my, mx)
+        return Aeqd(lon0, math.sin(lat0), math.cos(lat0), radius)
+
+    def forward(self, lon_deg: float, lat_deg: float) -> tuple[float, float]:
+        phi = lat_deg * DEG2RAD
+        dlam = lon_deg * DEG2RAD - self.lon0
+        sp, cp = math.sin(phi), math.cos(phi)
+        cdl = math.cos(dlam)
+        e = cp * math.sin(dlam)
+        n = self.cos_lat0 * sp - self.sin_lat0 * cp * cdl
+        cosc = self.sin_lat0 * sp + self.cos_lat0 * cp * cdl
+        s = math.sqrt(e * e + n * n)            # sin(c)
+        if s == 0.0:
+            return (0.0, 0.0)                   # only the centre: for |lat| <= 90 nothing else gives s == 0
+
+        k = math.atan2(s, cosc) / s * self.radius
+        return (k * e, k * n)
+
+    def inverse(self, x: float, y: float) -> tuple[float, float]:
+        rho = math.sqrt(x * x + y * y)
+        if rho == 0.0:
+            return (self.lon0 * RAD2DEG, math.atan2(self.sin_lat0, self.cos_lat0) * RAD2DEG)
+        c = rho / self.radius
+        sc, cc = math.sin(c), math.cos(c)
+        arg = cc * self.sin_lat0 + y * sc * self.cos_lat0 / rho
+        arg = min(1.0, max(-1.0, arg))
+        phi = math.asin(arg)
+        lam = self.lon0 + math.atan2(x * sc, rho * self.cos_lat0 * cc - y * self.sin_lat0 * sc)
+        lon = lam * RAD2DEG
+        if lon > 180.0:
+            lon = lon - 360.0
+        elif lon < -180.0:
+            lon = lon + 360.0
+        return (lon, phi * RAD2DEG)
+
+
+@dataclass(frozen=True)
+class LegFrame:
+    """Rotation/translation between the local frame and the leg frame."""
+
+    sx: float
+    sy: float
+    ux: float      # unit vector along track
+    uy: float
+    length: float  # L, metres
+
+    @staticmethod
+    def between(src: tuple[float, float], dst: tuple[float, float]) -> "LegFrame":
+        dx, dy = dst[0] - src[0], dst[1] - src[1]
+        length = math.sqrt(dx * dx + dy * dy)
+        if length == 0.0:
+            return LegFrame(src[0], src[1], 0.0, 1.0, 0.0)
+        return LegFrame(src[0], src[1], dx / length, dy / length, length)
+
+    def to_leg(self, px: float, py: float) -> tuple[float, float]:
+        rx, ry = px - self.sx, py - self.sy
+        return (rx * self.uy - ry * self.ux, rx * self.ux + ry * self.uy)
+
+    def from_leg(self, x: float, y: float) -> tuple[float, float]:
+        return (self.sx + x * self.uy + y * self.ux, self.sy - x * self.ux + y * self.uy)

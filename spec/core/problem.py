@@ -1,0 +1,147 @@
+"""Scenario -> validated planning problem in the leg frame (WXA-REQ-002..011,
+-018, -024, -026). Checks run in one fixed order, the C core's order."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from spec.core.cells import Cell, drop_closing_vertex, make_cell
+from spec.core.errors import WxaError
+from spec.core.frame import Aeqd, LegFrame
+from spec.core.params import LOCAL_COORD_LIMIT_M, Params, PlannerSpec
+from spec.core.scenario import Scenario
+
+
+@dataclass(frozen=True)
+class Problem:
+    """Everything the search needs, in the leg frame (metres)."""
+
+    n: int                   # grid side (odd)
+    d: float                 # node spacing, m
+    col0: int                # active node
+    row0: int
+    forecasts: tuple[tuple[Cell, ...], ...]
+    params: Params
+    radar: bool              # radar half-plane rule in force
+    vh: tuple[float, float] | None     # active - previous, leg frame (None: no previous)
+    q: tuple[float, float] | None      # previous + (1+eps) vh
+    leg: LegFrame
+    aeqd: Aeqd | None        # None for the local_m frame
+
+    @property
+    def mid(self) -> int:
+        return (self.n - 1) // 2
+
+    def node_xy(self, col: int, row: int) -> tuple[float, float]:
+        """Leg-frame coordinates of a grid node."""
+        return (float(row - self.mid) * self.d, float(col) * self.d)
+
+    def to_scenario_frame(self, col: int, row: int) -> tuple[float, float]:
+        x, y = self.node_xy(col, row)
+        px, py = self.leg.from_leg(x, y)
+        return self.aeqd.inverse(px, py) if self.aeqd is not None else (px, py)
+
+
+def _check_point(fld: str, p: tuple[float, float], geo: bool) -> None:
+    lims = (180.0, 90.0) if geo else (LOCAL_COORD_LIMIT_M, LOCAL_COORD_LIMIT_M)
+    for axis, (v, lim) in enumerate(zip(p, lims)):
+        if not math.isfinite(v):
+            raise WxaError("nonfinite", f"{fld}[{axis}]", f"must be finite, got {v!r}")
+        if not -lim <= v <= lim:
+            raise WxaError("coordinate_range", f"{fld}[{axis}]", f"{v!r} outside [{-lim!r}, {lim!r}]")
+
+
+def grid_side(length: float, d_corr: float, spec: PlannerSpec) -> int | None:
+    """n = max(ceil(L/d_corr)+1, 3) raised to odd; None when above the spec's maximum."""
+    q = math.ceil(length / d_corr)
+    if q > spec.max_grid_side - 1:
+        return None
+    n = max(int(q) + 1, 3)
+    if n % 2 == 0:
+        n = n + 1            # n even <= max - 1 (the max is odd): stays <= max
+    return n
+
+
+def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
+    """Validate a scenario (first error wins, WXA-REQ-026) and build the Problem."""
+    params = scn.params.validated()
+    if not 1 <= len(scn.forecasts) <= spec.max_forecasts:
+        raise WxaError("forecast_count", "forecasts", f"{len(scn.forecasts)} weather sets, allowed 1..{spec.max_forecasts}")
+    geo = scn.frame == "geo"
+    _check_point("source", scn.source, geo)
+    _check_point("target", scn.target, geo)
+    if scn.active is not None:
+        _check_point("active", scn.active, geo)
+    if scn.previous is not None:
+        _check_point("previous", scn.previous, geo)
+    for k, ws in enumerate(scn.forecasts):
+        if len(ws) > spec.max_cells:
+            raise WxaError("too_many_cells", f"forecasts[{k}]", f"{len(ws)} cells, allowed {spec.max_cells}")
+        for c, ring in enumerate(ws):
+            if len(ring) > spec.max_vertices:
+                raise WxaError("too_many_vertices", f"forecasts[{k}][{c}]",
+                               f"{len(ring)} vertices, allowed {spec.max_vertices} (a closing vertex counts)")
+            for i in range(len(ring)):
+                _check_point(f"forecasts[{k}][{c}].vertex[{i}]", (float(ring[i, 0]), float(ring[i, 1])), geo)
+
+    aeqd = Aeqd.at_midpoint(scn.source, scn.target, spec.earth_radius_m) if geo else None
+
+    def local(p: tuple[float, float]) -> tuple[float, float]:
+        return aeqd.forward(p[0], p[1]) if aeqd is not None else p
+
+    leg = LegFrame.between(local(scn.source), local(scn.target))
+    if leg.length == 0.0:
+        raise WxaError("degenerate_leg", "target", "coincides with source")
+    n = grid_side(leg.length, params.d_corr_m, spec)
+    if n is None:
+        raise WxaError("leg_too_long", "target", f"leg of {leg.length:.1f} m needs more than {spec.max_grid_side} nodes per side at d_corr = {params.d_corr_m} m")
+    d = leg.length / float(n - 1)
+    mid = (n - 1) // 2
+
+    col0, row0 = 0, mid
+    if scn.active is not None:
+        ax, ay = leg.to_leg(*local(scn.active))
+        fc = ay / d
+        fr = ax / d + float(mid)
+        hi = float(n) - 0.5
+        if not (-0.5 <= fc < hi and -0.5 <= fr < hi):
+            raise WxaError("active_off_grid", "active", "lies outside the leg's grid")
+        col0 = int(math.floor(fc + 0.5))      # <= n - 1: fc + 0.5 < n cannot round up to n
+        row0 = int(math.floor(fr + 0.5))
+        nx, ny = float(row0 - mid) * d, float(col0) * d
+        ex, ey = ax - nx, ay - ny
+        if ex * ex + ey * ey > spec.active_tol_m * spec.active_tol_m:
+            raise WxaError("active_off_grid", "active", f"no grid node within {spec.active_tol_m} m")
+        if abs(row0 - mid) > n - 1 - col0:
+            raise WxaError("active_unreachable", "active", "the target cannot be reached by forward moves from this node")
+
+    radar = params.radar_rule if params.radar_rule is not None else scn.previous is not None
+    vh = q = None
+    if radar and scn.previous is None:
+        raise WxaError("previous_invalid", "params.radar_rule", "needs a previous waypoint")
+    if scn.previous is not None:
+        px, py = leg.to_leg(*local(scn.previous))
+        nx, ny = float(row0 - mid) * d, float(col0) * d
+        vh = (nx - px, ny - py)
+        if vh[0] * vh[0] + vh[1] * vh[1] <= spec.active_tol_m * spec.active_tol_m:
+            raise WxaError("previous_invalid", "previous", f"within {spec.active_tol_m} m of active: no incoming heading")
+        s = 1.0 + params.epsilon
+        q = (px + s * vh[0], py + s * vh[1])
+
+    sets = []
+    for k, ws in enumerate(scn.forecasts):
+        cells = []
+        for c, ring in enumerate(ws):
+            pts = drop_closing_vertex([(float(x), float(y)) for x, y in ring])
+            xs, ys = [], []
+            for p in pts:
+                x, y = leg.to_leg(*local(p))
+                xs.append(x)
+                ys.append(y)
+            cell = make_cell(xs, ys)
+            if isinstance(cell, str):
+                raise WxaError(cell, f"forecasts[{k}][{c}]", "is degenerate" if cell == "cell_degenerate" else "is not convex")
+            cells.append(cell)
+        sets.append(tuple(cells))
+    return Problem(n, d, col0, row0, tuple(sets), params, radar, vh, q, leg, aeqd)

@@ -1,0 +1,66 @@
+"""The Python reference engine: scenario dict -> result dict (WXA-REQ-022, -023)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from spec.core.astar import astar
+from spec.core.constants import SQRT2
+from spec.core.errors import WxaError
+from spec.core.params import PlannerSpec
+from spec.core.problem import Problem, prepare
+from spec.core.scenario import parse_scenario
+
+
+def turn_points(nodes: tuple[tuple[int, int], ...]) -> list[int]:
+    """Indices of active, every node where the heading changes, and the target."""
+    out = [0]
+    for i in range(1, len(nodes) - 1):
+        if nodes[i][1] - nodes[i - 1][1] != nodes[i + 1][1] - nodes[i][1]:
+            out.append(i)
+    if len(nodes) > 1:
+        out.append(len(nodes) - 1)
+    return out
+
+
+def column_time(d: float, speed_mps: float) -> float:
+    """dT = (sqrt(2)*d + d) / (2 v), seconds (WXA-REQ-023)."""
+    return (SQRT2 * d + d) / (2.0 * speed_mps)
+
+
+def format_result(path: list[list[float]], nodes: list[list[int]], n_planned: int,
+                  turns: list[int], cost: float, through: bool, expanded: int,
+                  n: int, d: float, dt: float) -> dict[str, Any]:
+    """The result JSON shared by both engines."""
+    return {
+        "status": "ok",
+        "path": path,
+        "path_nodes": nodes,
+        "planned": path[1:1 + n_planned],
+        "waypoints": [path[i] for i in turns],
+        "cost": cost,
+        "through_weather": through,
+        "expanded": expanded,
+        "grid": {"n": n, "spacing_m": d, "dt_s": dt},
+    }
+
+
+def error_result(err: WxaError) -> dict[str, Any]:
+    return {"status": err.code, "message": str(err)}
+
+
+def plan_problem(p: Problem) -> dict[str, Any]:
+    plan = astar(p)
+    path = [list(p.to_scenario_frame(c, r)) for c, r in plan.nodes]
+    return format_result(path, [[c, r] for c, r in plan.nodes], p.params.n_intent,
+                         turn_points(plan.nodes), plan.cost, plan.through_weather,
+                         plan.expanded, p.n, p.d, column_time(p.d, p.params.speed_mps))
+
+
+def plan(doc: Any, spec: PlannerSpec) -> dict[str, Any]:
+    """Plan one scenario with the reference engine; bad input raises WxaError."""
+    return plan_problem(prepare(parse_scenario(doc, spec), spec))
+
+
+__all__ = ["plan", "plan_problem", "format_result", "error_result", "turn_points", "column_time", "math"]

@@ -1,0 +1,90 @@
+"""The planner registry: one interface, four algorithms (thesis Table 3).
+
+Each entry maps a validated Problem to the result dict of
+spec.reference.format_result. What each algorithm supports follows Table 3:
+- forecasts ("address moving weather"): A*, RRT-A* and NLP use forecast
+  min(k, F) for the node k steps ahead; DQL was not trained for moving weather
+  and sees only the first weather set (its result is still judged, cost and
+  `through_weather`, against every forecast as A* judges it);
+- intent reporting: A*, RRT-A* and DQL report the first n_intent waypoints
+  (`planned`); NLP plans one waypoint per call, so `planned` holds that one.
+Heavy dependencies (scipy, the DQL policy) load on first use."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any, Callable
+
+from spec.core.params import DEFAULT_SPEC, PlannerSpec
+from spec.core.problem import Problem, prepare
+from spec.core.scenario import parse_scenario
+
+
+@dataclass(frozen=True)
+class PlannerInfo:
+    """One row of Table 3 and the function behind it."""
+
+    name: str
+    plan: Callable[[Problem], dict[str, Any]]
+    optimal: bool
+    standardization: str        # "inherent" or "optional"
+    moving_weather: bool        # uses the forecasts
+    intent_reporting: bool      # reports n_intent waypoints
+    complexity: str
+
+
+def _astar(p: Problem) -> dict[str, Any]:
+    from spec.core.result import plan_problem
+
+    return plan_problem(p)
+
+
+def _rrt_astar(p: Problem) -> dict[str, Any]:
+    from spec.planners.rrt_astar import plan_problem
+
+    return plan_problem(p)
+
+
+def _nlp(p: Problem) -> dict[str, Any]:
+    from spec.planners.nlp import plan_problem
+
+    res = plan_problem(p)
+    res["planned"] = res["path"][1:2]               # one waypoint per call (Table 3)
+    return res
+
+
+def _dql(p: Problem) -> dict[str, Any]:
+    from spec.planners.dql import plan_problem
+
+    return plan_problem(p)
+
+
+PLANNERS: dict[str, PlannerInfo] = {
+    "astar": PlannerInfo("astar", _astar, True, "inherent", True, True, "less"),
+    "rrt-astar": PlannerInfo("rrt-astar", _rrt_astar, True, "inherent", True, True, "moderate"),
+    "nlp": PlannerInfo("nlp", _nlp, False, "optional", True, False, "high"),
+    "dql": PlannerInfo("dql", _dql, False, "inherent", False, True, "very high"),
+}
+ALGORITHMS: tuple[str, ...] = tuple(PLANNERS)
+
+
+def planner(name: str) -> PlannerInfo:
+    if name not in PLANNERS:
+        raise ValueError(f"algorithm: {name!r} not one of {ALGORITHMS}")
+    return PLANNERS[name]
+
+
+def plan_problem(p: Problem, algorithm: str = "astar") -> dict[str, Any]:
+    """Plan a prepared Problem with the named algorithm."""
+    return planner(algorithm).plan(p)
+
+
+def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC) -> dict[str, Any]:
+    """Plan one scenario dict; bad input raises WxaError, as spec.reference.plan."""
+    info = planner(algorithm)
+    return info.plan(prepare(parse_scenario(doc, spec), spec))
+
+
+def static_weather(p: Problem) -> Problem:
+    """The problem as a planner without forecasts sees it: the first weather set only."""
+    return replace(p, forecasts=p.forecasts[:1])

@@ -1,0 +1,398 @@
+"""The closed loop (thesis Alg. 6 with §3.1.2 forecasts and §3.6 intent).
+
+Frame: everything runs in the leg's local metric frame (spec.sim.scenario);
+each replan sends the planner (a function given to `simulate`) a `local_m`
+scenario, so the C and the Python engine are driven identically and, as they
+agree bit for bit, fly the same trajectory.
+
+One run:
+
+1. t = 0 at the source, heading along the leg. The aircraft is taken to be
+   arriving along the leg: the first two scans are at t = -T (one step back
+   on the leg) and t = 0, and the first plan's `previous` is that point.
+2. The first plan's first N_intent waypoints are frozen and reported. The
+   active waypoint is the first frozen one.
+3. Every step of T seconds, with r = distance to the active waypoint:
+   - r < 3Tv, first time for this waypoint: scan 1;
+   - r < 2Tv: scan 2, the weather sets for the planner (forecast on: Alg. 7
+     from the two scans, 3 forecasts; off: scan 2 alone), a plan from the last
+     frozen waypoint (previous = the one before it), whose first new waypoint
+     is frozen and reported; the active waypoint is passed and the next frozen
+     one becomes active (N_intent waypoints stay frozen ahead). No plan once
+     the target is frozen.
+   - pure pursuit (eqs. 7–9): x += T v cos γ, y += T v sin γ,
+     γ += -T K v sin(δ) / r with δ = γ - (bearing of the active waypoint),
+     wrapped to (-π, π]; the turn in one step is limited to |δ| (with
+     TKv/r > 1 the discrete law would turn past the line of sight).
+   - with the target active and r <= vT the aircraft flies straight to it: done.
+4. Forecast horizons (N_t real, §3.1.2): the planner evaluates the node k
+   columns ahead of its start against forecast k, reached k·ΔT after the start
+   node. The forecast therefore extrapolates from scan 2's data time to
+   (now - data time) + ETA(start node) + k·ΔT, ETA along the frozen chain.
+   Velocities come from the two scans' data times; when those are equal (a
+   ground snapshot seen twice) nothing is known of motion and the cells are
+   kept where they are. So are radar cells cut by the coverage's edge (their
+   centroids move with the coverage).
+5. Sweep (sim.sweep, default on): the planner checks the move into column k
+   against set k alone, i.e. where a cell is when the end node is reached, so
+   an aircraft passing just behind a cell that moves off its segment would be
+   missed; set k is widened to the hull of the cell at the start and at the
+   end of that move (forecasts at h - ΔT and h), which holds the cell at every
+   moment of the move.
+6. Defaults: T = min(20 s, d / 6v), checked against 5Tv < d so that each
+   waypoint's 3Tv and 2Tv bands are crossed once, one step each; K = 8. With
+   K = 3 the law turns so slowly after a 90° switch (K v / r at r ≈ d) that
+   the track strays up to 6 km from the plan, which is what caught the
+   aircraft in 5 of the 100 §4.11 runs with forecasts; with K = 8 the track
+   stays within about 1.5 km of the plan (fly-by corners) and the fastest
+   turn on the §4.11 grid is about the standard rate (3°/s).
+7. Radar: the planner's half-plane rule (DESIGN §6) is on when sim.radar_rule
+   is; each newly frozen waypoint is checked against the coverage of the scan
+   it was planned from ("blind" when the radar could not see it).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from spec.core.frame import LegFrame
+from spec.core.params import SPECS
+from spec.core.problem import grid_side
+from spec.core.result import column_time
+from spec.sim.sensors import Radar, Scan, make_sensor
+from spec.sim.metrics import Metrics, heading_changes, max_track_error
+from spec.core.constants import KMH_TO_MPS
+from spec.sim.scenario import SimScenario
+from spec.sim.weather import convex_clean, fit_vertices
+
+Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Waypoint:
+    node: tuple[int, int]       # (col, row) of the leg's grid
+    xy: Point                   # local frame, m
+
+
+@dataclass
+class PlanRecord:
+    t_s: float
+    aircraft: Point
+    heading: float
+    start: Waypoint
+    previous: Point
+    path: np.ndarray            # (k, 2) local, start .. target
+    path_nodes: list[tuple[int, int]]
+    weather_sets: list[list[np.ndarray]]
+    scan: Scan                  # scan 2 (the plan's weather)
+    scan1: Scan
+    eta_start_s: float          # when the plan's start node is reached, from t_s
+    new_waypoints: list[Waypoint]
+    blind: bool | None          # radar: was a new waypoint outside the coverage?
+    plan_time_s: float
+    through_weather: bool
+
+
+@dataclass
+class IntentEntry:
+    order: int
+    waypoint: Waypoint
+    frozen_at_s: float
+    reported_ahead_s: float     # ETA along the frozen chain when reported
+    reached_at_s: float | None = None
+
+
+@dataclass
+class SimResult:
+    scenario: SimScenario
+    engine: str
+    status: str                 # "arrived" | "timeout"
+    step_s: float
+    times: np.ndarray
+    track: np.ndarray           # (N, 2) local
+    headings: np.ndarray
+    plans: list[PlanRecord]
+    intent: list[IntentEntry]
+    flown_waypoints: list[Waypoint]
+    metrics: Metrics
+    grid: dict[str, Any]
+    leg: LegFrame
+    blind_waypoints: int = 0
+    summary: dict[str, Any] = field(default_factory=dict)
+    algorithm: str = "astar"
+
+
+def wrap_pi(a: float) -> float:
+    """Angle in (-π, π]."""
+    a = math.fmod(a, 2.0 * math.pi)
+    if a <= -math.pi:
+        a += 2.0 * math.pi
+    elif a > math.pi:
+        a -= 2.0 * math.pi
+    return a
+
+
+def pursuit_step(pos: Point, gamma: float, wp: Point, v: float, T: float, K: float) -> tuple[Point, float]:
+    """One step of eqs. 7–9 (turn limited to the line-of-sight error)."""
+    rx, ry = wp[0] - pos[0], wp[1] - pos[1]
+    r = math.hypot(rx, ry)
+    delta = wrap_pi(gamma - math.atan2(ry, rx))
+    dg = -T * K * v * math.sin(delta) / r if r > 0.0 else 0.0
+    if abs(dg) > abs(delta):
+        dg = -delta
+    new = (pos[0] + T * v * math.cos(gamma), pos[1] + T * v * math.sin(gamma))
+    return new, gamma + dg
+
+
+def leg_grid(scn: SimScenario) -> dict[str, Any]:
+    """The planner's grid for the scenario's leg: n, spacing d, column time ΔT (DESIGN §3, §7)."""
+    spec = SPECS[scn.config.spec]
+    leg = LegFrame.between(scn.source, scn.target)
+    d_corr = float(scn.params.get("d_corr_m", spec.d_corr_m))
+    n = grid_side(leg.length, d_corr, spec)
+    if n is None:
+        raise ValueError(f"target: the leg of {leg.length:.0f} m needs a grid larger than spec {spec.name!r} allows")
+    d = leg.length / float(n - 1)
+    return {"n": n, "spacing_m": d, "dt_s": column_time(d, scn.speed_mps)}
+
+
+def default_step(grid: dict[str, Any], speed_mps: float) -> float:
+    """T = min(20 s, d / (6 v)): the 3Tv and 2Tv bands then lie within one waypoint spacing."""
+    return min(20.0, grid["spacing_m"] / (6.0 * speed_mps))
+
+
+PlanFn = Callable[[dict[str, Any]], dict[str, Any]]
+"""A planner: plan-scenario dict (frame local_m) -> result dict (spec.core.result.format_result)."""
+ForecastFn = Callable[..., list[list[np.ndarray]]]
+"""A forecaster with the signature of spec.core.forecast.forecast (Alg. 7)."""
+
+
+class _Loop:
+    def __init__(self, scn: SimScenario, planner: PlanFn, forecaster: ForecastFn) -> None:
+        self.scn, self.cfg = scn, scn.config
+        self.plan_fn, self.forecast_fn = planner, forecaster
+        self.grid = leg_grid(scn)
+        self.v, self.K = scn.speed_mps, scn.config.gain_k
+        self.T = scn.config.step_s if scn.config.step_s is not None else default_step(self.grid, self.v)
+        d = self.grid["spacing_m"]
+        if not 5.0 * self.T * self.v < d:
+            raise ValueError(f"sim.step_s: 5·T·v = {5.0 * self.T * self.v:.0f} m must be below the grid spacing "
+                             f"{d:.0f} m (T < {d / (5.0 * self.v):.1f} s at this speed)")
+        self.leg = LegFrame.between(scn.source, scn.target)
+        self.sensor = make_sensor(self.cfg.sensor, scn.cells, radar_range_m=self.cfg.radar_range_km * 1000.0,
+                                  radar_half_angle_deg=self.cfg.radar_half_angle_deg,
+                                  ground_period_s=self.cfg.ground_period_s, ground_phase_s=self.cfg.ground_phase_s)
+        self.radar_rule = self.cfg.sensor == "radar" and self.cfg.radar_rule
+        self.plans: list[PlanRecord] = []
+        self.intent: list[IntentEntry] = []
+
+    def _doc(self, start: Point, previous: Point, sets: list[list[np.ndarray]]) -> dict[str, Any]:
+        spec = SPECS[self.cfg.spec]
+        for k, cells in enumerate(sets):
+            if len(cells) > spec.max_cells:
+                raise ValueError(f"weather: {len(cells)} cells in weather set {k}, spec {spec.name!r} "
+                                 f"plans with at most {spec.max_cells}")
+        # radar clipping and sweeping add vertices: refit (outward) to the spec's limit
+        sets = [[r if len(r) <= spec.max_vertices else fit_vertices(r, spec.max_vertices) for r in cells]
+                for cells in sets]
+        params = dict(self.scn.params)
+        params["n_intent"] = self.cfg.n_intent
+        params["radar_rule"] = self.radar_rule
+        return {
+            "frame": "local_m",
+            "source": [self.scn.source[0], self.scn.source[1]],
+            "target": [self.scn.target[0], self.scn.target[1]],
+            "speed_kt": self.scn.speed_kt,
+            "params": params,
+            "active": [start[0], start[1]],
+            "previous": [previous[0], previous[1]],
+            "forecasts": [[{"x": [float(v) for v in r[:, 0]], "y": [float(v) for v in r[:, 1]]} for r in s]
+                          for s in sets],
+        }
+
+    def weather_sets(self, s1: Scan, s2: Scan, now: float, eta_start: float, dt_col: float) -> list[list[np.ndarray]]:
+        if not self.cfg.forecast:
+            return [list(s2.cells)]
+        lead = (now - s2.data_time_s) + eta_start
+        gap = s2.data_time_s - s1.data_time_s
+        # Velocities come from whole cells only: a cell cut by the radar's coverage
+        # (in either scan) is kept where it is, like a cell without a partner.
+        earlier = [c for i, c in enumerate(s1.cells) if not s1.is_partial(i)] if gap > 0.0 else []
+        whole = [c for i, c in enumerate(s2.cells) if not s2.is_partial(i)]
+        kept = [c for i, c in enumerate(s2.cells) if s2.is_partial(i)]
+        gap = gap if gap > 0.0 else 1.0
+        gate = self.cfg.gate_kmh * KMH_TO_MPS
+        # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
+        lim = SPECS[self.cfg.spec].max_vertices
+        earlier = [r if len(r) <= lim else fit_vertices(r, lim) for r in earlier]
+        whole = [r if len(r) <= lim else fit_vertices(r, lim) for r in whole]
+        sets = self.forecast_fn(earlier, whole, gap, dt_col, n=3, lead_s=lead, gate_mps=gate)
+        if self.cfg.sweep:
+            # The planner tests the move into column k against set k only, i.e. where the
+            # cell is when the end node is reached; a cell moving off the segment meanwhile
+            # is missed. Set k is therefore widened to the hull of the cell's positions at
+            # the start and the end of that move (it holds the cell at every moment between).
+            before = self.forecast_fn(earlier, whole, gap, dt_col, n=1, lead_s=lead - dt_col, gate_mps=gate)[0]
+            swept = []
+            for cells in sets:
+                hulls = [convex_clean(np.vstack([a, b])) for a, b in zip(before, cells)]
+                swept.append([h for h in hulls if h is not None])
+                before = cells
+            sets = swept
+        return [cells + kept for cells in sets]
+
+    def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
+             s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
+        sets = self.weather_sets(s1, s2, t, eta_start, self.grid["dt_s"])
+        t0 = time.perf_counter()
+        res = self.plan_fn(self._doc(start.xy, previous, sets))
+        elapsed = time.perf_counter() - t0
+        if res["grid"] != self.grid:
+            raise AssertionError(f"planner grid {res['grid']} differs from the simulator's {self.grid}")
+        nodes = [(int(c), int(r)) for c, r in res["path_nodes"]]
+        path = np.array(res["path"], dtype=np.float64)
+        new = [Waypoint(nodes[i], (float(path[i, 0]), float(path[i, 1]))) for i in range(1, min(1 + count, len(nodes)))]
+        blind = None
+        if isinstance(self.sensor, Radar):
+            blind = any(not self.sensor.sees(w.xy, pos, gamma) for w in new)
+        rec = PlanRecord(t, pos, gamma, start, previous, path, nodes, sets, s2, s1, eta_start, new, blind, elapsed,
+                         bool(res["through_weather"]))
+        self.plans.append(rec)
+        return rec
+
+
+def _eta(pos: Point, chain: list[Waypoint], v: float) -> list[float]:
+    """ETA (s) of each waypoint of the chain, flying pos -> chain[0] -> chain[1] ..."""
+    out, d, p = [], 0.0, pos
+    for w in chain:
+        d += math.hypot(w.xy[0] - p[0], w.xy[1] - p[1])
+        out.append(d / v)
+        p = w.xy
+    return out
+
+
+def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
+             progress: Callable[[float], None] | None = None, engine: str = "", algorithm: str = "") -> SimResult:
+    """Fly one scenario in closed loop with the given planner and forecaster; see the module docstring.
+
+    `engine` and `algorithm` only label the result; pywrap.simulate builds planner and
+    forecaster for an engine (c | python) and an algorithm of spec.planners."""
+    cfg = scn.config
+    loop = _Loop(scn, planner, forecaster)
+    v, T, K = loop.v, loop.T, loop.K
+    leg = loop.leg
+    S, G = scn.source, scn.target
+    gamma = math.atan2(leg.uy, leg.ux)
+    back = (S[0] - leg.ux * v * T, S[1] - leg.uy * v * T)
+    N = cfg.n_intent
+    metrics = Metrics(scn.cells, leg, float(scn.params.get("d_corr_m", SPECS[cfg.spec].d_corr_m)), v)
+    max_time = cfg.max_time_s if cfg.max_time_s is not None else 3.0 * leg.length / v + 3600.0
+
+    n_grid = int(loop.grid["n"])
+    src = Waypoint((0, (n_grid - 1) // 2), S)
+    s1 = loop.sensor.scan(-T, back, gamma)
+    s2 = loop.sensor.scan(0.0, S, gamma)
+    first = loop.plan(0.0, S, gamma, src, back, s1, s2, 0.0, N)
+    frozen: list[Waypoint] = list(first.new_waypoints)
+    for w, eta in zip(frozen, _eta(S, frozen, v)):
+        loop.intent.append(IntentEntry(len(loop.intent) + 1, w, 0.0, eta))
+    flown = [src]
+    pos, t = S, 0.0
+    times, track, heads = [t], [pos], [gamma]
+    scan1: Scan | None = None
+    status = "timeout"
+
+    def is_target(w: Waypoint) -> bool:
+        return w.node[0] == n_grid - 1
+
+    def reach(w: Waypoint, when: float) -> None:
+        for e in loop.intent:
+            if e.waypoint == w and e.reached_at_s is None:
+                e.reached_at_s = when
+        flown.append(w)
+
+    while t <= max_time:
+        active = frozen[0]
+        r = math.hypot(active.xy[0] - pos[0], active.xy[1] - pos[1])
+        if is_target(active) and r <= v * T:
+            metrics.step(t, pos, active.xy, r / v)
+            t += r / v
+            pos = active.xy
+            times.append(t)
+            track.append(pos)
+            heads.append(gamma)
+            reach(active, t)
+            status = "arrived"
+            break
+        if scan1 is None and r < 3.0 * T * v:
+            scan1 = loop.sensor.scan(t, pos, gamma)
+        if r < 2.0 * T * v and not is_target(active):
+            scan2 = loop.sensor.scan(t, pos, gamma)
+            if not is_target(frozen[-1]):
+                prev = frozen[-2].xy if len(frozen) >= 2 else flown[-1].xy
+                eta_start = _eta(pos, frozen, v)[-1]
+                rec = loop.plan(t, pos, gamma, frozen[-1], prev, scan1 or scan2, scan2, eta_start, 1)
+                for w in rec.new_waypoints:
+                    frozen.append(w)
+                    loop.intent.append(IntentEntry(len(loop.intent) + 1, w, t, _eta(pos, frozen, v)[-1]))
+            reach(frozen.pop(0), t)
+            scan1 = None
+            continue
+        new_pos, gamma = pursuit_step(pos, gamma, active.xy, v, T, K)
+        metrics.step(t, pos, new_pos, T)
+        pos, t = new_pos, t + T
+        times.append(t)
+        track.append(pos)
+        heads.append(gamma)
+        if progress is not None:
+            progress(min(1.0, max(0.0, leg.to_leg(*pos)[1] / leg.length)))
+
+    res = SimResult(scn, engine, status, T, np.array(times), np.array(track), np.array(heads), loop.plans,
+                    loop.intent, flown, metrics, loop.grid, leg)
+    res.blind_waypoints = sum(1 for p in loop.plans if p.blind)
+    res.algorithm = algorithm
+    res.summary = summarize(res)
+    return res
+
+
+def summarize(res: SimResult) -> dict[str, Any]:
+    """The run's metrics as a JSON-ready dict (positions in the scenario's frame)."""
+    m = res.metrics
+    scn = res.scenario
+    times = [p.plan_time_s for p in res.plans]
+    direct = res.leg.length
+    return {
+        "status": res.status,
+        "engine": res.engine,
+        "algorithm": res.algorithm,
+        "sensor": scn.config.sensor,
+        "forecast": scn.config.forecast,
+        "n_intent": scn.config.n_intent,
+        "step_s": res.step_s,
+        "flight_time_s": float(res.times[-1]),
+        "time_in_weather_s": m.time_in_weather_s,
+        "distance_in_weather_m": m.distance_in_weather_m,
+        "cell_entries": len(m.entries),
+        "entries": [{"cell": e.cell, "t_s": float(e.t_s), "at": list(scn.to_output(e.pos))} for e in m.entries],
+        "max_corridor_violation_m": m.max_corridor_violation_m,
+        "corridor_violation_m2": m.corridor_violation_m2,
+        "path_length_m": m.flown_m,
+        "direct_leg_m": direct,
+        "path_ratio": m.flown_m / direct,
+        "heading_changes": heading_changes([w.node for w in res.flown_waypoints]),
+        "max_track_error_m": max_track_error(res.track, np.array([w.xy for w in res.flown_waypoints])),
+        "plans": len(res.plans),
+        "plan_time_s": {"mean": sum(times) / len(times), "max": max(times), "per_call": times},
+        "blind_waypoints": res.blind_waypoints if scn.config.sensor == "radar" else None,
+        "grid": res.grid,
+        "intent": [{"order": e.order, "node": list(e.waypoint.node), "at": list(scn.to_output(e.waypoint.xy)),
+                    "frozen_at_s": e.frozen_at_s, "reported_ahead_s": e.reported_ahead_s,
+                    "reached_at_s": e.reached_at_s} for e in res.intent],
+        "flown_waypoints": [list(scn.to_output(w.xy)) for w in res.flown_waypoints],
+    }

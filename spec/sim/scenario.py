@@ -1,0 +1,246 @@
+"""The `wxavoid simulate` scenario JSON -> SimScenario.
+
+    {
+      "source": [lon, lat], "target": [lon, lat], "speed_kt": 180,
+      "frame": "geo" | "local_m",              (optional; local_m: metres, cells in x/y)
+      "params": {...},                          (planner parameters, as for `plan`)
+      "weather": [cell, ...],                   (the true weather), and/or
+      "weather_xml": "snapshot.xml",            (a static snapshot, path relative to the file)
+      "forecasts": [[cell, ...]],               (a `plan` scenario: its first set, static)
+      "sim": {...}                              (SimConfig fields, all optional)
+    }
+    cell = {"lon": [...], "lat": [...]}  or  {"x": [...], "y": [...]}
+           or {"circle": {"centre": [lon, lat], "radius_km": 27.15, "vertices": 24}}
+           plus optional "velocity_kmh": [east, north], "at_s" (when the geometry
+           holds, default 0), "t_on_s", "t_off_s" (when the cell exists), "name".
+
+Everything is simulated in the leg's local frame: the planner's own spherical
+AEQD centred at the great-circle midpoint of source and target (metres, x east,
+y north at the centre). Velocities are taken along those axes."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from spec.core.constants import GATE_MPS, KMH_TO_MPS
+from spec.core.errors import WxaError
+from spec.core.frame import Aeqd
+from spec.core.params import KT_TO_MPS, SPECS
+from spec.sim.sensors import SENSORS
+from spec.sim.weather import MovingCell, circle_ring, make_moving_cell
+from spec.sim.weather_xml import read_weather_xml
+
+_TOP_KEYS = {"source", "target", "speed_kt", "frame", "params", "weather", "weather_xml", "forecasts", "sim",
+             "name", "description"}
+_CELL_KEYS = {"lon", "lat", "x", "y", "circle", "velocity_kmh", "at_s", "t_on_s", "t_off_s", "name"}
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Closed-loop settings (sim block of the scenario; CLI flags override)."""
+
+    sensor: str = "truth"
+    forecast: bool = True
+    n_intent: int = 1
+    step_s: float | None = None      # T: guidance step and scan spacing; None: min(20 s, d / 6v)
+    gain_k: float = 8.0              # K > 2 (eq. 9); 8: flies within ~1.5 km of the plan, turns near standard rate
+    radar_range_km: float = 60.0
+    radar_half_angle_deg: float = 60.0
+    radar_rule: bool = True          # the half-plane rule, with radar data only
+    ground_period_s: float = 900.0
+    ground_phase_s: float = 0.0
+    sweep: bool = True               # forecast k covers the cell's motion during the move into column k
+    gate_kmh: float = GATE_MPS / KMH_TO_MPS  # forecast matching gate, km/h (144)
+    max_time_s: float | None = None  # default: 3 x direct-leg time + 1 h
+    spec: str = "default"
+
+    def validated(self) -> "SimConfig":
+        if self.sensor not in SENSORS:
+            raise _bad("sim.sensor", f"{self.sensor!r} not one of {SENSORS}")
+        if self.spec not in SPECS:
+            raise _bad("sim.spec", f"{self.spec!r} not one of {sorted(SPECS)}")
+        mx = SPECS[self.spec].max_intent
+        if isinstance(self.n_intent, bool) or not isinstance(self.n_intent, int) or not 1 <= self.n_intent <= mx:
+            raise _bad("sim.n_intent", f"{self.n_intent!r} outside 1..{mx} (integer)")
+        for name in ("forecast", "radar_rule", "sweep"):
+            if not isinstance(getattr(self, name), bool):
+                raise _bad(f"sim.{name}", "must be true or false")
+        if self.step_s is not None:
+            _real("sim.step_s", self.step_s, 0.1, 600.0)
+        checks = {"radar_range_km": (1.0, 1000.0), "radar_half_angle_deg": (1.0, 90.0),
+                  "ground_period_s": (1.0, 86400.0), "ground_phase_s": (-86400.0, 86400.0), "gate_kmh": (1.0, 1.0e4)}
+        for name, (lo, hi) in checks.items():
+            _real(f"sim.{name}", getattr(self, name), lo, hi)
+        _real("sim.gain_k", self.gain_k, 2.0, 100.0)
+        if not self.gain_k > 2.0:
+            raise _bad("sim.gain_k", "must be > 2 (eq. 6: the lateral acceleration then vanishes at the waypoint)")
+        if self.max_time_s is not None:
+            _real("sim.max_time_s", self.max_time_s, 1.0, 1.0e7)
+        return self
+
+
+@dataclass(frozen=True)
+class SimScenario:
+    frame: str
+    aeqd: Aeqd | None                     # None for local_m
+    source: tuple[float, float]           # local frame, m
+    target: tuple[float, float]
+    speed_kt: float
+    params: dict[str, Any]                # planner parameters
+    cells: tuple[MovingCell, ...]
+    config: SimConfig
+    name: str = ""
+    raw: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def speed_mps(self) -> float:
+        return self.speed_kt * KT_TO_MPS
+
+    def with_config(self, **kw: Any) -> "SimScenario":
+        """Override config fields (None values are ignored)."""
+        kw = {k: v for k, v in kw.items() if v is not None}
+        return replace(self, config=replace(self.config, **kw).validated())
+
+    def to_output(self, p: tuple[float, float]) -> tuple[float, float]:
+        """Local metres -> the scenario's frame (lon/lat, or metres)."""
+        return self.aeqd.inverse(p[0], p[1]) if self.aeqd is not None else (float(p[0]), float(p[1]))
+
+
+def _bad(fld: str, detail: str) -> WxaError:
+    return WxaError("bad_scenario", fld, detail)
+
+
+def _real(fld: str, v: Any, lo: float = -math.inf, hi: float = math.inf) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise _bad(fld, f"must be a number, got {type(v).__name__}")
+    x = float(v)
+    if not math.isfinite(x) or not lo <= x <= hi:
+        raise _bad(fld, f"{v!r} outside [{lo:g}, {hi:g}]")
+    return x
+
+
+def _pair(fld: str, v: Any) -> tuple[float, float]:
+    if not isinstance(v, (list, tuple)) or len(v) != 2:
+        raise _bad(fld, "must be a pair [x, y]")
+    return (_real(f"{fld}[0]", v[0]), _real(f"{fld}[1]", v[1]))
+
+
+def _cell(fld: str, c: Any, geo: bool, project: Any) -> MovingCell:
+    if not isinstance(c, dict):
+        raise _bad(fld, "must be an object")
+    unknown = set(c) - _CELL_KEYS
+    if unknown:
+        raise _bad(f"{fld}.{sorted(unknown)[0]}", f"unknown key (known: {', '.join(sorted(_CELL_KEYS))})")
+    keys = ("lon", "lat") if geo else ("x", "y")
+    if "circle" in c:
+        circ = c["circle"]
+        if not isinstance(circ, dict) or not {"centre", "radius_km"} <= set(circ) <= {"centre", "radius_km", "vertices"}:
+            raise _bad(f"{fld}.circle", 'must be {"centre": [..], "radius_km": r, "vertices": n (optional)}')
+        cx, cy = project(_pair(f"{fld}.circle.centre", circ["centre"]))
+        r = _real(f"{fld}.circle.radius_km", circ["radius_km"], 0.001, 1000.0) * 1000.0
+        nv = circ.get("vertices", 24)
+        if isinstance(nv, bool) or not isinstance(nv, int) or not 3 <= nv <= 64:
+            raise _bad(f"{fld}.circle.vertices", "must be an integer in 3..64")
+        ring = circle_ring(cx, cy, r, nv)
+    else:
+        if set(keys) & set(c) != set(keys):
+            raise _bad(fld, f"needs {list(keys)} (or a circle)")
+        xs, ys = c[keys[0]], c[keys[1]]
+        if not isinstance(xs, list) or not isinstance(ys, list) or len(xs) != len(ys):
+            raise _bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists of equal length")
+        ring = np.array([project((_real(f"{fld}.{keys[0]}[{i}]", a), _real(f"{fld}.{keys[1]}[{i}]", b)))
+                         for i, (a, b) in enumerate(zip(xs, ys))], dtype=np.float64).reshape(-1, 2)
+    vel = (0.0, 0.0)
+    if "velocity_kmh" in c:
+        ve, vn = _pair(f"{fld}.velocity_kmh", c["velocity_kmh"])
+        vel = (ve * KMH_TO_MPS, vn * KMH_TO_MPS)
+    at_s = _real(f"{fld}.at_s", c.get("at_s", 0.0))
+    t_on = _real(f"{fld}.t_on_s", c["t_on_s"]) if "t_on_s" in c else -math.inf
+    t_off = _real(f"{fld}.t_off_s", c["t_off_s"]) if "t_off_s" in c else math.inf
+    name = c.get("name", "")
+    if not isinstance(name, str):
+        raise _bad(f"{fld}.name", "must be a string")
+    try:
+        return make_moving_cell(fld, ring, vel, at_s, t_on, t_off, name)
+    except ValueError as exc:
+        raise _bad(fld, str(exc).split(": ", 1)[-1]) from None
+
+
+def parse_sim_scenario(doc: Any, base_dir: Path | None = None) -> SimScenario:
+    """Check a simulate scenario and return it (WxaError names the bad field)."""
+    if not isinstance(doc, dict):
+        raise _bad("scenario", "must be a JSON object")
+    unknown = set(doc) - _TOP_KEYS
+    if unknown:
+        raise _bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
+    for req in ("source", "target"):
+        if req not in doc:
+            raise _bad(req, "missing")
+    frame = doc.get("frame", "geo")
+    if frame not in ("geo", "local_m"):
+        raise _bad("frame", f"{frame!r} not one of ('geo', 'local_m')")
+    geo = frame == "geo"
+    src, dst = _pair("source", doc["source"]), _pair("target", doc["target"])
+    sim = doc.get("sim", {})
+    if not isinstance(sim, dict):
+        raise _bad("sim", "must be an object")
+    names = {f.name for f in fields(SimConfig)}
+    for k in sim:
+        if k not in names:
+            raise _bad(f"sim.{k}", f"unknown setting (known: {', '.join(sorted(names))})")
+    config = SimConfig(**sim).validated()
+    radius = SPECS[config.spec].earth_radius_m
+    aeqd = Aeqd.at_midpoint(src, dst, radius) if geo else None
+
+    def project(p: tuple[float, float]) -> tuple[float, float]:
+        return aeqd.forward(p[0], p[1]) if aeqd is not None else p
+
+    params = doc.get("params", {})
+    if not isinstance(params, dict):
+        raise _bad("params", "must be an object")
+    for k in ("n_intent", "radar_rule"):
+        if k in params:
+            raise _bad(f"params.{k}", f"set by the simulator: use sim.{k}")
+    speed_kt = _real("speed_kt", doc.get("speed_kt", SPECS[config.spec].speed_mps / KT_TO_MPS), 1.0, 1200.0)
+    cells: list[MovingCell] = []
+    weather = doc.get("weather", [])
+    if not isinstance(weather, list):
+        raise _bad("weather", "must be a list of cells")
+    cells += [_cell(f"weather[{i}]", c, geo, project) for i, c in enumerate(weather)]
+    if "forecasts" in doc:
+        fc = doc["forecasts"]
+        if not isinstance(fc, list) or not fc or not isinstance(fc[0], list):
+            raise _bad("forecasts", "must be a list of weather sets (the first is used, static)")
+        cells += [_cell(f"forecasts[0][{i}]", c, geo, project) for i, c in enumerate(fc[0])]
+    if "weather_xml" in doc:
+        if not geo:
+            raise _bad("weather_xml", "lon/lat snapshots need the geo frame")
+        path = doc["weather_xml"]
+        if not isinstance(path, str):
+            raise _bad("weather_xml", "must be a file name")
+        snap = read_weather_xml((base_dir or Path(".")) / path)
+        at = snap.time_s if snap.time_s is not None else 0.0
+        for i, poly in enumerate(snap.polygons):
+            ring = np.array([project(p) for p in zip(poly.lon, poly.lat)], dtype=np.float64)
+            try:
+                cells.append(make_moving_cell(f"weather_xml polygon {i}", ring, at_s=at))
+            except ValueError as exc:
+                raise _bad("weather_xml", str(exc)) from None
+    name = doc.get("name", "")
+    return SimScenario(frame, aeqd, project(src), project(dst), speed_kt, dict(params), tuple(cells),
+                       config, name if isinstance(name, str) else "", doc)
+
+
+def load_sim_scenario(path: str | Path) -> SimScenario:
+    p = Path(path)
+    try:
+        doc = json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise WxaError("bad_json", str(p), f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+    return parse_sim_scenario(doc, p.parent)

@@ -1,0 +1,94 @@
+"""The generator: deterministic, banner and trace comments, committed output
+current, spec errors fail generation, both spec sizes build."""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from codegen import codegen_version
+from codegen.generate import OUTPUTS, c_double, render, trace
+from spec.core.params import SPECS, PlannerSpec
+from spec.core.requirements import REQ_BY_ID
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("name", sorted(SPECS))
+def test_generation_is_deterministic_and_committed_files_are_current(name):
+    a, b = render(SPECS[name]), render(SPECS[name])
+    assert a == b
+    for f in OUTPUTS:
+        assert (ROOT / "c_core" / "generated" / name / f).read_text() == a[f], f"{name}/{f} is stale: run make"
+
+
+def test_every_file_starts_with_the_do_not_edit_banner():
+    spec = SPECS["default"]
+    for f, text in render(spec).items():
+        first = text.splitlines()[0]
+        assert first == f"/* generated from spec {spec.digest()} by codegen {codegen_version()} \u2014 do not edit */", f
+
+
+def test_every_c_function_carries_a_trace_comment_with_known_ids():
+    text = render(SPECS["default"])["wxa_planner.c"]
+    lines = text.splitlines()
+    defs = [i for i, l in enumerate(lines) if re.match(r"^(static )?[a-z_][a-z0-9_ *]*\b[a-z_0-9]+\(.*\)$", l) and not l.startswith("    ")]
+    assert len(defs) > 30
+    for i in defs:
+        assert lines[i - 1].startswith("/* Implements: WXA-REQ-"), lines[i]
+        for rid in re.findall(r"WXA-REQ-\d{3}", lines[i - 1]):
+            assert rid in REQ_BY_ID
+    assert set(REQ_BY_ID) <= set(re.findall(r"WXA-REQ-\d{3}", text))
+
+
+def test_exported_symbols_carry_the_prefix():
+    text = render(SPECS["default"])["wxa_planner.c"]
+    for m in re.finditer(r"^(?!static)[a-z_][a-z0-9_ *]*?\b([a-z_0-9]+)\(", text, re.M):
+        assert m.group(1).startswith("wxa_"), m.group(0)
+
+
+def test_the_spec_digest_changes_with_the_spec():
+    base = SPECS["default"]
+    other = dataclasses.replace(base, max_cells=base.max_cells + 1)
+    assert other.digest() != base.digest()
+    assert render(other)["wxa_config.h"] != render(base)["wxa_config.h"]
+
+
+@pytest.mark.parametrize("field,value", [
+    ("max_grid_side", 64), ("max_grid_side", 1), ("max_cells", 0), ("max_vertices", 2),
+    ("max_intent", 0), ("zeta_c", -0.1), ("epsilon", 0.0), ("w_obstacle", 1.0), ("d_corr_m", float("nan")),
+    ("active_tol_m", 0.0), ("name", "Bad Name"), ("obstacle_test", "polygon"), ("n_intent", 99),
+])
+def test_invalid_spec_raises_naming_the_field(field, value):
+    with pytest.raises(ValueError, match=field if field != "n_intent" else "n_intent"):
+        PlannerSpec(**{field: value})
+
+
+def test_constants_round_trip_exactly():
+    for v in (0.1, 1e6, 18520.0, 2 ** 0.5, 1e-300, 123456789.125):
+        assert float(c_double(v)) == v
+    with pytest.raises(ValueError):
+        c_double(float("inf"))
+    with pytest.raises(ValueError, match="unknown requirement"):
+        trace("WXA-REQ-999")
+
+
+def test_generator_cli_check_detects_drift(tmp_path):
+    out = tmp_path / "gen"
+    run = [sys.executable, "-m", "codegen.generate", "--spec", "small", "--out", str(out)]
+    assert subprocess.run(run, cwd=ROOT).returncode == 0
+    assert subprocess.run(run + ["--check"], cwd=ROOT).returncode == 0
+    (out / "wxa_planner.c").write_text("/* edited */\n")
+    assert subprocess.run(run + ["--check"], cwd=ROOT, capture_output=True).returncode == 1
+
+
+def test_spec_sizes_cover_real_use():
+    spec = SPECS["default"]
+    from spec.core.problem import grid_side
+    assert grid_side(1000e3, spec.d_corr_m, spec) is not None     # 1000 km legs at 10 NM
+    assert spec.max_vertices >= 37 and spec.max_cells >= 36         # 36-vertex hulls (+ closing), dozens of cells

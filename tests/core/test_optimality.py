@@ -1,0 +1,71 @@
+"""A* returns a minimum-cost forward path: brute force on small grids, and an
+independent (shapely, atan2) cost model agrees with the reported cost."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import assume, given, strategies as st
+
+import pywrap
+from spec import WxaError
+from spec.core.astar import astar, move_cost, weather_on_move, START
+from spec.core.params import SPECS
+from spec.core.problem import prepare
+from spec.core.scenario import parse_scenario
+from tests.support import oracle
+from tests.support.strategies import scenarios
+
+SPEC = SPECS["default"]
+
+
+def _problem(doc):
+    try:
+        return prepare(parse_scenario(doc, SPEC), SPEC)
+    except WxaError:
+        return None
+
+
+def _reference_path_cost(p, nodes):
+    total, heading = 0.0, START
+    for (c, r), (c2, r2) in zip(nodes, nodes[1:]):
+        dr = r2 - r
+        total += move_cost(p, c, r, heading, dr, weather_on_move(p, c, r, dr))
+        heading = dr + 1
+    return total
+
+
+@st.composite
+def small_grid_scenarios(draw):
+    doc = draw(scenarios(SPEC, max_cells=5, max_length_m=7.5 * 18520.0))
+    p = _problem({**doc, "forecasts": [[]], "params": {}})
+    assume(p is not None and p.n <= 9)
+    return doc
+
+
+@pytest.mark.req("WXA-REQ-012", "WXA-REQ-019", "WXA-REQ-020")
+@given(small_grid_scenarios())
+def test_astar_cost_is_the_brute_force_minimum(doc):
+    p = _problem(doc)
+    assume(p is not None)
+    plan = astar(p)
+    paths = list(oracle.all_forward_paths(p))
+    assert paths, "the target cone always holds a forward path"
+    best = min(_reference_path_cost(p, nodes) for nodes in paths)
+    assert math.isclose(plan.cost, best, rel_tol=1e-12)
+    # the C engine reports the same optimum
+    assert math.isclose(pywrap.plan(doc, engine="c")["cost"], best, rel_tol=1e-12)
+
+
+@pytest.mark.req("WXA-REQ-013", "WXA-REQ-014", "WXA-REQ-015", "WXA-REQ-017", "WXA-REQ-018", "WXA-REQ-019")
+@given(st.data())
+def test_reported_cost_matches_independent_cost_model(data):
+    doc = data.draw(scenarios(SPEC, max_cells=8))
+    p = _problem(doc)
+    assume(p is not None)
+    res = pywrap.plan(doc, engine="c")
+    nodes = [tuple(n) for n in res["path_nodes"]]
+    cost, hit = oracle.path_cost(p, nodes)
+    assert math.isclose(res["cost"], cost, rel_tol=1e-9)
+    assert res["through_weather"] == hit

@@ -1,0 +1,53 @@
+"""The evidence gates can fail: their decision functions on crafted inputs."""
+
+from __future__ import annotations
+
+import json
+
+from tests.evidence import coverage, misra, structure, trace
+from tests.evidence.common import ROOT
+
+
+def test_callgraph_cycle_and_stack_depth(tmp_path):
+    ci = tmp_path / "x.ci"
+    ci.write_text("\n".join([
+        'node: { title: "f.c:a" label: "a\\nf.c:1:1\\n100 bytes (static)" }',
+        'node: { title: "f.c:b" label: "b\\nf.c:2:1\\n40 bytes (static)" }',
+        'node: { title: "sin" label: "sin\\nmath.h:1:1" shape : ellipse }',
+        'edge: { sourcename: "f.c:a" targetname: "f.c:b" label: "" }',
+        'edge: { sourcename: "f.c:b" targetname: "sin" label: "" }',
+    ]))
+    frames, edges = structure.parse_callgraph(ci)
+    assert structure.find_cycle(edges) is None
+    depth, path = structure.worst_stack("a", frames, edges)
+    assert depth == 100 + 40 + structure.EXTERNAL_STACK_ALLOWANCE and path == ["a", "b", "sin"]
+    edges["sin"] = {"a"}
+    assert structure.find_cycle(edges) is not None
+
+
+def test_misra_finding_needs_register_entry_and_tag():
+    devs = {d["id"]: d for d in misra.load_register()}
+    src = ROOT / "c_core" / "generated" / "default" / "wxa_planner.c"
+    lines = src.read_text().splitlines()
+    api = next(i for i, l in enumerate(lines, 1) if l.startswith("wxa_status_t wxa_plan("))
+    static = next(i for i, l in enumerate(lines, 1) if l.startswith("static double orient("))
+    rel = str(src.relative_to(ROOT))
+    assert misra.covered((rel, api, "misra-c2012-8.7", ""), devs) == "DEV-001"
+    assert misra.covered((rel, api, "misra-c2012-10.4", ""), devs) is None      # tag, but not for this rule
+    assert misra.covered((rel, static, "misra-c2012-8.7", ""), devs) is None    # no tag there
+
+
+def test_coverage_items_need_a_matching_justification():
+    just = json.loads(coverage.JUST.read_text())["items"]
+    item = {"kind": "line", "function": "aeqd_inverse", "code": "arg = 1.0;"}
+    assert coverage.justify(item, just)
+    assert coverage.justify({**item, "kind": "mcdc"}, just) is None
+    assert coverage.justify({"kind": "line", "function": "astar", "code": "st = WXA_OK;"}, just) is None
+
+
+def test_trace_finds_functions_and_tags(tmp_path):
+    c = tmp_path / "x.c"
+    c.write_text("/* Implements: WXA-REQ-001 */\nstatic int f(void)\n{\n}\nstatic int g(int a)\n{\n}\n")
+    assert trace.c_functions(c) == {"f": ["WXA-REQ-001"], "g": []}
+    tags = trace.pytest_tags(ROOT / "tests")
+    assert "tests/core/test_boundaries.py::test_null_pointers_answer_null_pointer_and_touch_nothing" in tags["WXA-REQ-001"]
