@@ -17,7 +17,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -114,7 +114,11 @@ test-c: generate
 test-py: all $(if $(HAVE_CLANG),wrap-clang)
 	$(VPY) -m pytest -q -p no:cacheprovider
 
-test: check-generated test-c fms-example test-py
+# Layering contracts of pyproject.toml (spec.core independent, spec never imports pywrap, no cycles).
+lint-imports: $(STAMP)
+	$(VENV)/bin/lint-imports --no-cache
+
+test: check-generated lint-imports test-c fms-example test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60

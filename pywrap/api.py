@@ -6,7 +6,6 @@ import threading
 from typing import Any
 
 from spec.core.constants import GATE_MPS
-from spec.core.errors import WxaError
 from spec.core.params import SPECS
 from spec.core.problem import prepare
 from spec.core.result import plan_problem

@@ -23,8 +23,7 @@ from dataclasses import replace
 from typing import Any, Callable
 
 from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import Problem, prepare
-from spec.core.scenario import parse_scenario
+from spec.core.problem import Problem, problem_of
 
 D_CORR = 18520.0
 LEG_M = 20.0 * D_CORR
@@ -49,7 +48,7 @@ def case(i: int, n_cases: int = 10, vertices: int = 24) -> dict[str, Any]:
 
 
 def problem(doc: dict[str, Any]) -> Problem:
-    return prepare(parse_scenario(doc, DEFAULT_SPEC), DEFAULT_SPEC)
+    return problem_of(doc, DEFAULT_SPEC)
 
 
 def best_time(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
@@ -86,7 +85,7 @@ def planners(solver: str, n_ext: int = 5) -> dict[str, Callable[[Problem], dict[
     opts = nlp.NlpOptions(n_ext=n_ext, solver=solver)
     return {"astar": reference.plan_problem, "rrt-astar": rrt_astar.plan_problem,
             "astar/wp": per_waypoint(reference.plan_problem), "rrt-astar/wp": per_waypoint(rrt_astar.plan_problem),
-            "nlp": lambda p: nlp.plan_problem(p, opts)}
+            "nlp": lambda p: nlp.plan_problem(p, opts=opts)}
 
 
 def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool) -> dict[str, Any]:
@@ -121,7 +120,7 @@ def next_sweep(n_cases: int, next_max: int, solver: str) -> dict[str, Any]:
     means = []
     for k in range(1, next_max + 1):
         opts = nlp.NlpOptions(n_ext=k, solver=solver)
-        ts = [best_time(lambda: nlp.plan_problem(p, opts), 1)[0] for p in probs]
+        ts = [best_time(lambda: nlp.plan_problem(p, opts=opts), 1)[0] for p in probs]
         means.append(statistics.fmean(ts))
     return {"n_ext": list(range(1, next_max + 1)), "means": means, "ratios": [m / means[0] for m in means],
             "solver": solver}

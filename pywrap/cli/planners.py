@@ -46,7 +46,7 @@ def plot_training(log: Any, path: str, title: str) -> None:
 
     fig, ax = plt.subplots(3, 1, figsize=(7.0, 8.0), sharex=True)
     for a, ys, label in zip(ax, (log.batch_q, log.batch_error, log.mean_reward),
-                            ("mean max Q of the batch", "batch error E", f"mean reward per move")):
+                            ("mean max Q of the batch", "batch error E", "mean reward per move")):
         a.plot(log.moves, ys, lw=0.8)
         a.set_ylabel(label)
         a.grid(alpha=0.3)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from spec.core.constants import SQRT2, TWIST
 from spec.core.cells import point_in_cell, segment_touches_cell
-from spec.core.problem import Problem
+from spec.core.problem import Problem, in_target_cone
 
 START = 3
 
@@ -29,15 +29,25 @@ def state_id(p: Problem, col: int, row: int, heading: int) -> int:
     return (col * p.n + row) * 4 + heading
 
 
-def first_move_twist(p: Problem, dr: int) -> float:
-    """sin(theta/2) between previous->active and the move (dr, 1), via cos(theta)."""
-    if p.vh is None:
-        return 0.0
-    vx, vy = p.vh
-    mlen = SQRT2 if dr != 0 else 1.0
-    c = (vx * float(dr) + vy) / (math.sqrt(vx * vx + vy * vy) * mlen)
+def twist(ix: float, iy: float, mx: float, my: float) -> float:
+    """sin(θ/2), θ the turn from direction (ix, iy) to the move (mx, my), via cos θ (DESIGN §4).
+    The one twist formula: A*'s first move and every off-grid planner use it."""
+    c = (ix * mx + iy * my) / (math.sqrt(ix * ix + iy * iy) * math.sqrt(mx * mx + my * my))
     c = min(1.0, max(-1.0, c))
     return math.sqrt((1.0 - c) * 0.5)
+
+
+def first_move_twist(p: Problem, dr: int) -> float:
+    """Twist between previous->active and the move (dr, 1); 0 without a previous waypoint.
+    (sqrt(dr² + 1) is 1 or exactly SQRT2, as the C computes it.)"""
+    if p.vh is None:
+        return 0.0
+    return twist(p.vh[0], p.vh[1], float(dr), 1.0)
+
+
+def weather_set(p: Problem, k: int) -> tuple:
+    """The weather set in force k columns after the active node: forecast min(k, F), 1-based (DESIGN §7)."""
+    return p.forecasts[min(k, len(p.forecasts)) - 1]
 
 
 def in_radar_shadow(p: Problem, x: float, y: float) -> bool:
@@ -57,7 +67,7 @@ def weather_on_move(p: Problem, col: int, row: int, dr: int) -> bool:
 
 def weather_between(p: Problem, k: int, ax: float, ay: float, bx: float, by: float) -> bool:
     """Obstacle test of the move a -> b against weather set min(k, F) (WXA-REQ-015, -016, -018)."""
-    for cell in p.forecasts[min(k, len(p.forecasts)) - 1]:
+    for cell in weather_set(p, k):
         if cell.area < p.params.a_wmin_m2:              # WXA-REQ-016
             continue
         if p.params.obstacle_test == "node":
@@ -68,14 +78,20 @@ def weather_between(p: Problem, k: int, ax: float, ay: float, bx: float, by: flo
     return False
 
 
-def move_cost(p: Problem, col: int, row: int, heading: int, dr: int, weather: bool) -> float:
-    """WXA-REQ-019: obst * (1 + zeta_c*corr + zeta_t*twist) * length."""
-    bx, by = p.node_xy(col + 1, row + dr)
+def edge_cost(p: Problem, weather: bool, bx: float, by: float, turn: float, length: float) -> float:
+    """WXA-REQ-019, the one edge-cost formula: obst · (1 + ζc·corr + ζt·twist) · length for a move
+    ending at b (leg frame, m); obst = W on weather or in the radar shadow, corr = |x_b| / d_corr."""
     obst = p.params.w_obstacle if weather or in_radar_shadow(p, bx, by) else 1.0
     corr = abs(bx) / p.params.d_corr_m
-    twist = first_move_twist(p, dr) if heading == START else TWIST[abs(dr - (heading - 1))]
+    return obst * (1.0 + p.params.zeta_c * corr + p.params.zeta_t * turn) * length
+
+
+def move_cost(p: Problem, col: int, row: int, heading: int, dr: int, weather: bool) -> float:
+    """Cost of the grid move from (col, row) by dr, arrived with `heading`."""
+    bx, by = p.node_xy(col + 1, row + dr)
+    turn = first_move_twist(p, dr) if heading == START else TWIST[abs(dr - (heading - 1))]
     length = SQRT2 * p.d if dr != 0 else p.d
-    return obst * (1.0 + p.params.zeta_c * corr + p.params.zeta_t * twist) * length
+    return edge_cost(p, weather, bx, by, turn, length)
 
 
 def heuristic(p: Problem, col: int, row: int) -> float:
@@ -90,7 +106,7 @@ def successors(p: Problem, col: int, row: int) -> list[int]:
     out = []
     for dr in (-1, 0, 1):
         r, c = row + dr, col + 1
-        if 0 <= r <= p.n - 1 and abs(r - p.mid) <= p.n - 1 - c:      # c > n - 1 fails the cone test
+        if in_target_cone(p.n, float(r - p.mid), float(c)):      # c > n - 1 fails the cone test
             out.append(dr)
     return out
 

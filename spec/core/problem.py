@@ -10,7 +10,7 @@ from spec.core.cells import Cell, drop_closing_vertex, make_cell
 from spec.core.errors import WxaError
 from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import LOCAL_COORD_LIMIT_M, Params, PlannerSpec
-from spec.core.scenario import Scenario
+from spec.core.scenario import Scenario, parse_scenario
 
 
 @dataclass(frozen=True)
@@ -63,8 +63,21 @@ def grid_side(length: float, d_corr: float, spec: PlannerSpec) -> int | None:
     return n
 
 
-def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
-    """Validate a scenario (first error wins, WXA-REQ-026) and build the Problem."""
+@dataclass(frozen=True)
+class Frames:
+    """The projection (None for local_m) and the leg frame of one plan (C: frames_t)."""
+
+    aeqd: Aeqd | None
+    leg: LegFrame
+
+    def to_leg(self, p: tuple[float, float]) -> tuple[float, float]:
+        """Scenario frame (lon/lat or local m) -> leg frame, m."""
+        q = self.aeqd.forward(p[0], p[1]) if self.aeqd is not None else p
+        return self.leg.to_leg(*q)
+
+
+def validate_inputs(scn: Scenario, spec: PlannerSpec) -> Params:
+    """Parameters, weather-set count, leg points, cell counts and coordinates, in the C's order."""
     params = scn.params.validated()
     if not 1 <= len(scn.forecasts) <= spec.max_forecasts:
         raise WxaError("forecast_count", "forecasts", f"{len(scn.forecasts)} weather sets, allowed 1..{spec.max_forecasts}")
@@ -84,64 +97,99 @@ def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
                                f"{len(ring)} vertices, allowed {spec.max_vertices} (a closing vertex counts)")
             for i in range(len(ring)):
                 _check_point(f"forecasts[{k}][{c}].vertex[{i}]", (float(ring[i, 0]), float(ring[i, 1])), geo)
+    return params
 
-    aeqd = Aeqd.at_midpoint(scn.source, scn.target, spec.earth_radius_m) if geo else None
+
+def frames_init(scn: Scenario, spec: PlannerSpec) -> Frames:
+    """AEQD at the leg's great-circle midpoint (geo frame) and the leg frame (WXA-REQ-008, -009)."""
+    aeqd = Aeqd.at_midpoint(scn.source, scn.target, spec.earth_radius_m) if scn.frame == "geo" else None
 
     def local(p: tuple[float, float]) -> tuple[float, float]:
         return aeqd.forward(p[0], p[1]) if aeqd is not None else p
 
-    leg = LegFrame.between(local(scn.source), local(scn.target))
-    if leg.length == 0.0:
-        raise WxaError("degenerate_leg", "target", "coincides with source")
-    n = grid_side(leg.length, params.d_corr_m, spec)
-    if n is None:
-        raise WxaError("leg_too_long", "target", f"leg of {leg.length:.1f} m needs more than {spec.max_grid_side} nodes per side at d_corr = {params.d_corr_m} m")
-    d = leg.length / float(n - 1)
+    return Frames(aeqd, LegFrame.between(local(scn.source), local(scn.target)))
+
+
+def match_active(scn: Scenario, fr: Frames, n: int, d: float, spec: PlannerSpec) -> tuple[int, int]:
+    """(col, row) of the grid node the active point lies on, within active_tol_m (WXA-REQ-011)."""
     mid = (n - 1) // 2
+    if scn.active is None:
+        return 0, mid
+    ax, ay = fr.to_leg(scn.active)
+    fc = ay / d
+    fr_ = ax / d + float(mid)
+    hi = float(n) - 0.5
+    if not (-0.5 <= fc < hi and -0.5 <= fr_ < hi):
+        raise WxaError("active_off_grid", "active", "lies outside the leg's grid")
+    col0 = int(math.floor(fc + 0.5))      # <= n - 1: fc + 0.5 < n cannot round up to n
+    row0 = int(math.floor(fr_ + 0.5))
+    nx, ny = float(row0 - mid) * d, float(col0) * d
+    ex, ey = ax - nx, ay - ny
+    if ex * ex + ey * ey > spec.active_tol_m * spec.active_tol_m:
+        raise WxaError("active_off_grid", "active", f"no grid node within {spec.active_tol_m} m")
+    if not in_target_cone(n, float(row0 - mid), float(col0)):
+        raise WxaError("active_unreachable", "active", "the target cannot be reached by forward moves from this node")
+    return col0, row0
 
-    col0, row0 = 0, mid
-    if scn.active is not None:
-        ax, ay = leg.to_leg(*local(scn.active))
-        fc = ay / d
-        fr = ax / d + float(mid)
-        hi = float(n) - 0.5
-        if not (-0.5 <= fc < hi and -0.5 <= fr < hi):
-            raise WxaError("active_off_grid", "active", "lies outside the leg's grid")
-        col0 = int(math.floor(fc + 0.5))      # <= n - 1: fc + 0.5 < n cannot round up to n
-        row0 = int(math.floor(fr + 0.5))
-        nx, ny = float(row0 - mid) * d, float(col0) * d
-        ex, ey = ax - nx, ay - ny
-        if ex * ex + ey * ey > spec.active_tol_m * spec.active_tol_m:
-            raise WxaError("active_off_grid", "active", f"no grid node within {spec.active_tol_m} m")
-        if abs(row0 - mid) > n - 1 - col0:
-            raise WxaError("active_unreachable", "active", "the target cannot be reached by forward moves from this node")
 
+def in_target_cone(n: int, x: float, y: float, tol: float = 0.0) -> bool:
+    """On the leg's square and in the target cone, from which forward moves still reach the
+    target (WXA-REQ-012); x = lateral offset, y = column, both in node spacings; `tol`
+    for the off-grid planners' real-valued nodes (0 on the grid: exact for integers)."""
+    last = float(n - 1)
+    return y <= last + tol and abs(x) <= float((n - 1) // 2) + tol and abs(x) <= last - y + tol
+
+
+def prepare_previous(scn: Scenario, fr: Frames, params: Params, node: tuple[float, float],
+                     spec: PlannerSpec) -> tuple[bool, tuple[float, float] | None, tuple[float, float] | None]:
+    """(radar rule on, v_h = active - previous, q = previous + (1+ε) v_h), leg frame (WXA-REQ-013, -017, -024)."""
     radar = params.radar_rule if params.radar_rule is not None else scn.previous is not None
-    vh = q = None
     if radar and scn.previous is None:
         raise WxaError("previous_invalid", "params.radar_rule", "needs a previous waypoint")
-    if scn.previous is not None:
-        px, py = leg.to_leg(*local(scn.previous))
-        nx, ny = float(row0 - mid) * d, float(col0) * d
-        vh = (nx - px, ny - py)
-        if vh[0] * vh[0] + vh[1] * vh[1] <= spec.active_tol_m * spec.active_tol_m:
-            raise WxaError("previous_invalid", "previous", f"within {spec.active_tol_m} m of active: no incoming heading")
-        s = 1.0 + params.epsilon
-        q = (px + s * vh[0], py + s * vh[1])
+    if scn.previous is None:
+        return radar, None, None
+    px, py = fr.to_leg(scn.previous)
+    vh = (node[0] - px, node[1] - py)
+    if vh[0] * vh[0] + vh[1] * vh[1] <= spec.active_tol_m * spec.active_tol_m:
+        raise WxaError("previous_invalid", "previous", f"within {spec.active_tol_m} m of active: no incoming heading")
+    s = 1.0 + params.epsilon
+    return radar, vh, (px + s * vh[0], py + s * vh[1])
 
+
+def prepare_cells(scn: Scenario, fr: Frames) -> tuple[tuple[Cell, ...], ...]:
+    """Every cell projected to the leg frame, its shape checked (WXA-REQ-005, -006)."""
     sets = []
     for k, ws in enumerate(scn.forecasts):
         cells = []
         for c, ring in enumerate(ws):
-            pts = drop_closing_vertex([(float(x), float(y)) for x, y in ring])
-            xs, ys = [], []
-            for p in pts:
-                x, y = leg.to_leg(*local(p))
-                xs.append(x)
-                ys.append(y)
-            cell = make_cell(xs, ys)
+            pts = [fr.to_leg(p) for p in drop_closing_vertex([(float(x), float(y)) for x, y in ring])]
+            cell = make_cell([x for x, _ in pts], [y for _, y in pts])
             if isinstance(cell, str):
                 raise WxaError(cell, f"forecasts[{k}][{c}]", "is degenerate" if cell == "cell_degenerate" else "is not convex")
             cells.append(cell)
         sets.append(tuple(cells))
-    return Problem(n, d, col0, row0, tuple(sets), params, radar, vh, q, leg, aeqd)
+    return tuple(sets)
+
+
+def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
+    """Validate a scenario (first error wins, WXA-REQ-026) and build the Problem; the steps,
+    their names and their order are those of the C's wxa_plan."""
+    params = validate_inputs(scn, spec)
+    fr = frames_init(scn, spec)
+    if fr.leg.length == 0.0:
+        raise WxaError("degenerate_leg", "target", "coincides with source")
+    n = grid_side(fr.leg.length, params.d_corr_m, spec)
+    if n is None:
+        raise WxaError("leg_too_long", "target", f"leg of {fr.leg.length:.1f} m needs more than {spec.max_grid_side} "
+                       f"nodes per side at d_corr = {params.d_corr_m} m")
+    d = fr.leg.length / float(n - 1)
+    col0, row0 = match_active(scn, fr, n, d, spec)
+    node = (float(row0 - (n - 1) // 2) * d, float(col0) * d)
+    radar, vh, q = prepare_previous(scn, fr, params, node, spec)
+    sets = prepare_cells(scn, fr)
+    return Problem(n, d, col0, row0, sets, params, radar, vh, q, fr.leg, fr.aeqd)
+
+
+def problem_of(doc: object, spec: PlannerSpec) -> Problem:
+    """Scenario dict -> Problem (parse, then prepare); bad input raises WxaError."""
+    return prepare(parse_scenario(doc, spec), spec)

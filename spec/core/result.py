@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 from spec.core.astar import astar
 from spec.core.constants import SQRT2
-from spec.core.errors import WxaError
 from spec.core.params import PlannerSpec
-from spec.core.problem import Problem, prepare
-from spec.core.scenario import parse_scenario
+from spec.core.problem import Problem, problem_of
 
 
 def turn_points(nodes: tuple[tuple[int, int], ...]) -> list[int]:
@@ -46,10 +43,6 @@ def format_result(path: list[list[float]], nodes: list[list[int]], n_planned: in
     }
 
 
-def error_result(err: WxaError) -> dict[str, Any]:
-    return {"status": err.code, "message": str(err)}
-
-
 def plan_problem(p: Problem) -> dict[str, Any]:
     plan = astar(p)
     path = [list(p.to_scenario_frame(c, r)) for c, r in plan.nodes]
@@ -60,7 +53,7 @@ def plan_problem(p: Problem) -> dict[str, Any]:
 
 def plan(doc: Any, spec: PlannerSpec) -> dict[str, Any]:
     """Plan one scenario with the reference engine; bad input raises WxaError."""
-    return plan_problem(prepare(parse_scenario(doc, spec), spec))
+    return plan_problem(problem_of(doc, spec))
 
 
-__all__ = ["plan", "plan_problem", "format_result", "error_result", "turn_points", "column_time", "math"]
+__all__ = ["plan", "plan_problem", "format_result", "turn_points", "column_time"]

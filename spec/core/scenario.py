@@ -7,8 +7,7 @@ WxaError("bad_scenario", field, ...)."""
 
 from __future__ import annotations
 
-import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -32,102 +31,96 @@ class Scenario:
     params: Params
     active: tuple[float, float] | None = None
     previous: tuple[float, float] | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
 
 
-def _bad(fld: str, detail: str) -> WxaError:
+def bad(fld: str, detail: str) -> WxaError:
+    """The structural error of every scenario reader (plan and simulate): bad_scenario at `fld`."""
     return WxaError("bad_scenario", fld, detail)
 
 
-def _number(fld: str, v: Any) -> float:
+def number(fld: str, v: Any) -> float:
+    """A JSON number (not a bool) as float; finiteness and ranges are the validator's (WXA-REQ-002)."""
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise _bad(fld, f"must be a number, got {type(v).__name__}")
+        raise bad(fld, f"must be a number, got {type(v).__name__}")
     return float(v)
 
 
-def _point(fld: str, v: Any) -> tuple[float, float]:
+def point(fld: str, v: Any) -> tuple[float, float]:
+    """A pair [x, y] of numbers."""
     if not isinstance(v, (list, tuple)) or len(v) != 2:
-        raise _bad(fld, "must be a pair [x, y] ([lon, lat] in degrees, or metres with frame local_m)")
-    return (_number(f"{fld}[0]", v[0]), _number(f"{fld}[1]", v[1]))
+        raise bad(fld, "must be a pair [x, y] ([lon, lat] in degrees, or metres with frame local_m)")
+    return (number(f"{fld}[0]", v[0]), number(f"{fld}[1]", v[1]))
 
 
 def _cell(fld: str, v: Any, keys: tuple[str, str]) -> np.ndarray:
     if not isinstance(v, dict) or set(v) != set(keys):
-        raise _bad(fld, f"must be an object with exactly the keys {list(keys)}")
+        raise bad(fld, f"must be an object with exactly the keys {list(keys)}")
     xs, ys = v[keys[0]], v[keys[1]]
     if not isinstance(xs, list) or not isinstance(ys, list) or len(xs) != len(ys):
-        raise _bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists of equal length")
+        raise bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists of equal length")
     pts = np.empty((len(xs), 2), dtype=np.float64)
     for i, (a, b) in enumerate(zip(xs, ys)):
-        pts[i, 0] = _number(f"{fld}.{keys[0]}[{i}]", a)
-        pts[i, 1] = _number(f"{fld}.{keys[1]}[{i}]", b)
+        pts[i, 0] = number(f"{fld}.{keys[0]}[{i}]", a)
+        pts[i, 1] = number(f"{fld}.{keys[1]}[{i}]", b)
     return pts
 
 
 def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
     """Check the scenario's structure and types; return a Scenario."""
     if not isinstance(doc, dict):
-        raise _bad("scenario", "must be a JSON object")
+        raise bad("scenario", "must be a JSON object")
     unknown = set(doc) - _KNOWN_KEYS
     if unknown:
-        raise _bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_KNOWN_KEYS))})")
+        raise bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_KNOWN_KEYS))})")
     for req in ("source", "target", "forecasts"):
         if req not in doc:
-            raise _bad(req, "missing")
+            raise bad(req, "missing")
     frame = doc.get("frame", "geo")
     if frame not in FRAMES:
-        raise _bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")
+        raise bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")
     keys = ("lon", "lat") if frame == "geo" else ("x", "y")
     fc = doc["forecasts"]
     if not isinstance(fc, list):
-        raise _bad("forecasts", "must be a list of weather sets")
+        raise bad("forecasts", "must be a list of weather sets")
     sets = []
     for k, ws in enumerate(fc):
         if not isinstance(ws, list):
-            raise _bad(f"forecasts[{k}]", "must be a list of cells")
+            raise bad(f"forecasts[{k}]", "must be a list of cells")
         sets.append(tuple(_cell(f"forecasts[{k}][{c}]", cell, keys) for c, cell in enumerate(ws)))
     params = spec.defaults()
     if "speed_kt" in doc:
-        params = params.with_overrides(speed_mps=_number("speed_kt", doc["speed_kt"]) * KT_TO_MPS)
+        params = params.with_overrides(speed_mps=number("speed_kt", doc["speed_kt"]) * KT_TO_MPS)
     over = doc.get("params", {})
     if not isinstance(over, dict):
-        raise _bad("params", "must be an object")
+        raise bad("params", "must be an object")
     typed: dict[str, Any] = {}
     for name, v in over.items():
         fld = f"params.{name}"
         if name in _REAL_PARAMS:
-            typed[name] = _number(fld, v)
+            typed[name] = number(fld, v)
         elif name == "n_intent":
             if isinstance(v, bool) or not isinstance(v, int):
-                raise _bad(fld, "must be an integer")
+                raise bad(fld, "must be an integer")
             typed[name] = v
         elif name == "obstacle_test":
             if not isinstance(v, str):
-                raise _bad(fld, 'must be "segment" or "node"')
+                raise bad(fld, 'must be "segment" or "node"')
             typed[name] = v
         elif name == "radar_rule":
             if not isinstance(v, bool):
-                raise _bad(fld, "must be true or false")
+                raise bad(fld, "must be true or false")
             typed[name] = v
         else:
             known = ", ".join(_REAL_PARAMS + ("n_intent", "obstacle_test", "radar_rule"))
-            raise _bad(fld, f"unknown parameter (known: {known})")
+            raise bad(fld, f"unknown parameter (known: {known})")
     params = params.with_overrides(**typed)
     return Scenario(
         frame=frame,
-        source=_point("source", doc["source"]),
-        target=_point("target", doc["target"]),
+        source=point("source", doc["source"]),
+        target=point("target", doc["target"]),
         forecasts=tuple(sets),
         params=params,
-        active=_point("active", doc["active"]) if "active" in doc else None,
-        previous=_point("previous", doc["previous"]) if "previous" in doc else None,
+        active=point("active", doc["active"]) if "active" in doc else None,
+        previous=point("previous", doc["previous"]) if "previous" in doc else None,
     )
 
-
-def load_scenario_text(text: str, spec: PlannerSpec) -> Scenario:
-    """Parse JSON text; malformed JSON raises WxaError("bad_json", ...)."""
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise WxaError("bad_json", "scenario", f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
-    return parse_scenario(doc, spec)

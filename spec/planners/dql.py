@@ -40,9 +40,10 @@ from spec.core.astar import astar
 from spec.planners.dql_env import ACTIONS, GridEnv
 from spec.core.errors import WxaError
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
+from spec.planners.base import static_weather
 from spec.planners.pathcost import grid_result
-from spec.core.problem import Problem, prepare
-from spec.core.scenario import parse_scenario
+from spec.core.problem import Problem
+from spec.core.problem import problem_of as core_problem_of
 
 EPS_END = 0.05
 DEFAULT_POLICY = Path(__file__).with_name("data") / "dql_policy_n7.npz"
@@ -188,7 +189,7 @@ def random_scenario(rng: np.random.Generator, n: int = 7, obstacle_test: str = "
 
 
 def problem_of(doc: dict[str, Any], spec: PlannerSpec = DEFAULT_SPEC) -> Problem:
-    return prepare(parse_scenario(doc, spec), spec)
+    return core_problem_of(doc, spec)
 
 
 # ---------------------------------------------------------------- training
@@ -326,12 +327,10 @@ def load_policy(path: str = str(DEFAULT_POLICY)) -> Policy:
     return Policy.load(path)
 
 
-def plan_problem(p: Problem, policy: Policy | None = None) -> dict[str, Any]:
+def plan_problem(p: Problem, *, policy: Policy | None = None) -> dict[str, Any]:
     """The planner-registry entry: the shipped policy's greedy path. The agent
     sees the first weather set only (Table 3: no moving weather); the path is
     costed against every forecast, as A* would cost it."""
-    from spec.planners.registry import static_weather
-
     pol = policy if policy is not None else load_policy()
     ro = rollout(pol, static_weather(p))
     return grid_result(p, ro.nodes, len(ro.nodes) - 1)

@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.astar import in_radar_shadow, successors, weather_on_move
+from spec.core.astar import in_radar_shadow, successors, weather_on_move, weather_set
 from spec.core.cells import point_in_cell
 from spec.core.problem import Problem
 
@@ -41,7 +41,7 @@ def weather_map(p: Problem) -> np.ndarray:
     """(n, n) int8 indexed [col, row]: 1 where the node is weather for its column's forecast."""
     occ = np.zeros((p.n, p.n), dtype=np.int8)
     for col in range(p.col0, p.n):
-        ws = p.forecasts[min(max(col - p.col0, 1), len(p.forecasts)) - 1]
+        ws = weather_set(p, max(col - p.col0, 1))
         cells = [c for c in ws if not c.area < p.params.a_wmin_m2]
         for row in range(p.n):
             x, y = p.node_xy(col, row)

@@ -55,7 +55,7 @@ from scipy.optimize import NonlinearConstraint, minimize
 
 from spec.core.cells import Cell
 from spec.planners.pathcost import grid_result, polyline_result
-from spec.core.problem import Problem
+from spec.core.problem import Problem, in_target_cone
 
 SQRT2 = math.sqrt(2.0)
 DPL_SMOOTH = 1.0e-3      # units of d
@@ -263,10 +263,8 @@ def _turn_angle(inc: np.ndarray | None, move: np.ndarray) -> float:
 def _first_moves(p: Problem, pos: np.ndarray) -> list[int]:
     """Paths whose standardized first move stays on the square and in the target cone."""
     out = []
-    last = float(p.n - 1)
     for j, dr in enumerate(ROW_STEP):
-        x, y = pos[0] + dr, pos[1] + 1.0
-        if y <= last + 1e-9 and abs(x) <= p.mid + 1e-9 and abs(x) <= last - y + 1e-9:
+        if in_target_cone(p.n, float(pos[0] + dr), float(pos[1] + 1.0), 1e-9):
             out.append(j)
     return out
 
@@ -367,7 +365,7 @@ def search(p: Problem, opts: NlpOptions = NlpOptions()) -> NlpPlan:
     return NlpPlan(metres, nodes, tuple(steps), stats)
 
 
-def plan_problem(p: Problem, opts: NlpOptions = NlpOptions()) -> dict[str, Any]:
+def plan_problem(p: Problem, *, opts: NlpOptions = NlpOptions()) -> dict[str, Any]:
     """The planner-registry entry (standardized, N_ext = 5 unless told)."""
     plan = search(p, opts)
     if plan.nodes is not None:

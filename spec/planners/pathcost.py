@@ -4,7 +4,7 @@ Grid paths (every move 0 deg or +-45 deg between grid nodes) are costed with
 A*'s own `move_cost`, so that a path found by another planner costs exactly
 what A* would charge for it. Off-grid polylines (NLP without the
 standardization constraints) use the same formula generalised to any move:
-obst * (1 + zeta_c * corr(b) + zeta_t * sin(theta/2)) * length, with move k
+spec.core.astar.edge_cost with spec.core.astar.twist, with move k
 (1-based, counted from the active node) judged against forecast min(k, F)."""
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from typing import Any, Sequence
 
-from spec.core.astar import START, in_radar_shadow, move_cost, weather_between, weather_on_move
+from spec.core.astar import START, edge_cost, in_radar_shadow, move_cost, twist, weather_between, weather_on_move
 from spec.core.problem import Problem
 from spec.core.result import column_time, format_result, turn_points
 
@@ -32,15 +32,6 @@ def grid_path_cost(p: Problem, nodes: Sequence[tuple[int, int]]) -> tuple[float,
     return total, through
 
 
-def _twist(inc: tuple[float, float] | None, mx: float, my: float) -> float:
-    """sin(theta/2) for the turn from direction `inc` to the move (mx, my)."""
-    if inc is None:
-        return 0.0
-    n = math.hypot(inc[0], inc[1]) * math.hypot(mx, my)
-    c = min(1.0, max(-1.0, (inc[0] * mx + inc[1] * my) / n))
-    return math.sqrt((1.0 - c) * 0.5)
-
-
 def polyline_hits(p: Problem, k: int, ax: float, ay: float, bx: float, by: float) -> bool:
     """Weather (forecast min(k, F)) or the radar shadow on the move a -> b, leg frame m."""
     return weather_between(p, max(k, 1), ax, ay, bx, by) or in_radar_shadow(p, bx, by)
@@ -54,9 +45,8 @@ def polyline_cost(p: Problem, pts: Sequence[tuple[float, float]]) -> tuple[float
         (ax, ay), (bx, by) = pts[k - 1], pts[k]
         mx, my = bx - ax, by - ay
         hit = polyline_hits(p, k, ax, ay, bx, by)
-        obst = p.params.w_obstacle if hit else 1.0
-        corr = abs(bx) / p.params.d_corr_m
-        total += obst * (1.0 + p.params.zeta_c * corr + p.params.zeta_t * _twist(inc, mx, my)) * math.hypot(mx, my)
+        turn = twist(inc[0], inc[1], mx, my) if inc is not None else 0.0
+        total += edge_cost(p, hit, bx, by, turn, math.hypot(mx, my))
         through = through or hit
         inc = (mx, my)
     return total, through

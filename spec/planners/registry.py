@@ -12,12 +12,12 @@ Heavy dependencies (scipy, the DQL policy) load on first use."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import Any, Callable
+from dataclasses import dataclass
+from typing import Any
 
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.core.problem import Problem, prepare
-from spec.core.scenario import parse_scenario
+from spec.core.problem import Problem, problem_of
+from spec.planners.base import Planner
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class PlannerInfo:
     """One row of Table 3 and the function behind it."""
 
     name: str
-    plan: Callable[[Problem], dict[str, Any]]
+    plan: Planner
     optimal: bool
     standardization: str        # "inherent" or "optional"
     moving_weather: bool        # uses the forecasts
@@ -74,17 +74,7 @@ def planner(name: str) -> PlannerInfo:
     return PLANNERS[name]
 
 
-def plan_problem(p: Problem, algorithm: str = "astar") -> dict[str, Any]:
-    """Plan a prepared Problem with the named algorithm."""
-    return planner(algorithm).plan(p)
-
-
 def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC) -> dict[str, Any]:
-    """Plan one scenario dict; bad input raises WxaError, as spec.reference.plan."""
+    """Plan one scenario dict; bad input raises WxaError, as spec.core.result.plan."""
     info = planner(algorithm)
-    return info.plan(prepare(parse_scenario(doc, spec), spec))
-
-
-def static_weather(p: Problem) -> Problem:
-    """The problem as a planner without forecasts sees it: the first weather set only."""
-    return replace(p, forecasts=p.forecasts[:1])
+    return info.plan(problem_of(doc, spec))

@@ -40,9 +40,9 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from spec.core.astar import in_radar_shadow, weather_between
+from spec.core.astar import edge_cost, twist, weather_between
 from spec.planners.pathcost import grid_path_cost, grid_result
-from spec.core.problem import Problem
+from spec.core.problem import Problem, in_target_cone
 
 DUP_TOL = 1.0e-6                 # duplicate-node tolerance, units of d
 SAMPLE_OFFSETS = (0.0, -1.0, 1.0)  # lateral offsets of the three samples (nodes 1, 2, 3 of §3.3.1)
@@ -114,8 +114,7 @@ def beta_rad(p: Problem) -> float:
 
 def _in_region(p: Problem, x: float, y: float) -> bool:
     """On the leg's square and inside the target cone (units of d)."""
-    last = float(p.n - 1)
-    return y <= last + DUP_TOL and abs(x) <= float(p.mid) + DUP_TOL and abs(x) <= last - y + DUP_TOL
+    return in_target_cone(p.n, x, y, DUP_TOL)
 
 
 def _is_forward_move(w: Node, u: Node) -> bool:
@@ -133,9 +132,7 @@ def _twist(p: Problem, nl: NodeList, w: Node, u: Node) -> float:
         bx, by = p.vh
     else:
         return 0.0
-    c = (ax * bx + ay * by) / (math.hypot(ax, ay) * math.hypot(bx, by))
-    theta = abs(math.acos(min(1.0, max(-1.0, c))))
-    return math.sin(theta / 2.0)
+    return twist(bx, by, ax, ay)
 
 
 def _weather(p: Problem, k: int, w: Node, u: Node) -> bool:
@@ -144,11 +141,8 @@ def _weather(p: Problem, k: int, w: Node, u: Node) -> bool:
 
 
 def _edge_cost(p: Problem, nl: NodeList, w: Node, u: Node, k: int) -> float:
-    bx, by = u.x * p.d, u.y * p.d
-    obst = p.params.w_obstacle if _weather(p, k, w, u) or in_radar_shadow(p, bx, by) else 1.0
-    corr = abs(bx) / p.params.d_corr_m
     length = math.hypot(u.x - w.x, u.y - w.y) * p.d
-    return obst * (1.0 + p.params.zeta_c * corr + p.params.zeta_t * _twist(p, nl, w, u)) * length
+    return edge_cost(p, _weather(p, k, w, u), u.x * p.d, u.y * p.d, _twist(p, nl, w, u), length)
 
 
 def _relax(p: Problem, nl: NodeList, wi: int, ui: int) -> bool:

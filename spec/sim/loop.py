@@ -277,6 +277,84 @@ def _eta(pos: Point, chain: list[Waypoint], v: float) -> list[float]:
     return out
 
 
+class _Flight:
+    """The aircraft's state along one run: position, time, heading, the frozen chain."""
+
+    def __init__(self, loop: _Loop) -> None:
+        self.loop, self.v, self.T = loop, loop.v, loop.T
+        S = loop.scn.source
+        self.n_grid = int(loop.grid["n"])
+        self.gamma = math.atan2(loop.leg.uy, loop.leg.ux)
+        back = (S[0] - loop.leg.ux * self.v * self.T, S[1] - loop.leg.uy * self.v * self.T)
+        src = Waypoint((0, (self.n_grid - 1) // 2), S)
+        s1 = loop.sensor.scan(-self.T, back, self.gamma)
+        s2 = loop.sensor.scan(0.0, S, self.gamma)
+        first = loop.plan(0.0, S, self.gamma, src, back, s1, s2, 0.0, loop.cfg.n_intent)
+        self.frozen: list[Waypoint] = list(first.new_waypoints)
+        for w, eta in zip(self.frozen, _eta(S, self.frozen, self.v)):
+            loop.intent.append(IntentEntry(len(loop.intent) + 1, w, 0.0, eta))
+        self.flown = [src]
+        self.pos, self.t = S, 0.0
+        self.times, self.track, self.heads = [0.0], [S], [self.gamma]
+        self.scan1: Scan | None = None
+
+    def is_target(self, w: Waypoint) -> bool:
+        return w.node[0] == self.n_grid - 1
+
+    def record(self) -> None:
+        self.times.append(self.t)
+        self.track.append(self.pos)
+        self.heads.append(self.gamma)
+
+    def reach(self, w: Waypoint, when: float) -> None:
+        for e in self.loop.intent:
+            if e.waypoint == w and e.reached_at_s is None:
+                e.reached_at_s = when
+        self.flown.append(w)
+
+    def arrive(self, metrics: Metrics) -> bool:
+        """With the target active and within one step: fly straight to it; True when arrived."""
+        active = self.frozen[0]
+        r = math.hypot(active.xy[0] - self.pos[0], active.xy[1] - self.pos[1])
+        if not (self.is_target(active) and r <= self.v * self.T):
+            return False
+        metrics.step(self.t, self.pos, active.xy, r / self.v)
+        self.t += r / self.v
+        self.pos = active.xy
+        self.record()
+        self.reach(active, self.t)
+        return True
+
+    def scans_and_replan(self) -> bool:
+        """Scan 1 in the 3Tv band, scan 2 and the replan in the 2Tv band (Alg. 6); True when the
+        active waypoint was passed."""
+        loop, active, T, v = self.loop, self.frozen[0], self.T, self.v
+        r = math.hypot(active.xy[0] - self.pos[0], active.xy[1] - self.pos[1])
+        if self.scan1 is None and r < 3.0 * T * v:
+            self.scan1 = loop.sensor.scan(self.t, self.pos, self.gamma)
+        if not (r < 2.0 * T * v and not self.is_target(active)):
+            return False
+        scan2 = loop.sensor.scan(self.t, self.pos, self.gamma)
+        if not self.is_target(self.frozen[-1]):
+            prev = self.frozen[-2].xy if len(self.frozen) >= 2 else self.flown[-1].xy
+            eta_start = _eta(self.pos, self.frozen, v)[-1]
+            rec = loop.plan(self.t, self.pos, self.gamma, self.frozen[-1], prev, self.scan1 or scan2, scan2,
+                            eta_start, 1)
+            for w in rec.new_waypoints:
+                self.frozen.append(w)
+                loop.intent.append(IntentEntry(len(loop.intent) + 1, w, self.t, _eta(self.pos, self.frozen, v)[-1]))
+        self.reach(self.frozen.pop(0), self.t)
+        self.scan1 = None
+        return True
+
+    def pursue(self, metrics: Metrics) -> None:
+        """One pure-pursuit step of T seconds towards the active waypoint."""
+        new_pos, self.gamma = pursuit_step(self.pos, self.gamma, self.frozen[0].xy, self.v, self.T, self.loop.K)
+        metrics.step(self.t, self.pos, new_pos, self.T)
+        self.pos, self.t = new_pos, self.t + self.T
+        self.record()
+
+
 def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
              progress: Callable[[float], None] | None = None, engine: str = "", algorithm: str = "") -> SimResult:
     """Fly one scenario in closed loop with the given planner and forecaster; see the module docstring.
@@ -285,76 +363,22 @@ def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
     forecaster for an engine (c | python) and an algorithm of spec.planners."""
     cfg = scn.config
     loop = _Loop(scn, planner, forecaster)
-    v, T, K = loop.v, loop.T, loop.K
     leg = loop.leg
-    S, G = scn.source, scn.target
-    gamma = math.atan2(leg.uy, leg.ux)
-    back = (S[0] - leg.ux * v * T, S[1] - leg.uy * v * T)
-    N = cfg.n_intent
-    metrics = Metrics(scn.cells, leg, float(scn.params.get("d_corr_m", SPECS[cfg.spec].d_corr_m)), v)
-    max_time = cfg.max_time_s if cfg.max_time_s is not None else 3.0 * leg.length / v + 3600.0
-
-    n_grid = int(loop.grid["n"])
-    src = Waypoint((0, (n_grid - 1) // 2), S)
-    s1 = loop.sensor.scan(-T, back, gamma)
-    s2 = loop.sensor.scan(0.0, S, gamma)
-    first = loop.plan(0.0, S, gamma, src, back, s1, s2, 0.0, N)
-    frozen: list[Waypoint] = list(first.new_waypoints)
-    for w, eta in zip(frozen, _eta(S, frozen, v)):
-        loop.intent.append(IntentEntry(len(loop.intent) + 1, w, 0.0, eta))
-    flown = [src]
-    pos, t = S, 0.0
-    times, track, heads = [t], [pos], [gamma]
-    scan1: Scan | None = None
+    metrics = Metrics(scn.cells, leg, float(scn.params.get("d_corr_m", SPECS[cfg.spec].d_corr_m)), loop.v)
+    max_time = cfg.max_time_s if cfg.max_time_s is not None else 3.0 * leg.length / loop.v + 3600.0
+    fl = _Flight(loop)
     status = "timeout"
-
-    def is_target(w: Waypoint) -> bool:
-        return w.node[0] == n_grid - 1
-
-    def reach(w: Waypoint, when: float) -> None:
-        for e in loop.intent:
-            if e.waypoint == w and e.reached_at_s is None:
-                e.reached_at_s = when
-        flown.append(w)
-
-    while t <= max_time:
-        active = frozen[0]
-        r = math.hypot(active.xy[0] - pos[0], active.xy[1] - pos[1])
-        if is_target(active) and r <= v * T:
-            metrics.step(t, pos, active.xy, r / v)
-            t += r / v
-            pos = active.xy
-            times.append(t)
-            track.append(pos)
-            heads.append(gamma)
-            reach(active, t)
+    while fl.t <= max_time:
+        if fl.arrive(metrics):
             status = "arrived"
             break
-        if scan1 is None and r < 3.0 * T * v:
-            scan1 = loop.sensor.scan(t, pos, gamma)
-        if r < 2.0 * T * v and not is_target(active):
-            scan2 = loop.sensor.scan(t, pos, gamma)
-            if not is_target(frozen[-1]):
-                prev = frozen[-2].xy if len(frozen) >= 2 else flown[-1].xy
-                eta_start = _eta(pos, frozen, v)[-1]
-                rec = loop.plan(t, pos, gamma, frozen[-1], prev, scan1 or scan2, scan2, eta_start, 1)
-                for w in rec.new_waypoints:
-                    frozen.append(w)
-                    loop.intent.append(IntentEntry(len(loop.intent) + 1, w, t, _eta(pos, frozen, v)[-1]))
-            reach(frozen.pop(0), t)
-            scan1 = None
+        if fl.scans_and_replan():
             continue
-        new_pos, gamma = pursuit_step(pos, gamma, active.xy, v, T, K)
-        metrics.step(t, pos, new_pos, T)
-        pos, t = new_pos, t + T
-        times.append(t)
-        track.append(pos)
-        heads.append(gamma)
+        fl.pursue(metrics)
         if progress is not None:
-            progress(min(1.0, max(0.0, leg.to_leg(*pos)[1] / leg.length)))
-
-    res = SimResult(scn, engine, status, T, np.array(times), np.array(track), np.array(heads), loop.plans,
-                    loop.intent, flown, metrics, loop.grid, leg)
+            progress(min(1.0, max(0.0, leg.to_leg(*fl.pos)[1] / leg.length)))
+    res = SimResult(scn, engine, status, loop.T, np.array(fl.times), np.array(fl.track), np.array(fl.heads),
+                    loop.plans, loop.intent, fl.flown, metrics, loop.grid, leg)
     res.blind_waypoints = sum(1 for p in loop.plans if p.blind)
     res.algorithm = algorithm
     res.summary = summarize(res)

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from spec.core.params import SPECS
 from spec.sim.loop import PlanRecord, SimResult
 from spec.sim.weather import snapshot
 
@@ -40,6 +41,14 @@ def key_moment(res: SimResult) -> tuple[float, PlanRecord]:
 
 
 def _draw(ax, res: SimResult, t_key: float, plan: PlanRecord, zoom: bool) -> None:
+    g = _draw_grid(ax, res, plan)
+    _draw_weather(ax, res, t_key, plan)
+    k = _draw_flight(ax, res, t_key, plan)
+    _set_view(ax, res, t_key, k, zoom, g)
+
+
+def _draw_grid(ax, res: SimResult, plan: PlanRecord) -> np.ndarray:
+    """Grid nodes, corridor and radar coverage; returns the nodes in the output frame."""
     from matplotlib.patches import Polygon as MplPolygon
 
     scn, leg, grid = res.scenario, res.leg, res.grid
@@ -48,7 +57,7 @@ def _draw(ax, res: SimResult, t_key: float, plan: PlanRecord, zoom: bool) -> Non
     nodes = np.array([leg.from_leg(float(r - mid) * d, float(c) * d) for c in range(n) for r in range(n)])
     g = _to_out(res, nodes)
     ax.plot(g[:, 0], g[:, 1], ".", color="0.75", ms=2, zorder=1, label="grid")
-    dc = float(scn.params.get("d_corr_m", 18520.0))
+    dc = float(scn.params.get("d_corr_m", SPECS[scn.config.spec].d_corr_m))
     ys = np.linspace(0.0, leg.length, 60)
     for off, style in ((-dc, "--"), (dc, "--"), (0.0, ":")):
         line = _to_out(res, np.array([leg.from_leg(off, y) for y in ys]))
@@ -58,6 +67,14 @@ def _draw(ax, res: SimResult, t_key: float, plan: PlanRecord, zoom: bool) -> Non
         cov = _to_out(res, plan.scan.coverage)
         ax.add_patch(MplPolygon(cov, closed=True, fc="#fff3b0", ec="#d9b300", lw=0.6, alpha=0.6, zorder=0,
                                 label="radar coverage"))
+    return g
+
+
+def _draw_weather(ax, res: SimResult, t_key: float, plan: PlanRecord) -> None:
+    """Cell tracks, the true weather at t_key, and what the planner got (forecasts or the scan)."""
+    from matplotlib.patches import Polygon as MplPolygon
+
+    scn = res.scenario
     t_end = float(res.times[-1])
     for k, cell in enumerate(scn.cells):
         track = _to_out(res, np.array([cell.centre(t) for t in np.linspace(0.0, t_end, 40)]))
@@ -76,6 +93,10 @@ def _draw(ax, res: SimResult, t_key: float, plan: PlanRecord, zoom: bool) -> Non
         for k, ring in enumerate(plan.scan.cells):
             ax.add_patch(MplPolygon(_to_out(res, ring), closed=True, fill=False, ec="tab:orange", lw=1.2, zorder=5,
                                     label="weather seen" if k == 0 else None))
+
+
+def _draw_flight(ax, res: SimResult, t_key: float, plan: PlanRecord) -> int:
+    """Every plan, the key plan, the flown track, waypoints, entries, the aircraft; returns its track index."""
     for p in res.plans:
         q = _to_out(res, p.path)
         ax.plot(q[:, 0], q[:, 1], "-", color="tab:blue", lw=0.6, alpha=0.25, zorder=6)
@@ -91,6 +112,14 @@ def _draw(ax, res: SimResult, t_key: float, plan: PlanRecord, zoom: bool) -> Non
     k = int(np.searchsorted(res.times, t_key, side="right")) - 1
     a = _to_out(res, res.track[max(0, k):max(0, k) + 1])
     ax.plot(a[:, 0], a[:, 1], "^", color="tab:purple", ms=9, zorder=11, label=f"aircraft, t = {t_key / 60.0:.1f} min")
+    return k
+
+
+def _set_view(ax, res: SimResult, t_key: float, k: int, zoom: bool, g: np.ndarray) -> None:
+    """Zoom on the aircraft, or the whole corridor, track and cells; axes and aspect."""
+    scn, leg = res.scenario, res.leg
+    d = float(res.grid["spacing_m"])
+    dc = float(scn.params.get("d_corr_m", SPECS[scn.config.spec].d_corr_m))
     if zoom:
         c = res.track[max(0, k)]
         half = 3.0 * d

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -30,6 +30,8 @@ import numpy as np
 
 from spec.core.constants import GATE_MPS, KMH_TO_MPS
 from spec.core.errors import WxaError
+from spec.core.scenario import bad as _bad
+from spec.core.scenario import number, point
 from spec.core.frame import Aeqd
 from spec.core.params import KT_TO_MPS, SPECS
 from spec.sim.sensors import SENSORS
@@ -96,7 +98,6 @@ class SimScenario:
     cells: tuple[MovingCell, ...]
     config: SimConfig
     name: str = ""
-    raw: dict[str, Any] = field(default_factory=dict)
 
     @property
     def speed_mps(self) -> float:
@@ -112,23 +113,16 @@ class SimScenario:
         return self.aeqd.inverse(p[0], p[1]) if self.aeqd is not None else (float(p[0]), float(p[1]))
 
 
-def _bad(fld: str, detail: str) -> WxaError:
-    return WxaError("bad_scenario", fld, detail)
-
-
 def _real(fld: str, v: Any, lo: float = -math.inf, hi: float = math.inf) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise _bad(fld, f"must be a number, got {type(v).__name__}")
-    x = float(v)
+    x = number(fld, v)
     if not math.isfinite(x) or not lo <= x <= hi:
         raise _bad(fld, f"{v!r} outside [{lo:g}, {hi:g}]")
     return x
 
 
 def _pair(fld: str, v: Any) -> tuple[float, float]:
-    if not isinstance(v, (list, tuple)) or len(v) != 2:
-        raise _bad(fld, "must be a pair [x, y]")
-    return (_real(f"{fld}[0]", v[0]), _real(f"{fld}[1]", v[1]))
+    x, y = point(fld, v)
+    return (_real(f"{fld}[0]", x), _real(f"{fld}[1]", y))
 
 
 def _cell(fld: str, c: Any, geo: bool, project: Any) -> MovingCell:
@@ -208,6 +202,14 @@ def parse_sim_scenario(doc: Any, base_dir: Path | None = None) -> SimScenario:
         if k in params:
             raise _bad(f"params.{k}", f"set by the simulator: use sim.{k}")
     speed_kt = _real("speed_kt", doc.get("speed_kt", SPECS[config.spec].speed_mps / KT_TO_MPS), 1.0, 1200.0)
+    cells = _cells(doc, geo, project, base_dir)
+    name = doc.get("name", "")
+    return SimScenario(frame, aeqd, project(src), project(dst), speed_kt, dict(params), tuple(cells),
+                       config, name if isinstance(name, str) else "")
+
+
+def _cells(doc: dict[str, Any], geo: bool, project: Any, base_dir: Path | None) -> list[MovingCell]:
+    """The true weather: `weather` cells, the first set of `forecasts` (static), a `weather_xml` snapshot."""
     cells: list[MovingCell] = []
     weather = doc.get("weather", [])
     if not isinstance(weather, list):
@@ -232,9 +234,7 @@ def parse_sim_scenario(doc: Any, base_dir: Path | None = None) -> SimScenario:
                 cells.append(make_moving_cell(f"weather_xml polygon {i}", ring, at_s=at))
             except ValueError as exc:
                 raise _bad("weather_xml", str(exc)) from None
-    name = doc.get("name", "")
-    return SimScenario(frame, aeqd, project(src), project(dst), speed_kt, dict(params), tuple(cells),
-                       config, name if isinstance(name, str) else "", doc)
+    return cells
 
 
 def load_sim_scenario(path: str | Path) -> SimScenario:

@@ -3,7 +3,7 @@ in code, flies plan -> waypoint -> replan; must reach the target without weather
 
 from __future__ import annotations
 
-from tests.evidence.common import ROOT, Check, Context, sh
+from tests.evidence.common import Check, Context, sh
 
 
 def run(ctx: Context) -> Check:

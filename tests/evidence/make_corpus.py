@@ -13,7 +13,6 @@ Sizes come from c_core/generated/default/wxa_config.h (the fuzz target's spec).
 from __future__ import annotations
 
 import argparse
-import math
 import re
 import struct
 from pathlib import Path

@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.monotonic()
         try:
             check = importlib.import_module(f"tests.evidence.{name}").run(ctx)
-        except Exception as exc:                      # a check that cannot run is a failed gate
+        except Exception:                      # a check that cannot run is a failed gate
             check = Check(name, False, {}, f"check could not run:\n\n```\n{traceback.format_exc()[-3000:]}\n```")
         results.append((check, time.monotonic() - t0))
         print(f"[{'PASS' if check.passed else 'FAIL'}] {check.name} ({time.monotonic() - t0:.0f} s) {json.dumps(check.figures, default=str)}", flush=True)

@@ -30,7 +30,7 @@ def c_functions(path: Path) -> dict[str, list[str]]:
 def pytest_tags(tests_dir: Path) -> dict[str, list[str]]:
     """Requirement ID -> test node ids, from @pytest.mark.req(...) decorators."""
     out: dict[str, list[str]] = {}
-    for f in sorted(tests_dir.glob("test_*.py")):
+    for f in sorted(tests_dir.rglob("test_*.py")):
         tree = ast.parse(f.read_text())
         for node in ast.walk(tree):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name.startswith("test"):
@@ -76,7 +76,7 @@ def run(ctx: Context) -> Check:
         rows.append([r.rid, r.text[:80] + ("…" if len(r.text) > 80 else ""), ", ".join(c) or "**NONE**",
                      f"{len(t)}: " + ", ".join(x.split("::")[-1] for x in t[:4]) + (" …" if len(t) > 4 else "") if t else "**NONE**"])
     passed = not missing and not untraced and not unknown and same
-    body = [f"{len(REQUIREMENTS)} requirements (spec/requirements.py), {len(funcs)} C functions in the generated core, "
+    body = [f"{len(REQUIREMENTS)} requirements (spec/core/requirements.py), {len(funcs)} C functions in the generated core, "
             f"{sum(len(set(v)) for v in tests.values())} requirement-test links.", "",
             f"- requirements without code or test: {', '.join(missing) or 'none'}",
             f"- C functions without a trace: {', '.join(untraced) or 'none'}",

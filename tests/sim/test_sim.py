@@ -16,14 +16,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
+from spec.core.params import KT_TO_MPS
 from pywrap import simulate
 from spec.sim.loop import pursuit_step, wrap_pi
 from spec.sim.scenario import load_sim_scenario, parse_sim_scenario
-from spec.sim.weather import circle_ring, convex_clean, segment_interval, snapshot
+from spec.sim.weather import circle_ring, segment_interval, snapshot
 from tests.studies import campaign_4_11 as c411
-from tests.support.layouts import SRC, DST, layout
+from tests.support.layouts import layout
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 DEEP = os.environ.get("HYPOTHESIS_PROFILE") == "deep"

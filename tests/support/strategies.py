@@ -130,6 +130,13 @@ def scenarios(draw: Any, spec: PlannerSpec, max_cells: int = 12, geo: bool | Non
         "obstacle_test": draw(st.sampled_from(["segment", "node"])),
     }
     doc["params"] = params
+    return _with_active_previous(draw, doc, spec, active, previous)
+
+
+def _with_active_previous(draw: Any, doc: dict[str, Any], spec: PlannerSpec, active: bool | None,
+                          previous: bool | None) -> dict[str, Any]:
+    """Maybe an active grid node and a previous waypoint behind it (and an explicit radar rule)."""
+    params = doc["params"]
     want_active = draw(st.booleans()) if active is None else active
     want_prev = draw(st.booleans()) if previous is None else previous
     if want_active or want_prev:
