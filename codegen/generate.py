@@ -8,37 +8,20 @@ source, and the cffi cdef. Deterministic: the same spec gives the same bytes.
 from __future__ import annotations
 
 import argparse
-import math
 import re
 import sys
 from pathlib import Path
 
 import jinja2
 
-from codegen import codegen_version
-from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
-from spec.core.errors import STATUS_NAMES, STATUS_TEXT
-from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, SPECS, PlannerSpec
-from spec.core.requirements import REQ_BY_ID, check_ids
+from codegen import TEMPLATES
+from codegen.inputs import c_double, template_inputs, trace
+from spec.core.params import SPECS, PlannerSpec
+from spec.core.requirements import REQ_BY_ID
 
-TEMPLATES = Path(__file__).with_name("templates")
+__all__ = ["OUTPUTS", "c_double", "main", "render", "trace", "traced_ids"]
+
 OUTPUTS = ("wxa_config.h", "wxa_planner.h", "wxa_planner.c", "wxa_cdef.h")
-
-
-def c_double(v: float) -> str:
-    """A C literal that parses back to exactly this double."""
-    if not math.isfinite(v):
-        raise ValueError(f"codegen: cannot emit non-finite constant {v!r}")
-    text = repr(float(v))
-    return text if ("." in text or "e" in text) else text + ".0"
-
-
-def trace(*ids: str) -> str:
-    """Trace comment naming the requirements a function implements."""
-    if not ids:
-        raise ValueError("trace: a function must name at least one requirement")
-    check_ids(list(ids))
-    return "/* Implements: " + ", ".join(ids) + " */"
 
 
 def render(spec: PlannerSpec) -> dict[str, str]:
@@ -51,27 +34,8 @@ def render(spec: PlannerSpec) -> dict[str, str]:
         lstrip_blocks=True,
         keep_trailing_newline=True,
     )
-    digest = spec.digest()
-    version = codegen_version()
-    ctx = {
-        "spec": spec,
-        "digest": digest,
-        "codegen_version": version,
-        "banner": f"/* generated from spec {digest} by codegen {version} \u2014 do not edit */",
-        "ranges": list(PARAM_RANGES.items()),
-        "kinds": {k: ("o" if r.lo_open else "c") + ("o" if r.hi_open else "c") for k, r in PARAM_RANGES.items()},
-        "range_kinds": sorted({("o" if r.lo_open else "c") + ("o" if r.hi_open else "c") for r in PARAM_RANGES.values()}),
-        "status_names": STATUS_NAMES,
-        "status_text": STATUS_TEXT,
-        "heap_depth": math.ceil(math.log2(spec.max_states + 1)) + 1,
-        "local_limit": LOCAL_COORD_LIMIT_M,
-        "sqrt2": SQRT2,
-        "twist": TWIST,
-        "deg2rad": DEG2RAD,
-        "rad2deg": RAD2DEG,
-        "c": c_double,
-        "trace": trace,
-    }
+    ctx = template_inputs(spec)
+    ctx["banner"] = f"/* generated from spec {ctx['digest']} by codegen {ctx['codegen_version']} \u2014 do not edit */"
     out = {name: env.get_template(name + ".j2").render(**ctx) for name in OUTPUTS}
     for name, text in out.items():
         if re.search(r"\{\{|\}\}|\{%", text):

@@ -1,0 +1,61 @@
+"""Everything the templates see, built in one place: `template_inputs(spec)`.
+
+The templates get the spec, its derived sizes and constants, the status and
+parameter tables, and two helpers: `c` (an exact C double literal) and `trace`
+(the requirement trace comment above every C function).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from codegen import codegen_version
+from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
+from spec.core.errors import STATUS_NAMES, STATUS_TEXT
+from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
+from spec.core.requirements import check_ids
+
+
+def c_double(v: float) -> str:
+    """A C literal that parses back to exactly this double."""
+    if not math.isfinite(v):
+        raise ValueError(f"codegen: cannot emit non-finite constant {v!r}")
+    text = repr(float(v))
+    return text if ("." in text or "e" in text) else text + ".0"
+
+
+def trace(*ids: str) -> str:
+    """Trace comment naming the requirements a function implements."""
+    if not ids:
+        raise ValueError("trace: a function must name at least one requirement")
+    check_ids(list(ids))
+    return "/* Implements: " + ", ".join(ids) + " */"
+
+
+def range_kind(lo_open: bool, hi_open: bool) -> str:
+    """'oc' etc.: open/closed lower and upper bound of a parameter range."""
+    return ("o" if lo_open else "c") + ("o" if hi_open else "c")
+
+
+def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
+    """The template context of one spec (the banner is added by generate.py)."""
+    kinds = {k: range_kind(r.lo_open, r.hi_open) for k, r in PARAM_RANGES.items()}
+    return {
+        "spec": spec,
+        "digest": spec.digest(),
+        "codegen_version": codegen_version(),
+        "ranges": list(PARAM_RANGES.items()),
+        "kinds": kinds,
+        "range_kinds": sorted(set(kinds.values())),
+        "status_names": STATUS_NAMES,
+        "status_text": STATUS_TEXT,
+        "heap_depth": math.ceil(math.log2(spec.max_states + 1)) + 1,
+        "local_limit": LOCAL_COORD_LIMIT_M,
+        "sqrt2": SQRT2,
+        "twist": TWIST,
+        "deg2rad": DEG2RAD,
+        "rad2deg": RAD2DEG,
+        "c": c_double,
+        "trace": trace,
+    }
