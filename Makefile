@@ -28,7 +28,7 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $@
 
 # Generated C is committed (it is the reviewed artefact); regenerate it from the spec.
-GEN_SRC := $(wildcard spec/core/*.py codegen/*.py codegen/templates/*.j2)
+GEN_SRC := $(wildcard spec/core/*.py codegen/*.py codegen/templates/*.j2 codegen/templates/planner/*.j2)
 generate: $(foreach s,$(SPECS),c_core/generated/$(s)/.stamp)
 c_core/generated/%/.stamp: $(GEN_SRC) $(STAMP)
 	$(VPY) -m codegen.generate --spec $* --out c_core/generated/$*

@@ -9,9 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import jinja2
 import pytest
 
-from codegen import codegen_version
+from codegen import codegen_version, template_files
 from codegen.generate import OUTPUTS, c_double, render, trace
 from spec.core.params import SPECS, PlannerSpec
 from spec.core.requirements import REQ_BY_ID
@@ -32,6 +33,20 @@ def test_every_file_starts_with_the_do_not_edit_banner():
     for f, text in render(spec).items():
         first = text.splitlines()[0]
         assert first == f"/* generated from spec {spec.digest()} by codegen {codegen_version()} \u2014 do not edit */", f
+
+
+def test_the_banner_hash_covers_every_rendered_template(monkeypatch):
+    loaded: list[str] = []
+    get_source = jinja2.FileSystemLoader.get_source
+
+    def spy(self, environment, name):
+        loaded.append(name)
+        return get_source(self, environment, name)
+
+    monkeypatch.setattr(jinja2.FileSystemLoader, "get_source", spy)
+    render(SPECS["small"])
+    assert any(n.startswith("planner/") for n in loaded)          # the planner source is composed of partials
+    assert set(loaded) == set(template_files())                    # every rendered file is hashed, and only those
 
 
 def test_every_c_function_carries_a_trace_comment_with_known_ids():
