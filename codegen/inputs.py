@@ -8,6 +8,8 @@ parameter tables, and two helpers: `c` (an exact C double literal) and `trace`
 from __future__ import annotations
 
 import math
+import re
+from collections.abc import Sequence
 from typing import Any
 
 from codegen import codegen_version
@@ -25,12 +27,28 @@ def c_double(v: float) -> str:
     return text if ("." in text or "e" in text) else text + ".0"
 
 
-def trace(*ids: str) -> str:
-    """Trace comment naming the requirements a function implements."""
+MIRROR = re.compile(r"^spec(\.[A-Za-z_][A-Za-z0-9_]*)+$")
+
+
+def trace(*ids: str, mirrors: str | Sequence[str] | None = None) -> str:
+    """Trace comment naming the requirements a function implements and, when
+    it has one, the Python function(s) of spec/ it mirrors (dotted names
+    under spec., checked to resolve by tests/core/test_codegen.py):
+
+        /* Implements: WXA-REQ-010
+         * mirrors: spec.core.problem.grid_side */
+    """
     if not ids:
         raise ValueError("trace: a function must name at least one requirement")
     check_ids(list(ids))
-    return "/* Implements: " + ", ".join(ids) + " */"
+    head = "/* Implements: " + ", ".join(ids)
+    if mirrors is None:
+        return head + " */"
+    names = [mirrors] if isinstance(mirrors, str) else list(mirrors)
+    bad = [m for m in names if not isinstance(m, str) or not MIRROR.match(m)]
+    if not names or bad:
+        raise ValueError(f"trace: mirrors must be dotted names under spec., got {mirrors!r}")
+    return head + "\n * mirrors: " + ", ".join(names) + " */"
 
 
 def range_kind(lo_open: bool, hi_open: bool) -> str:

@@ -4,6 +4,7 @@ current, spec errors fail generation, both spec sizes build."""
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import re
 import subprocess
 import sys
@@ -16,6 +17,7 @@ from codegen import codegen_version, template_files
 from codegen.generate import OUTPUTS, c_double, render, trace
 from spec.core.params import SPECS, PlannerSpec
 from spec.core.requirements import REQ_BY_ID
+from tests.evidence.trace import trace_comment
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -55,10 +57,54 @@ def test_every_c_function_carries_a_trace_comment_with_known_ids():
     defs = [i for i, l in enumerate(lines) if re.match(r"^(static )?[a-z_][a-z0-9_ *]*\b[a-z_0-9]+\(.*\)$", l) and not l.startswith("    ")]
     assert len(defs) > 30
     for i in defs:
-        assert lines[i - 1].startswith("/* Implements: WXA-REQ-"), lines[i]
-        for rid in re.findall(r"WXA-REQ-\d{3}", lines[i - 1]):
+        comment = trace_comment(lines, i)
+        assert comment.startswith("/* Implements: WXA-REQ-"), lines[i]
+        for rid in re.findall(r"WXA-REQ-\d{3}", comment):
             assert rid in REQ_BY_ID
     assert set(REQ_BY_ID) <= set(re.findall(r"WXA-REQ-\d{3}", text))
+
+
+def mirrored_names() -> set[str]:
+    out: set[str] = set()
+    for name in sorted(SPECS):
+        for m in re.finditer(r"^ \* mirrors: (.*) \*/$", render(SPECS[name])["wxa_planner.c"], re.M):
+            out.update(x.strip() for x in m.group(1).split(","))
+    return out
+
+
+def resolve(dotted: str) -> object:
+    """The object a dotted name under spec. names: longest importable module, then attributes."""
+    parts = dotted.split(".")
+    for k in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:k]))
+        except ModuleNotFoundError:
+            continue
+        for attr in parts[k:]:
+            obj = getattr(obj, attr)
+        return obj
+    raise ModuleNotFoundError(dotted)
+
+
+def test_trace_names_the_mirrored_python_function():
+    assert trace("WXA-REQ-010", mirrors="spec.core.problem.grid_side") == \
+        "/* Implements: WXA-REQ-010\n * mirrors: spec.core.problem.grid_side */"
+    assert trace("WXA-REQ-010", mirrors=("spec.a", "spec.b")).endswith(" * mirrors: spec.a, spec.b */")
+    for bad in ("grid_side", "os.path", "spec..x", ()):
+        with pytest.raises(ValueError, match="mirrors"):
+            trace("WXA-REQ-010", mirrors=bad)
+
+
+def test_every_mirrored_python_name_resolves():
+    names = mirrored_names()
+    assert len(names) > 30
+    missing = []
+    for dotted in sorted(names):
+        try:
+            resolve(dotted)
+        except (ImportError, AttributeError):
+            missing.append(dotted)
+    assert not missing, f"mirrors= names with no Python counterpart: {missing}"
 
 
 def test_exported_symbols_carry_the_prefix():

@@ -15,6 +15,17 @@ FUNC = re.compile(r"^(?:static )?[a-z_][a-z0-9_ *]*?\b([a-z_][a-z0-9_]*)\((?:[^;
 RID = re.compile(r"WXA-REQ-\d{3}")
 
 
+def trace_comment(lines: list[str], i: int) -> str:
+    """The comment ending right above line i (one line, or a block whose
+    continuation lines start with ' * '), '' when there is none."""
+    j = i - 1
+    if j < 0 or not lines[j].rstrip().endswith("*/"):
+        return ""
+    while j > 0 and lines[j].startswith(" * ") and not lines[j].startswith("/*"):
+        j -= 1
+    return "\n".join(lines[j:i]) if lines[j].startswith("/*") else ""
+
+
 def c_functions(path: Path) -> dict[str, list[str]]:
     """Function name -> requirement IDs of the trace comment right above it."""
     lines = path.read_text().splitlines()
@@ -22,7 +33,7 @@ def c_functions(path: Path) -> dict[str, list[str]]:
     for i, line in enumerate(lines):
         m = FUNC.match(line)
         if m and i + 1 < len(lines) and lines[i + 1] == "{":
-            prev = lines[i - 1] if i else ""
+            prev = trace_comment(lines, i)
             out[m.group(1)] = RID.findall(prev) if prev.startswith("/* Implements:") else []
     return out
 
@@ -30,7 +41,7 @@ def c_functions(path: Path) -> dict[str, list[str]]:
 def pytest_tags(tests_dir: Path) -> dict[str, list[str]]:
     """Requirement ID -> test node ids, from @pytest.mark.req(...) decorators."""
     out: dict[str, list[str]] = {}
-    for f in sorted(tests_dir.glob("test_*.py")):
+    for f in sorted(tests_dir.rglob("test_*.py")):      # tests/<room>/test_*.py
         tree = ast.parse(f.read_text())
         for node in ast.walk(tree):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name.startswith("test"):

@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+3070f2a7 — do not edit */
+/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+9227d51c — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.

@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+3070f2a7 — do not edit */
+/* generated from spec 1a87302987812c98 by codegen 1.0.0+9227d51c — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -57,7 +57,10 @@ static uint32_t cap(uint32_t n, uint32_t bound)
     return (n < bound) ? n : bound;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003 */
+/* ---- Validation of parameters and inputs, in the order of WXA-REQ-026 (mirrors spec/core/problem.py) ---- */
+
+/* Implements: WXA-REQ-002, WXA-REQ-003
+ * mirrors: spec.core.params.Range.contains */
 static wxa_status_t check_range_cc(double v, double lo, double hi)
 {
     wxa_status_t st = WXA_OK;
@@ -71,7 +74,8 @@ static wxa_status_t check_range_cc(double v, double lo, double hi)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003 */
+/* Implements: WXA-REQ-002, WXA-REQ-003
+ * mirrors: spec.core.params.Range.contains */
 static wxa_status_t check_range_oc(double v, double lo, double hi)
 {
     wxa_status_t st = WXA_OK;
@@ -85,7 +89,8 @@ static wxa_status_t check_range_oc(double v, double lo, double hi)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026 */
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026
+ * mirrors: spec.core.params.Params.validated */
 static wxa_status_t validate_params(const wxa_params_t *p)
 {
     wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
@@ -121,7 +126,8 @@ static wxa_status_t validate_params(const wxa_params_t *p)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-007 */
+/* Implements: WXA-REQ-002, WXA-REQ-007
+ * mirrors: spec.core.problem._check_point */
 static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
 {
     wxa_status_t st = WXA_OK;
@@ -141,7 +147,8 @@ static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-007, WXA-REQ-026 */
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-007, WXA-REQ-026
+ * mirrors: spec.core.problem.validate_inputs */
 static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
 {
     wxa_status_t st = validate_params(&pb->params);
@@ -193,7 +200,10 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
     return st;
 }
 
-/* Implements: WXA-REQ-008 */
+/* ---- Projection and leg frame (mirrors spec/core/frame.py) ---- */
+
+/* Implements: WXA-REQ-008
+ * mirrors: spec.core.frame.Aeqd.forward */
 static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, double *x, double *y)
 {
     const double phi = lat_deg * WXA_DEG2RAD;
@@ -215,7 +225,8 @@ static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, dou
     }
 }
 
-/* Implements: WXA-REQ-008 */
+/* Implements: WXA-REQ-008
+ * mirrors: spec.core.frame.Aeqd.inverse */
 static void aeqd_inverse(const frames_t *fr, double x, double y, wxa_point_t *out)
 {
     const double rho = sqrt((x * x) + (y * y));
@@ -258,7 +269,8 @@ static void to_local(const frames_t *fr, double px, double py, double *x, double
     }
 }
 
-/* Implements: WXA-REQ-009 */
+/* Implements: WXA-REQ-009
+ * mirrors: spec.core.frame.LegFrame.to_leg */
 static void to_leg(const frames_t *fr, double px, double py, double *x, double *y)
 {
     double lx;
@@ -272,7 +284,8 @@ static void to_leg(const frames_t *fr, double px, double py, double *x, double *
     *y = (rx * fr->ux) + (ry * fr->uy);
 }
 
-/* Implements: WXA-REQ-008, WXA-REQ-009, WXA-REQ-022 */
+/* Implements: WXA-REQ-008, WXA-REQ-009, WXA-REQ-022
+ * mirrors: spec.core.frame.LegFrame.from_leg, spec.core.problem.Problem.to_scenario_frame */
 static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
 {
     const double px = (fr->sx + (x * fr->uy)) + (y * fr->ux);
@@ -285,7 +298,8 @@ static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
     }
 }
 
-/* Implements: WXA-REQ-008, WXA-REQ-009 */
+/* Implements: WXA-REQ-008, WXA-REQ-009
+ * mirrors: spec.core.frame.Aeqd.at_midpoint, spec.core.frame.LegFrame.between */
 static void frames_init(const wxa_problem_t *pb, frames_t *fr)
 {
     double sx;
@@ -329,7 +343,10 @@ static void frames_init(const wxa_problem_t *pb, frames_t *fr)
     }
 }
 
-/* Implements: WXA-REQ-010 */
+/* ---- Grid side, node coordinates, active node, previous waypoint (mirrors spec/core/problem.py) ---- */
+
+/* Implements: WXA-REQ-010
+ * mirrors: spec.core.problem.grid_side */
 static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
 {
     wxa_status_t st = WXA_OK;
@@ -350,20 +367,23 @@ static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
     return st;
 }
 
-/* Implements: WXA-REQ-012, WXA-REQ-014 */
+/* Implements: WXA-REQ-012, WXA-REQ-014
+ * mirrors: spec.core.problem.Problem.node_xy */
 static double node_x(const search_t *s, uint32_t row)
 {
     const int32_t off = (int32_t)row - (int32_t)s->mid;
     return (double)off * s->d;
 }
 
-/* Implements: WXA-REQ-012 */
+/* Implements: WXA-REQ-012
+ * mirrors: spec.core.problem.Problem.node_xy */
 static double node_y(const search_t *s, uint32_t col)
 {
     return (double)col * s->d;
 }
 
-/* Implements: WXA-REQ-011 */
+/* Implements: WXA-REQ-011
+ * mirrors: spec.core.problem.match_active */
 static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
 {
     wxa_status_t st = WXA_OK;
@@ -407,7 +427,8 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
     return st;
 }
 
-/* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024 */
+/* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024
+ * mirrors: spec.core.problem.prepare_previous */
 static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
 {
     wxa_status_t st = WXA_OK;
@@ -446,7 +467,10 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
     return st;
 }
 
-/* Implements: WXA-REQ-006 */
+/* ---- Cells: shapes, obstacle tests, per-column index (mirrors spec/core/cells.py; prepare_cells: spec/core/problem.py, weather_on_move: spec/core/astar.py) ---- */
+
+/* Implements: WXA-REQ-006
+ * mirrors: spec.core.cells._dx_sign_changes */
 static uint32_t dx_sign_changes(const double *xs, uint32_t n)
 {
     uint32_t changes = 0u;
@@ -476,7 +500,8 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
     return changes;
 }
 
-/* Implements: WXA-REQ-005, WXA-REQ-006 */
+/* Implements: WXA-REQ-005, WXA-REQ-006
+ * mirrors: spec.core.cells.make_cell */
 static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wxa_pcell_t *out)
 {
     wxa_status_t st = WXA_OK;
@@ -552,7 +577,8 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
     return st;
 }
 
-/* Implements: WXA-REQ-005, WXA-REQ-006, WXA-REQ-026 */
+/* Implements: WXA-REQ-005, WXA-REQ-006, WXA-REQ-026
+ * mirrors: spec.core.problem.prepare_cells */
 static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, wxa_workspace_t *ws, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
@@ -584,13 +610,15 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
     return st;
 }
 
-/* Implements: WXA-REQ-015 */
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.orient */
 static double orient(double ax, double ay, double bx, double by, double cx, double cy)
 {
     return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
 }
 
-/* Implements: WXA-REQ-015 */
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.point_in_cell */
 static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
 {
     uint32_t inside = 1u;
@@ -607,7 +635,8 @@ static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
     return inside;
 }
 
-/* Implements: WXA-REQ-015 */
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.segment_touches_cell */
 static uint32_t segment_touches_cell(double ax, double ay, double bx, double by, const wxa_pcell_t *c)
 {
     uint32_t touch = 1u;
@@ -641,7 +670,8 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
     return touch;
 }
 
-/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
+/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018
+ * mirrors: spec.core.astar.weather_on_move, spec.core.astar.weather_between */
 static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, int32_t dr)
 {
     uint32_t hit = 0u;
@@ -695,7 +725,10 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
     }
 }
 
-/* Implements: WXA-REQ-017 */
+/* ---- Costs, heuristic, OPEN heap, A* (mirrors spec/core/astar.py) ---- */
+
+/* Implements: WXA-REQ-017
+ * mirrors: spec.core.astar.in_radar_shadow */
 static uint32_t in_radar_shadow(const search_t *s, double x, double y)
 {
     uint32_t shadow = 0u;
@@ -705,7 +738,8 @@ static uint32_t in_radar_shadow(const search_t *s, double x, double y)
     return shadow;
 }
 
-/* Implements: WXA-REQ-013 */
+/* Implements: WXA-REQ-013
+ * mirrors: spec.core.astar.first_move_twist */
 static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
 {
     double tw = 0.0;
@@ -731,7 +765,8 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
     return tw;
 }
 
-/* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019 */
+/* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019
+ * mirrors: spec.core.astar.move_cost */
 static double move_cost(const search_t *s, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
 {
     const int32_t brow_s = (int32_t)row + dr;
@@ -744,7 +779,8 @@ static double move_cost(const search_t *s, uint32_t col, uint32_t row, uint32_t 
     return (obst * ((1.0 + (s->params->zeta_c * corr)) + (s->params->zeta_t * twist))) * len;
 }
 
-/* Implements: WXA-REQ-020 */
+/* Implements: WXA-REQ-020
+ * mirrors: spec.core.astar.heuristic */
 static double heuristic(const search_t *s, uint32_t col, uint32_t row)
 {
     const double dx = node_x(s, row) - node_x(s, s->mid);
@@ -814,7 +850,8 @@ static void heap_sift_down(wxa_workspace_t *ws, uint32_t size)
     }
 }
 
-/* Implements: WXA-REQ-012 */
+/* Implements: WXA-REQ-012
+ * mirrors: spec.core.astar.successors */
 static uint32_t move_allowed(const search_t *s, uint32_t col, uint32_t row, int32_t dr)
 {
     uint32_t ok = 0u;
@@ -867,7 +904,8 @@ static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, u
     }
 }
 
-/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
+/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
+ * mirrors: spec.core.astar.astar */
 static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
 {
     wxa_status_t st = WXA_E_INTERNAL;
@@ -922,7 +960,10 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
     return st;
 }
 
-/* Implements: WXA-REQ-022 */
+/* ---- Result record (mirrors spec/core/result.py) ---- */
+
+/* Implements: WXA-REQ-022
+ * mirrors: spec.core.result.plan_problem, spec.core.result.turn_points */
 static void build_result(const search_t *s, const frames_t *fr, const wxa_workspace_t *ws, uint32_t goal, wxa_result_t *res)
 {
     const uint32_t n = s->n;
@@ -989,8 +1030,11 @@ static void clear_result(wxa_result_t *res)
     res->n_waypoints = 0u;
 }
 
+/* ---- Public entry points: defaults, problem init, plan (mirrors spec/core/result.py) ---- */
+
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-003 */
+/* Implements: WXA-REQ-001, WXA-REQ-003
+ * mirrors: spec.core.params.PlannerSpec.defaults */
 wxa_status_t wxa_params_default(wxa_params_t *params)
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
@@ -1038,7 +1082,8 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026 */
+/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026
+ * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
@@ -1088,9 +1133,10 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
     return st;
 }
 
-/* ---- Forecast from two scans (thesis Alg. 7; mirrors spec/forecast.py) ---- */
+/* ---- Forecast from two scans, thesis Alg. 7 (mirrors spec/core/forecast.py) ---- */
 
-/* Implements: WXA-REQ-027 */
+/* Implements: WXA-REQ-027
+ * mirrors: spec.core.forecast.centroid */
 static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
 {
     const uint32_t k = cap(cp->n_vertices, WXA_MAX_VERTICES);
@@ -1126,7 +1172,8 @@ static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
     }
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030 */
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030
+ * mirrors: spec.core.forecast._check */
 static wxa_status_t check_scan(const wxa_weather_t *w)
 {
     wxa_status_t st = WXA_OK;
@@ -1152,7 +1199,8 @@ static wxa_status_t check_scan(const wxa_weather_t *w)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030 */
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030
+ * mirrors: spec.core.forecast._check */
 static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp)
 {
     wxa_status_t st = WXA_OK;
@@ -1168,7 +1216,8 @@ static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp)
     return st;
 }
 
-/* Implements: WXA-REQ-028 */
+/* Implements: WXA-REQ-028
+ * mirrors: spec.core.forecast.match, spec.core.forecast.velocities */
 static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, double t_s, double g2, double *vx, double *vy)
 {
     double c2x;
@@ -1206,7 +1255,8 @@ static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, doub
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030 */
+/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030
+ * mirrors: spec.core.forecast.forecast */
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
@@ -1250,8 +1300,11 @@ wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2
     return st;
 }
 
+/* ---- Public entry points: status names, spec digest (mirrors spec/core/errors.py, spec/core/params.py) ---- */
+
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001 */
+/* Implements: WXA-REQ-001
+ * mirrors: spec.core.errors.STATUS_NAMES */
 const char *wxa_status_name(wxa_status_t status)
 {
     static const char *const names[WXA_STATUS_COUNT] = {
@@ -1280,7 +1333,8 @@ const char *wxa_status_name(wxa_status_t status)
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001 */
+/* Implements: WXA-REQ-001
+ * mirrors: spec.core.params.PlannerSpec.digest */
 const char *wxa_spec_digest(void)
 {
     return WXA_SPEC_DIGEST;

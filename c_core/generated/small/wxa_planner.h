@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+3070f2a7 — do not edit */
+/* generated from spec 1a87302987812c98 by codegen 1.0.0+9227d51c — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
