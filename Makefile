@@ -6,14 +6,10 @@ SPECS := default small
 BUILD := build
 CC := gcc
 CLANG ?= clang-19
-# Bit-reproducible flags shared by every build: no FMA contraction, no fast-math, no sincos fusion.
-CFLAGS_BASE := -std=c99 -O2 -fPIC -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
-GCC_WARN := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-# clang: everything, minus three justified in tests/evidence/compilers.py (padding, C++ buffer hardening, exact float ==).
-CLANG_WARN := -Weverything -Werror -Wno-padded -Wno-unsafe-buffer-usage -Wno-float-equal
-CFLAGS_CORE := $(CFLAGS_BASE) $(GCC_WARN)
+# Every compiler flag (CFLAGS_BASE, GCC_WARN, CLANG_WARN, SAN, COV_FLAGS, MCDC_FLAGS, FUZZ_CFLAGS, ...):
+# one file, also read by tests/evidence/common.py.
+include c_core/flags.mk
 HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
-SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
@@ -37,7 +33,7 @@ check-generated: $(STAMP)
 	@for s in $(SPECS); do $(VPY) -m codegen.generate --spec $$s --out c_core/generated/$$s --check || exit 1; done
 
 libs: $(foreach s,$(SPECS),$(BUILD)/$(s)/libwxa.a $(BUILD)/$(s)/libwxa.so)
-$(BUILD)/%/wxa_planner.o: c_core/generated/%/.stamp
+$(BUILD)/%/wxa_planner.o: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CC) $(CFLAGS_CORE) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $@
 $(BUILD)/%/libwxa.a: $(BUILD)/%/wxa_planner.o
@@ -52,7 +48,7 @@ $(BUILD)/%/.wrapped: $(BUILD)/%/libwxa.a pywrap/ffi_build.py
 
 # The same core built by clang-19 (strictest warnings), wrapped as pywrap._wxa_<spec>_clang.
 wrap-clang: $(foreach s,$(SPECS),$(BUILD)/$(s)-clang/.wrapped)
-$(BUILD)/%-clang/libwxa.a: c_core/generated/%/.stamp
+$(BUILD)/%-clang/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CLANG) $(CFLAGS_BASE) $(CLANG_WARN) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
@@ -68,17 +64,16 @@ demo: libs wrap
 simulate-demo: libs wrap
 	$(VENV)/bin/wxavoid simulate examples/sim_4_11.json --plot $(BUILD)/simulate_4_11.png --json $(BUILD)/simulate_4_11.json
 
-# Instrumented builds for structural coverage (make evidence): gcc --coverage and clang-19 MC/DC, at -O0.
-COV_FLAGS := -std=c99 -O0 -g -fPIC -ffp-contract=off -fno-builtin-sin -fno-builtin-cos
-MCDC_FLAGS := $(COV_FLAGS) -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc
-$(BUILD)/%-cov/libwxa.a: c_core/generated/%/.stamp
+# Instrumented builds for structural coverage (make evidence): gcc --coverage and clang-19 MC/DC, at -O0
+# (COV_FLAGS, MCDC_FLAGS in c_core/flags.mk).
+$(BUILD)/%-cov/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CC) $(COV_FLAGS) $(GCC_WARN) --coverage -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
 $(BUILD)/%-cov/.wrapped: $(BUILD)/%-cov/libwxa.a pywrap/ffi_build.py
 	$(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant cov --ldflags=--coverage
 	touch $@
-$(BUILD)/%-mcdc/libwxa.a: c_core/generated/%/.stamp
+$(BUILD)/%-mcdc/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CLANG) $(MCDC_FLAGS) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
@@ -128,11 +123,9 @@ evidence: all wrap-clang instrumented $(EVIDENCE_STAMP)
 
 # libFuzzer on the default spec's public API (clang-19): `make fuzz SECONDS=N`. Runs on a copy of the
 # committed seeds (new inputs go to build/fuzz/corpus, never into the repo); crashes to build/fuzz/artifacts/
-# (save them in c_core/fuzz/regressions/). Same flags as tests/evidence/fuzz.py.
+# (save them in c_core/fuzz/regressions/). FUZZ_CFLAGS (c_core/flags.mk), as tests/evidence/fuzz.py.
 SECONDS ?= 60
-FUZZ_CFLAGS := -std=c99 -ffp-contract=off -fno-builtin-sin -fno-builtin-cos -Wall -Wextra -g -O1 \
-               -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-$(BUILD)/fuzz/fuzz_plan: c_core/fuzz/fuzz_plan.c $(wildcard c_core/generated/default/wxa_*.[ch])
+$(BUILD)/fuzz/fuzz_plan: c_core/fuzz/fuzz_plan.c c_core/flags.mk $(wildcard c_core/generated/default/wxa_*.[ch])
 	mkdir -p $(@D)
 	$(CLANG) $(FUZZ_CFLAGS) -Ic_core/generated/default c_core/generated/default/wxa_planner.c c_core/fuzz/fuzz_plan.c -o $@ -lm
 fuzz: $(BUILD)/fuzz/fuzz_plan
@@ -149,6 +142,10 @@ bench: all
 
 clean:
 	rm -rf $(BUILD) pywrap/_wxa_*.so c_core/generated/*/.stamp
+
+# The value of one make variable, e.g. `make -s print-CFLAGS_BASE` (tests/evidence checks its flags parser with it).
+print-%:
+	@echo '$($*)'
 
 # Planner time complexity (thesis §4.8, §4.9): A*, RRT-A*, NLP end to end; NLP time vs N_ext.
 bench-planners: all

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -15,9 +16,59 @@ SPECS = ("default", "small")
 VPY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 CLANG = shutil.which("clang-19") or "clang-19"
 GCC = shutil.which("gcc") or "gcc"
-# The flags every build of the core uses (bit-reproducibility: no FMA contraction, no sincos fusion).
-CORE_FLAGS = ["-std=c99", "-ffp-contract=off", "-fno-builtin-sin", "-fno-builtin-cos"]
-GCC_WARN = ["-Wall", "-Wextra", "-Wpedantic", "-Wconversion", "-Wshadow", "-Werror"]
+FLAGS_MK = ROOT / "c_core" / "flags.mk"
+_ASSIGN = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:=\s*(.*)$")
+_REF = re.compile(r"\$\(([A-Za-z_][A-Za-z0-9_]*)\)")
+_NOTE = re.compile(r"^#\s{1,3}(-W[\w=-]+): (.*)$")
+_NOTE_MORE = re.compile(r"^#\s{4,}(\S.*)$")
+
+
+def read_flags(path: Path = FLAGS_MK) -> dict[str, list[str]]:
+    """The `NAME := value` lines of c_core/flags.mk (the Makefile includes the same file), `$(NAME)`
+    expanded from the names above it, `\\` continuations joined, `#` comments dropped."""
+    text = path.read_text().replace("\\\n", " ")
+    values: dict[str, str] = {}
+
+    def expand(m: re.Match) -> str:
+        if m.group(1) not in values:
+            raise ValueError(f"{path.name}: $({m.group(1)}) used before it is defined")
+        return values[m.group(1)]
+
+    for raw in text.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        m = _ASSIGN.match(line)
+        if not m:
+            raise ValueError(f"{path.name}: not a `NAME := value` line: {raw!r}")
+        values[m.group(1)] = " ".join(_REF.sub(expand, m.group(2)).split())
+    return {k: v.split() for k, v in values.items()}
+
+
+def flag_notes(path: Path = FLAGS_MK) -> dict[str, str]:
+    """Justification comments of c_core/flags.mk: `#   -Wno-x: why` (continued by lines indented further)."""
+    notes: dict[str, str] = {}
+    last = None
+    for line in path.read_text().splitlines():
+        m, more = _NOTE.match(line), _NOTE_MORE.match(line)
+        if m:
+            last = m.group(1)
+            notes[last] = m.group(2).strip()
+        elif more and last is not None:
+            notes[last] += " " + more.group(1).strip()
+        else:
+            last = None
+    return notes
+
+
+# The compiler flags, all from c_core/flags.mk (bit reproducibility, warnings, instrumentation).
+FLAGS = read_flags()
+CORE_FLAGS = FLAGS["CORE_FLAGS"]
+CFLAGS_OPT = FLAGS["CFLAGS_OPT"]
+CFLAGS_BASE = FLAGS["CFLAGS_BASE"]
+GCC_WARN = FLAGS["GCC_WARN"]
+CLANG_WARN = FLAGS["CLANG_WARN"]
+FUZZ_CFLAGS = FLAGS["FUZZ_CFLAGS"]
 
 
 def gen_dir(spec: str) -> Path:

@@ -6,16 +6,12 @@ from __future__ import annotations
 
 import os
 
-from tests.evidence.common import CLANG, CORE_FLAGS, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source, gen_dir, md_table, sh
+from tests.evidence.common import (CFLAGS_BASE, CLANG, CLANG_WARN, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source,
+                                   flag_notes, gen_dir, md_table, sh)
 
-CLANG_WARN = ["-Weverything", "-Werror", "-Wno-padded", "-Wno-unsafe-buffer-usage", "-Wno-float-equal"]
-JUSTIFIED = {
-    "-Wno-padded": "struct layout is fixed by the spec and the ABI; padding is reported, not a defect",
-    "-Wno-unsafe-buffer-usage": "clang's C++ buffer-hardening diagnostic flags every array subscript; each index is bounded "
-                                "by a spec constant (cap()), checked by the sanitizer builds and the fuzzer",
-    "-Wno-float-equal": "exact comparisons are intended: closing-vertex detection (WXA-REQ-005), zero-length tests "
-                        "and the tie-break on equal f (WXA-REQ-021)",
-}
+# Flags and the justification of every disabled clang group: c_core/flags.mk (the Makefile builds with the same).
+JUSTIFIED = flag_notes()
+DISABLED = [w for w in CLANG_WARN if w.startswith("-Wno-")]
 
 
 def run(ctx: Context) -> Check:
@@ -25,7 +21,7 @@ def run(ctx: Context) -> Check:
     for spec in SPECS:
         for name, cc, warn in (("gcc", GCC, GCC_WARN), ("clang-19", CLANG, CLANG_WARN)):
             for src in (core_source(spec), example):
-                r = sh([cc, *CORE_FLAGS, "-O2", *warn, f"-I{gen_dir(spec)}", "-c", src, "-o", out / f"{name}-{spec}-{src.stem}.o"])
+                r = sh([cc, *CFLAGS_BASE, *warn, f"-I{gen_dir(spec)}", "-c", src, "-o", out / f"{name}-{spec}-{src.stem}.o"])
                 ok &= r.returncode == 0
                 warnings = (r.stdout + r.stderr).count("warning:") + (r.stdout + r.stderr).count("error:")
                 rows.append([spec, name, src.name, "pass" if r.returncode == 0 else "FAIL", warnings])
@@ -37,9 +33,10 @@ def run(ctx: Context) -> Check:
     (out / "gcc-vs-clang.log").write_text(same.stdout + same.stderr)
     tail = lambda r: (r.stdout.strip().splitlines() or ["(no output)"])[-1]
     skipped = "skipped" in tail(same) and "passed" not in tail(same)
-    ok &= eq.returncode == 0 and same.returncode == 0 and not skipped
-    body = [f"gcc: `{' '.join(GCC_WARN)}`; clang-19: `{' '.join(CLANG_WARN)}`; both with `{' '.join(CORE_FLAGS)} -O2`.", "",
-            "Disabled clang groups and why:", ""] + [f"- `{k}`: {v}" for k, v in JUSTIFIED.items()] + ["",
+    unjustified = [w for w in DISABLED if w not in JUSTIFIED]
+    ok &= eq.returncode == 0 and same.returncode == 0 and not skipped and not unjustified
+    body = [f"gcc: `{' '.join(GCC_WARN)}`; clang-19: `{' '.join(CLANG_WARN)}`; both with `{' '.join(CFLAGS_BASE)}` (all from `c_core/flags.mk`).", "",
+            "Disabled clang groups and why:", ""] + [f"- `{k}`: {JUSTIFIED.get(k, '**UNJUSTIFIED**')}" for k in DISABLED] + ["",
             md_table(["spec", "compiler", "file", "result", "warnings"], rows), "",
             f"- equivalence and boundary suites on the clang build (WXA_C_VARIANT=clang): {tail(eq)}",
             f"- gcc build == clang build == Python, bit for bit (tests/evidence/test_compilers.py): {tail(same)}"]

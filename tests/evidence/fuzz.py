@@ -20,15 +20,14 @@ import subprocess
 import time
 from pathlib import Path
 
-from .common import CLANG, CORE_FLAGS, ROOT, Check, Context, gen_dir, md_table, sh, version_of
+from .common import CLANG, FUZZ_CFLAGS, ROOT, Check, Context, gen_dir, md_table, sh, version_of
 
 NAME = "fuzz"
 SRC = ROOT / "c_core" / "fuzz" / "fuzz_plan.c"
 SEEDS = ROOT / "c_core" / "fuzz" / "corpus"
 REGRESSIONS = ROOT / "c_core" / "fuzz" / "regressions"
 SPEC = "default"
-# Same flags as the Makefile's `fuzz` target.
-FUZZ_FLAGS = ["-Wall", "-Wextra", "-g", "-O1", "-fsanitize=fuzzer,address,undefined", "-fno-sanitize-recover=all"]
+# FUZZ_CFLAGS of c_core/flags.mk, as the Makefile's `fuzz` target.
 FUZZ_TIMEOUT_S = 10
 MAX_LEN = 8192
 
@@ -56,7 +55,7 @@ def seed_inputs() -> list[Path]:
 
 def build(out: Path) -> tuple[list[str], subprocess.CompletedProcess]:
     exe = out / "fuzz_plan"
-    cmd = [CLANG, *CORE_FLAGS, *FUZZ_FLAGS, "-I", str(gen_dir(SPEC)), str(gen_dir(SPEC) / "wxa_planner.c"), str(SRC),
+    cmd = [CLANG, *FUZZ_CFLAGS, "-I", str(gen_dir(SPEC)), str(gen_dir(SPEC) / "wxa_planner.c"), str(SRC),
            "-o", str(exe), "-lm"]
     return cmd, sh(cmd, timeout=600)
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from codegen.generate import render
 from spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
-from tests.evidence.common import CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
+from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
 ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
@@ -116,7 +116,7 @@ def run(ctx: Context) -> Check:
     for spec in SPEC_NAMES:
         d = ctx.dir(f"structure/{spec}")
         obj = d / "wxa_planner.o"
-        sh([GCC, *CORE_FLAGS, "-O2", "-fcallgraph-info=su", "-fstack-usage", f"-I{gen_dir(spec)}", "-c",
+        sh([GCC, *CORE_FLAGS, *CFLAGS_OPT, "-fcallgraph-info=su", "-fstack-usage", f"-I{gen_dir(spec)}", "-c",
             str(core_source(spec)), "-o", str(obj)], cwd=d, check=True)
         undefined = set(sh(["nm", "-u", str(obj)], check=True).stdout.split()) - {"U"}
         heap = sorted(undefined & HEAP)

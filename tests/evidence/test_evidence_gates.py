@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import subprocess
+
+import pytest
 
 from tests.evidence import coverage, misra, structure, trace
 from tests.evidence.common import ROOT
@@ -51,3 +54,17 @@ def test_trace_finds_functions_and_tags(tmp_path):
     assert trace.c_functions(c) == {"f": ["WXA-REQ-001"], "g": []}
     tags = trace.pytest_tags(ROOT / "tests")
     assert "tests/core/test_boundaries.py::test_null_pointers_answer_null_pointer_and_touch_nothing" in tags["WXA-REQ-001"]
+
+
+def test_flags_parser_agrees_with_make(tmp_path):
+    from tests.evidence.common import FLAGS, FLAGS_MK, flag_notes, read_flags
+    for name, value in FLAGS.items():
+        r = subprocess.run(["make", "-s", "--no-print-directory", f"print-{name}"], cwd=ROOT, capture_output=True, text=True)
+        assert r.returncode == 0 and r.stdout.split() == value, name
+    assert {"CORE_FLAGS", "CFLAGS_BASE", "GCC_WARN", "CLANG_WARN", "SAN", "COV_FLAGS", "MCDC_FLAGS", "FUZZ_CFLAGS"} <= set(FLAGS)
+    assert all(w in flag_notes() for w in FLAGS["CLANG_WARN"] if w.startswith("-Wno-"))   # every disabled group justified
+    bad = tmp_path / "bad.mk"
+    bad.write_text("A := $(B)\n")
+    with pytest.raises(ValueError, match="before it is defined"):
+        read_flags(bad)
+    assert sum(1 for ln in FLAGS_MK.read_text().splitlines() if " := " in ln and not ln.startswith("#")) == len(FLAGS)
