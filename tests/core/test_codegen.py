@@ -3,6 +3,7 @@ current, spec errors fail generation, both spec sizes build."""
 
 from __future__ import annotations
 
+import ast
 import dataclasses
 import importlib
 import re
@@ -153,3 +154,13 @@ def test_spec_sizes_cover_real_use():
     from spec.core.problem import grid_side
     assert grid_side(1000e3, spec.d_corr_m, spec) is not None     # 1000 km legs at 10 NM
     assert spec.max_vertices >= 37 and spec.max_cells >= 36         # 36-vertex hulls (+ closing), dozens of cells
+
+
+def test_no_function_over_60_lines_in_the_generator_and_the_evidence():
+    long = []
+    for folder in ("codegen", "tests/evidence"):
+        for f in sorted((ROOT / folder).rglob("*.py")):
+            for node in ast.walk(ast.parse(f.read_text())):
+                if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.end_lineno - node.lineno + 1 > 60:
+                    long.append(f"{f.relative_to(ROOT)}:{node.lineno} {node.name} ({node.end_lineno - node.lineno + 1} lines)")
+    assert not long, long

@@ -93,8 +93,8 @@ def parse_run(text: str) -> dict:
     return fig
 
 
-def run(ctx: Context) -> Check:
-    out = ctx.dir(NAME)
+def fresh_corpus(out: Path) -> tuple[Path, Path, list[Path]]:
+    """Empty corpus and artifact directories, the corpus seeded with a copy of the committed seeds."""
     corpus, artifacts = out / "corpus", out / "artifacts"
     for d in (corpus, artifacts):
         if d.exists():
@@ -103,18 +103,11 @@ def run(ctx: Context) -> Check:
     seeds = seed_inputs()
     for p in seeds:
         shutil.copy2(p, corpus / p.name)
-    version = version_of([CLANG, "--version"])
+    return corpus, artifacts, seeds
 
-    if shutil.which(CLANG) is None:
-        return Check(NAME, False, {"clang": "not found"}, f"`{CLANG}` not found: the fuzzer cannot be built.")
-    bcmd, b = build(out)
-    (out / "build.log").write_text(f"$ {' '.join(bcmd)}\n# exit {b.returncode}\n{b.stdout}{b.stderr}")
-    if b.returncode != 0:
-        return Check(NAME, False, {"build": "failed"},
-                     f"build failed:\n\n```\n{' '.join(bcmd)}\n{(b.stdout + b.stderr)[-3000:]}\n```")
-    exe = out / "fuzz_plan"
 
-    seconds = int(ctx.fuzz_seconds)
+def fuzz_run(exe: Path, out: Path, corpus: Path, artifacts: Path, seconds: int) -> tuple[list[str], str, int, float]:
+    """One libFuzzer run: (command, output, exit status, wall seconds); the log goes to run.log."""
     rcmd = [str(exe), f"-max_total_time={seconds}", f"-timeout={FUZZ_TIMEOUT_S}", f"-max_len={MAX_LEN}",
             "-print_final_stats=1", f"-artifact_prefix={artifacts}/", str(corpus)]
     t0 = time.monotonic()
@@ -125,11 +118,12 @@ def run(ctx: Context) -> Check:
         text, rc = f"{e}", -1
     wall = time.monotonic() - t0
     (out / "run.log").write_text(f"$ {' '.join(rcmd)}\n# exit {rc}, {wall:.0f} s\n{text}")
-    fig = parse_run(text)
-    crashes = sorted(p.name for p in artifacts.iterdir() if p.is_file())
-    corpus_files = [p for p in corpus.iterdir() if p.is_file()]
+    return rcmd, text, rc, wall
 
-    # Regression inputs: run each once through the same binary (libFuzzer runs file arguments once).
+
+def replay_regressions(exe: Path, out: Path) -> tuple[list[Path], list[list[str]], list[str]]:
+    """Each regression input once through the same binary (libFuzzer runs file arguments once):
+    (inputs, table rows, names of those that still crash)."""
     regs = regression_inputs()
     reg_rows, reg_open = [], []
     for p in regs:
@@ -143,16 +137,17 @@ def run(ctx: Context) -> Check:
             reg_open.append(p.name)
         reg_rows.append([f"`{p.name}`", "passes" if ok else "**still crashes**", why.replace("|", "\\|")])
         (out / f"regression-{p.name}.log").write_text(rr.stdout + rr.stderr)
+    return regs, reg_rows, reg_open
 
-    passed = rc == 0 and not crashes and not reg_open and "executions" in fig and fig["executions"] > 0
-    cov = fig.get("cov")
-    counters = fig.get("edge_counters")
-    figures = {
+
+def figures_of(fig: dict, seconds: int, seeds: list[Path], corpus_files: list[Path], crashes: list[str],
+               regs: list[Path], reg_open: list[str]) -> dict[str, object]:
+    return {
         "seconds": seconds,
         "executions": fig.get("executions"),
         "exec_per_s": fig.get("exec_per_s"),
-        "cov_edges": cov,
-        "edge_counters": counters,
+        "cov_edges": fig.get("cov"),
+        "edge_counters": fig.get("edge_counters"),
         "features": fig.get("ft"),
         "corpus_start": len(seeds),
         "corpus_end": len(corpus_files),
@@ -160,7 +155,13 @@ def run(ctx: Context) -> Check:
         "regressions": len(regs),
         "regressions_open": len(reg_open),
     }
-    body = [
+
+
+def run_body(fig: dict, version: str, seconds: int, seeds: list[Path], corpus_files: list[Path], crashes: list[str],
+             rc: int, wall: float, bcmd: list[str], rcmd: list[str]) -> list[str]:
+    """The report's description, figure table and command lines of the run."""
+    cov, counters = fig.get("cov"), fig.get("edge_counters")
+    return [
         f"libFuzzer target `c_core/fuzz/fuzz_plan.c` on the `{SPEC}` spec, `{version}`, "
         f"{seconds} s on a fresh copy of the {len(seeds)} committed seeds "
         f"(`c_core/fuzz/corpus/`, written by `tests/evidence/make_corpus.py`). "
@@ -187,6 +188,12 @@ def run(ctx: Context) -> Check:
         fig.get("done_line", "(no DONE line: the run ended early, see run.log)"),
         "```",
     ]
+
+
+def findings_body(text: str, artifacts: Path, crashes: list[str], regs: list[Path], reg_rows: list[list[str]],
+                  reg_open: list[str]) -> list[str]:
+    """The report's crash inputs (with their first diagnostics) and regression table."""
+    body: list[str] = []
     if crashes:
         body += ["", f"**Crash inputs** (in `{rel(artifacts)}/`; keep them in `c_core/fuzz/regressions/`, "
                  "replay with `WXA_FUZZ_DUMP=1 <fuzz_plan> <input>`):",
@@ -198,4 +205,32 @@ def run(ctx: Context) -> Check:
              + (f", **{len(reg_open)} still crash** (open defects)." if reg_open else ", none crashes.")]
     if reg_rows:
         body += ["", md_table(["input", "result", "first diagnostic"], reg_rows)]
+    return body
+
+
+def run(ctx: Context) -> Check:
+    out = ctx.dir(NAME)
+    corpus, artifacts, seeds = fresh_corpus(out)
+    version = version_of([CLANG, "--version"])
+
+    if shutil.which(CLANG) is None:
+        return Check(NAME, False, {"clang": "not found"}, f"`{CLANG}` not found: the fuzzer cannot be built.")
+    bcmd, b = build(out)
+    (out / "build.log").write_text(f"$ {' '.join(bcmd)}\n# exit {b.returncode}\n{b.stdout}{b.stderr}")
+    if b.returncode != 0:
+        return Check(NAME, False, {"build": "failed"},
+                     f"build failed:\n\n```\n{' '.join(bcmd)}\n{(b.stdout + b.stderr)[-3000:]}\n```")
+    exe = out / "fuzz_plan"
+
+    seconds = int(ctx.fuzz_seconds)
+    rcmd, text, rc, wall = fuzz_run(exe, out, corpus, artifacts, seconds)
+    fig = parse_run(text)
+    crashes = sorted(p.name for p in artifacts.iterdir() if p.is_file())
+    corpus_files = [p for p in corpus.iterdir() if p.is_file()]
+    regs, reg_rows, reg_open = replay_regressions(exe, out)
+
+    passed = rc == 0 and not crashes and not reg_open and "executions" in fig and fig["executions"] > 0
+    figures = figures_of(fig, seconds, seeds, corpus_files, crashes, regs, reg_open)
+    body = run_body(fig, version, seconds, seeds, corpus_files, crashes, rc, wall, bcmd, rcmd)
+    body += findings_body(text, artifacts, crashes, regs, reg_rows, reg_open)
     return Check(NAME, passed, figures, "\n".join(body))

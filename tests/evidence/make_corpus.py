@@ -155,12 +155,16 @@ def base_local(ctl: int = LOCAL, **kw) -> Seed:
     return Seed().header(ctl, 1, **kw).leg_local(0, 0, 0, 10 * D)
 
 
-def seeds() -> dict[str, bytes]:
-    s: dict[str, bytes] = {}
-    sq = lambda e: e.count(1).polygon(4, 0.4, 0, 0, 48, rot=32)  # noqa: E731
+def square_cell(e: Seed) -> Seed:
+    """One weather set of one square cell ahead on the leg."""
+    return e.count(1).polygon(4, 0.4, 0, 0, 48, rot=32)
 
-    s["ok_local_square"] = sq(base_local()).data()
-    s["ok_local_twice_replan"] = sq(base_local(LOCAL | TWICE | REPLAN)).u8(3).data()
+
+def valid_seeds() -> dict[str, bytes]:
+    """Problems the planner accepts: both frames, replans, previous/active, parameters, full sizes, poles."""
+    s: dict[str, bytes] = {}
+    s["ok_local_square"] = square_cell(base_local()).data()
+    s["ok_local_twice_replan"] = square_cell(base_local(LOCAL | TWICE | REPLAN)).u8(3).data()
     s["ok_geo_thesis_4_11"] = (Seed().header(GEO | REPLAN, 1).leg_geo(9.2, 47.5, 12.0, 50.0)
                                .count(1).polygon(8, 0.5, 0, 0, 40).u8(5).data())
     s["ok_geo_radar_previous"] = (Seed().header(GEO | PREVIOUS | REPLAN, 2, radar=2).leg_geo(9.2, 47.5, 12.0, 50.0)
@@ -204,11 +208,15 @@ def seeds() -> dict[str, bytes]:
     # a 1 cm leg at the south pole, replanned: nodes 5 mm apart, below the geo round-trip accuracy
     s["ok_geo_tiny_leg_pole_replan"] = (Seed().header(GEO | REPLAN, 1).leg_mode(2, 1, -32767, 0, 10)
                                         .count(0).u8(1).data())
+    return s
 
-    # one seed per validation error (the first error wins, WXA-REQ-026)
+
+def error_seeds() -> dict[str, bytes]:
+    """One seed per validation error (the first error wins, WXA-REQ-026)."""
+    s: dict[str, bytes] = {}
     s["err_nonfinite_param"] = base_local(params=[("rawbits", 0x7FF8000000000000)] + [("default",)] * 6).data()
     s["err_param_range_epsilon"] = base_local(params=[("default",)] * 4 + [("boundary", 0)] + [("default",)] * 2).data()
-    s["err_param_range_n_intent"] = sq(base_local(n_intent=MAX_INTENT + 1)).data()
+    s["err_param_range_n_intent"] = square_cell(base_local(n_intent=MAX_INTENT + 1)).data()
     s["err_param_range_frame"] = Seed().header(RAW_FRAME, 1, raw_frame=5).leg_local(0, 0, 0, 10 * D).data()
     s["err_forecast_count_0"] = Seed().header(LOCAL, 0).leg_local(0, 0, 0, 10 * D).data()
     s["err_forecast_count_max1"] = Seed().header(LOCAL, MAX_FORECASTS + 1).leg_local(0, 0, 0, 10 * D).data()
@@ -228,12 +236,21 @@ def seeds() -> dict[str, bytes]:
     s["err_previous_invalid"] = Seed().header(LOCAL, 1, radar=2).leg_local(0, 0, 0, 10 * D).count(0).data()
     s["err_previous_invalid_equals_active"] = (Seed().header(LOCAL | ACTIVE | PREVIOUS, 1).leg_local(0, 0, 0, 10 * D)
                                        .u8(0).u8(2).u8(5).i8(0).i8(0).u8(2).count(0).data())
+    return s
 
-    # API calls outside wxa_plan's happy path
+
+def api_seeds() -> dict[str, bytes]:
+    """API calls outside wxa_plan's happy path."""
+    s: dict[str, bytes] = {}
     s["api_null_pointers"] = Seed().u8(MODE_NULL).u32(7).data()
     s["api_status_name_negative"] = Seed().u8(MODE_NULL).u32(-3).data()
-    s["api_status_name_then_plan"] = sq(base_local(MODE_NAME | LOCAL, name_code=WXA_STATUS_COUNT)).data()
+    s["api_status_name_then_plan"] = square_cell(base_local(MODE_NAME | LOCAL, name_code=WXA_STATUS_COUNT)).data()
     return s
+
+
+def seeds() -> dict[str, bytes]:
+    """Every committed seed, by name: valid problems, then one per error, then API misuse."""
+    return {**valid_seeds(), **error_seeds(), **api_seeds()}
 
 
 def main() -> None:

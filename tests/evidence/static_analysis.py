@@ -240,15 +240,8 @@ def fmt_findings(fs: list[dict], limit: int = 30) -> str:
     return "\n".join(rows)
 
 
-def run(ctx: Context) -> Check:
-    out = ctx.dir(NAME)
-    versions = {
-        "clang": version_of([CLANG, "--version"]),
-        "gcc": version_of([GCC, "--version"]),
-        "frama-c": version_of(["frama-c", "-version"]),
-    }
-    ctx.tool_versions.update({f"static_analysis/{k}": v for k, v in versions.items()})
-
+def analyse_targets(out: Path) -> dict:
+    """clang --analyze and gcc -fanalyzer on every target: counts, table rows, problems, finding lists."""
     rows, problems, details = [], [], []
     n_clang = n_gcc = n_trunc = 0
     for i, (label, src, inc) in enumerate(targets()):
@@ -267,27 +260,17 @@ def run(ctx: Context) -> Check:
             details.append(f"**clang --analyze, {label}:**\n\n{fmt_findings(c['findings'])}")
         if g["findings"]:
             details.append(f"**gcc -fanalyzer, {label}:**\n\n{fmt_findings(g['findings'])}")
+    return {"rows": rows, "problems": problems, "details": details, "clang": n_clang, "gcc": n_gcc, "trunc": n_trunc}
 
-    canary_ok, canary_table = canary_check(out)
-    if not canary_ok:
-        problems.append("an analyzer missed a seeded defect of sa_canary.c")
 
-    eva = run_eva(out)
-    eva_canary_ok, eva_canary_lines = eva_canary(out)
-    eva_ok = eva_clean(eva) and eva_canary_ok
-    eva_alarms = sum((r["alarms"] or 0) for r in eva["runs"]) if eva["available"] else None
-    eva_seconds = max((r["seconds"] for r in eva["runs"]), default=None) if eva["available"] else None
-
-    passed = n_clang == 0 and n_gcc == 0 and canary_ok and not problems
-    if EVA_IN_GATE:
-        passed = passed and eva_ok
-
+def analyzers_body(versions: dict[str, str], res: dict, canary_ok: bool, canary_table: str) -> list[str]:
+    """The report on the two bug-finding analyzers and their seeded defects."""
     body = [
         "Two bug-finding analyzers on every target; every diagnostic is a finding and fails the gate. "
         "A seeded-defect file proves each analyzer, as configured, still reports what it should.",
         "",
         md_table(["target", "source", "clang --analyze findings", "gcc -fanalyzer findings",
-                  "gcc: program points not fully explored"], rows),
+                  "gcc: program points not fully explored"], res["rows"]),
         "",
         f"- clang: `{versions['clang']}`; checkers `{CLANG_CHECKERS}`.",
         f"- gcc: `{versions['gcc']}`; analyzer run at {' and '.join(GCC_LEVELS)} with "
@@ -307,47 +290,81 @@ def run(ctx: Context) -> Check:
         "",
         canary_table,
     ]
-    if details:
-        body += ["", "### Findings", "", *details]
-    if problems:
-        body += ["", "### Problems", "", *(f"- {p}" for p in problems)]
+    if res["details"]:
+        body += ["", "### Findings", "", *res["details"]]
+    if res["problems"]:
+        body += ["", "### Problems", "", *(f"- {p}" for p in res["problems"])]
+    return body
 
-    body += ["", "### Frama-C Eva (stretch)", ""]
+
+def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int | None, eva_seconds: float | None,
+             eva_canary_ok: bool, eva_canary_lines: list[int]) -> list[str]:
+    """The report on the Frama-C Eva stretch item."""
+    body = ["", "### Frama-C Eva (stretch)", ""]
     if not eva["available"]:
         body.append("frama-c not found: not run.")
+        return body
+    failed = [r["entry"] for r in eva["runs"] if r["rc"] != 0 or not r["finished"] or r["alarms"] is None]
+    if eva_ok:
+        status = "**met**: 0 alarms"
+    elif failed:
+        status = f"**stretch not met**: analysis did not complete for {', '.join(failed)} (see the logs)"
     else:
-        failed = [r["entry"] for r in eva["runs"] if r["rc"] != 0 or not r["finished"] or r["alarms"] is None]
-        if eva_ok:
-            status = "**met**: 0 alarms"
-        elif failed:
-            status = f"**stretch not met**: analysis did not complete for {', '.join(failed)} (see the logs)"
-        else:
-            status = f"**stretch not met**: {eva_alarms} alarm(s)"
-        body += [
-            f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `{EVA_SPEC}` spec "
-            f"(input ranges in the driver's header comment). {status}; runs in parallel, {eva_seconds} s wall. "
-            + ("Part of the gate." if EVA_IN_GATE else "Not part of the gate (EVA_IN_GATE is False)."),
-            "",
-            md_table(["entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
-                     [[r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],
-                       ", ".join(f"{v} {k}" for k, v in r["kinds"].items()) or "-",
-                       "; ".join(r["coverage"]) or "-", r["seconds"], r["rc"]] for r in eva["runs"]]),
-            "",
-            "```",
-            *(" ".join(r["cmd"]) for r in eva["runs"]),
-            "```",
-            "",
-            "Seeded defects for Eva (`sa_canary.c`, `-lib-entry`): alarms on lines "
-            f"{eva_canary_lines or 'none'} of {sorted(canary_lines())}: "
-            + ("all reported." if eva_canary_ok else "**missed**."),
-        ]
-        listed = [f"- {r['entry']}: {a}" for r in eva["runs"] for a in r["listed"]]
-        if listed:
-            body += ["", "Alarms:", "", *listed[:60]]
+        status = f"**stretch not met**: {eva_alarms} alarm(s)"
+    body += [
+        f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `{EVA_SPEC}` spec "
+        f"(input ranges in the driver's header comment). {status}; runs in parallel, {eva_seconds} s wall. "
+        + ("Part of the gate." if EVA_IN_GATE else "Not part of the gate (EVA_IN_GATE is False)."),
+        "",
+        md_table(["entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
+                 [[r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],
+                   ", ".join(f"{v} {k}" for k, v in r["kinds"].items()) or "-",
+                   "; ".join(r["coverage"]) or "-", r["seconds"], r["rc"]] for r in eva["runs"]]),
+        "",
+        "```",
+        *(" ".join(r["cmd"]) for r in eva["runs"]),
+        "```",
+        "",
+        "Seeded defects for Eva (`sa_canary.c`, `-lib-entry`): alarms on lines "
+        f"{eva_canary_lines or 'none'} of {sorted(canary_lines())}: "
+        + ("all reported." if eva_canary_ok else "**missed**."),
+    ]
+    listed = [f"- {r['entry']}: {a}" for r in eva["runs"] for a in r["listed"]]
+    if listed:
+        body += ["", "Alarms:", "", *listed[:60]]
+    return body
+
+
+def run(ctx: Context) -> Check:
+    out = ctx.dir(NAME)
+    versions = {
+        "clang": version_of([CLANG, "--version"]),
+        "gcc": version_of([GCC, "--version"]),
+        "frama-c": version_of(["frama-c", "-version"]),
+    }
+    ctx.tool_versions.update({f"static_analysis/{k}": v for k, v in versions.items()})
+
+    res = analyse_targets(out)
+    canary_ok, canary_table = canary_check(out)
+    if not canary_ok:
+        res["problems"].append("an analyzer missed a seeded defect of sa_canary.c")
+
+    eva = run_eva(out)
+    eva_canary_ok, eva_canary_lines = eva_canary(out)
+    eva_ok = eva_clean(eva) and eva_canary_ok
+    eva_alarms = sum((r["alarms"] or 0) for r in eva["runs"]) if eva["available"] else None
+    eva_seconds = max((r["seconds"] for r in eva["runs"]), default=None) if eva["available"] else None
+
+    passed = res["clang"] == 0 and res["gcc"] == 0 and canary_ok and not res["problems"]
+    if EVA_IN_GATE:
+        passed = passed and eva_ok
+
+    body = analyzers_body(versions, res, canary_ok, canary_table)
+    body += eva_body(versions, eva, eva_ok, eva_alarms, eva_seconds, eva_canary_ok, eva_canary_lines)
     figures = {
-        "clang_findings": n_clang,
-        "gcc_findings": n_gcc,
-        "gcc_truncated_points": n_trunc,
+        "clang_findings": res["clang"],
+        "gcc_findings": res["gcc"],
+        "gcc_truncated_points": res["trunc"],
         "canary_detected": canary_ok,
         "eva_canary_detected": eva_canary_ok,
         "eva_alarms": eva_alarms,

@@ -109,10 +109,10 @@ def largest_spec() -> PlannerSpec:
     return PlannerSpec(name="largest", **kw)
 
 
-def run(ctx: Context) -> Check:
+def symbols_and_stack(ctx: Context, figures: dict[str, object]) -> tuple[bool, list, list, list[str]]:
+    """Per spec: undefined symbols (no heap), call-graph cycles, worst-case stack per API function."""
     ok = True
-    rows_sym, rows_stack, rows_size, notes = [], [], [], []
-    figures: dict[str, object] = {}
+    rows_sym, rows_stack, notes = [], [], []
     for spec in SPEC_NAMES:
         d = ctx.dir(f"structure/{spec}")
         obj = d / "wxa_planner.o"
@@ -135,6 +135,12 @@ def run(ctx: Context) -> Check:
             rows_stack.append([spec, fn, depth, limit, " -> ".join(path)])
             figures[f"stack_{spec}_{fn}"] = depth
         figures[f"acyclic_{spec}"] = cycle is None
+    return ok, rows_sym, rows_stack, notes
+
+
+def storage_sizes(ctx: Context) -> list[list[object]]:
+    """sizeof the three caller-owned structs: both specs and the largest spec the size limits allow."""
+    rows_size = []
     for name, include in (("default", gen_dir("default")), ("small", gen_dir("small"))):
         rows_size.append([name, *sizeof_probe(ctx, name, include).values()])
     big = largest_spec()
@@ -143,7 +149,12 @@ def run(ctx: Context) -> Check:
         (big_dir / fname).write_text(text)
     rows_size.append(["largest allowed (" + ", ".join(f"{k}={hi}" for k, (lo, hi) in SIZE_LIMITS.items()) + ")",
                       *sizeof_probe(ctx, "largest", big_dir).values()])
-    figures["workspace_default"] = rows_size[0][2]
+    return rows_size
+
+
+def work_bounds(ctx: Context) -> tuple[bool, list[list[object]]]:
+    """Expansion bound 3n²+1 per spec against the largest `expanded` the coverage run observed."""
+    ok = True
     observed = {}
     obs_file = ctx.out / "observed_bounds.json"
     if obs_file.exists():
@@ -157,6 +168,16 @@ def run(ctx: Context) -> Check:
         if isinstance(seen, int):
             ok &= seen <= bound
         rows_bound.append([spec, n, bound, 4 * n * n, seen, calls])
+    return ok, rows_bound
+
+
+def run(ctx: Context) -> Check:
+    figures: dict[str, object] = {}
+    ok, rows_sym, rows_stack, notes = symbols_and_stack(ctx, figures)
+    rows_size = storage_sizes(ctx)
+    figures["workspace_default"] = rows_size[0][2]
+    bounds_ok, rows_bound = work_bounds(ctx)
+    ok &= bounds_ok
     figures["stack_bound_bytes"] = SPECS["default"].max_stack_bytes
     body = [
         "Objects built by gcc with the shipped flags (-O2) plus `-fcallgraph-info=su -fstack-usage`.", "",
