@@ -13,7 +13,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -113,7 +113,15 @@ test-py: all $(if $(HAVE_CLANG),wrap-clang)
 lint-imports: $(STAMP)
 	$(VENV)/bin/lint-imports --no-cache
 
-test: check-generated lint-imports test-c fms-example test-py
+# The headers as C++11 and C++17 (CXX_WARN), linked against each spec's libwxa.a.
+CXX ?= g++
+test-cxx: libs
+	@for s in $(SPECS); do for std in c++11 c++17; do \
+	  $(CXX) -std=$$std $(CXX_WARN) -Ic_core/generated/$$s c_core/tests/test_cxx.cpp $(BUILD)/$$s/libwxa.a \
+	    -o $(BUILD)/$$s/test_cxx_$$std -lm && $(BUILD)/$$s/test_cxx_$$std || exit 1; \
+	done; done
+
+test: check-generated lint-imports test-c test-cxx fms-example test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60

@@ -31,3 +31,6 @@ MCDC_FLAGS := $(COV_FLAGS) -fprofile-instr-generate -fcoverage-mapping -fcoverag
 # libFuzzer on the public API (make fuzz, tests/evidence/fuzz.py), clang-19.
 FUZZ_CFLAGS := $(CORE_FLAGS) -Wall -Wextra -g -O1 \
                -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+
+# C++ callers (make test-cxx): the generated headers compile clean as C++11 and C++17, g++.
+CXX_WARN := -Wall -Wextra -Wpedantic -Wold-style-cast -Wuseless-cast -Werror

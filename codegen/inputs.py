@@ -14,7 +14,7 @@ from typing import Any
 
 from codegen import codegen_version
 from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
-from spec.core.errors import STATUS_NAMES, STATUS_TEXT
+from spec.core.errors import FIELD_NAMES, STATUS_NAMES, STATUS_TEXT
 from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
 from spec.core.requirements import check_ids
 
@@ -67,6 +67,7 @@ def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
         "kinds": kinds,
         "range_kinds": sorted(set(kinds.values())),
         "status_names": STATUS_NAMES,
+        "field_names": FIELD_NAMES,
         "status_text": STATUS_TEXT,
         "heap_depth": math.ceil(math.log2(spec.max_states + 1)) + 1,
         "local_limit": LOCAL_COORD_LIMIT_M,

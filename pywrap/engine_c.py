@@ -17,6 +17,8 @@ from spec.core.params import SPECS
 from spec.core.result import format_result
 from spec.core.scenario import Scenario
 
+from pywrap.errors_c import located_error
+
 _OBST = {"segment": 0, "node": 1}
 # Per spec: number of successful plans and the largest `expanded` seen (evidence: observed work bound).
 STATS: dict[str, dict[str, int]] = {}
@@ -140,10 +142,7 @@ class CEngine:
         r = self.result
         if st != 0:
             name = STATUS_NAMES[st] if 0 <= st < len(STATUS_NAMES) else "internal"
-            where = f"forecasts[{r.err_forecast}][{r.err_cell}]" if name.startswith("cell_") or name == "too_many_vertices" else "scenario"
-            if name == "too_many_cells":
-                where = f"forecasts[{r.err_forecast}]"
-            raise WxaError(name, where, STATUS_TEXT.get(name, "unknown status") + " (C core)")
+            raise located_error(name, r.err, scn, self.spec)
         st_spec = STATS.setdefault(self.spec.name, {"calls": 0, "max_expanded": 0})
         st_spec["calls"] += 1
         st_spec["max_expanded"] = max(st_spec["max_expanded"], int(r.expanded))

@@ -226,6 +226,69 @@ static void test_garbage_never_crashes(void)
     printf("garbage: %u of 300 planned, the rest rejected with a status\n", ok);
 }
 
+/* WXA-REQ-032: every error names its field; "no error" is WXA_FIELD_NONE, distinct from cell 0 of set 0. */
+static void test_located_errors(void)
+{
+    base_problem();
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_OK && res.err.field == WXA_FIELD_NONE);
+    pb.target.y = INFINITY;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_NONFINITE && res.err.field == WXA_FIELD_TARGET && res.err.axis == 1u);
+    base_problem();
+    pb.params.zeta_c = -1.0;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PARAM_RANGE && res.err.field == WXA_FIELD_ZETA_C &&
+          res.err.value == -1.0 && res.err.lo == WXA_ZETA_C_MIN && res.err.hi == WXA_ZETA_C_MAX);
+    base_problem();
+    pb.forecasts[0].cells[0].y[2] = 2.0e8;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_COORDINATE_RANGE && res.err.field == WXA_FIELD_VERTEX &&
+          res.err.forecast == 0u && res.err.cell == 0u && res.err.vertex == 2u && res.err.axis == 1u &&
+          res.err.hi == WXA_LOCAL_COORD_LIMIT_M);
+    base_problem();
+    pb.forecasts[0].cells[0].n_vertices = 2u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_CELL_DEGENERATE && res.err.field == WXA_FIELD_CELL && res.err.axis == WXA_AXIS_NONE);
+    base_problem();
+    pb.n_forecasts = 0u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_FORECAST_COUNT && res.err.field == WXA_FIELD_FORECASTS);
+    base_problem();
+    pb.params.radar_rule = WXA_RADAR_ON;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_PREVIOUS_INVALID && res.err.field == WXA_FIELD_RADAR_RULE);
+}
+
+/* WXA-REQ-031: finite inputs whose forecast overflows give a status, never inf/NaN with ok. */
+static wxa_weather_t fc_scans[2];
+static wxa_weather_t fc_out[WXA_MAX_FORECASTS];
+static wxa_status_t forecast_case(double t_s, double dt_s, double lead_s, double gate_mps)
+{
+    wxa_forecast_params_t fp;
+    uint32_t s;
+    memset(fc_scans, 0, sizeof fc_scans);
+    for (s = 0u; s < 2u; s++) {
+        wxa_cell_t *cp = &fc_scans[s].cells[0];
+        const double off = (s == 0u) ? 0.0 : 500.0;
+        fc_scans[s].n_cells = 1u;
+        cp->n_vertices = 3u;
+        cp->x[0] = off;           cp->y[0] = off;
+        cp->x[1] = off + 1000.0;  cp->y[1] = off;
+        cp->x[2] = off;           cp->y[2] = off + 1000.0;
+    }
+    fp.t_s = t_s;
+    fp.dt_s = dt_s;
+    fp.lead_s = lead_s;
+    fp.gate_mps = gate_mps;
+    fp.n = WXA_MAX_FORECASTS;
+    return wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out);
+}
+
+static void test_forecast_outputs_finite(void)
+{
+    const double sub = 4.9406564584124654e-324;   /* smallest subnormal */
+    CHECK(forecast_case(120.0, 100.0, 0.0, 40.0) == WXA_OK);
+    CHECK(forecast_case(120.0, 100.0, -100.0, 40.0) == WXA_OK);
+    CHECK(forecast_case(sub, 100.0, 0.0, INFINITY) == WXA_E_FORECAST_NONFINITE);
+    CHECK(forecast_case(sub, 100.0, -100.0, INFINITY) == WXA_E_FORECAST_NONFINITE);
+    CHECK(forecast_case(120.0, 1e308, 0.0, 40.0) == WXA_E_FORECAST_NONFINITE);
+    CHECK(strcmp(wxa_status_name(WXA_E_FORECAST_NONFINITE), "forecast_nonfinite") == 0);
+}
+
 int main(void)
 {
     test_null_pointers();
@@ -234,6 +297,8 @@ int main(void)
     test_bad_inputs();
     test_status_names();
     test_garbage_never_crashes();
+    test_forecast_outputs_finite();
+    test_located_errors();
     printf("spec %s: sizeof problem %zu, workspace %zu, result %zu bytes\n", WXA_SPEC_NAME, sizeof(pb), sizeof(ws), sizeof(res));
     printf("%u passed, %u failed\n", g_pass, g_fail);
     return (g_fail == 0u) ? 0 : 1;

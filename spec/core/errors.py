@@ -21,6 +21,7 @@ STATUS_NAMES: tuple[str, ...] = (
     "active_unreachable",
     "previous_invalid",
     "internal",
+    "forecast_nonfinite",
 )
 
 STATUS_TEXT: dict[str, str] = {
@@ -40,6 +41,7 @@ STATUS_TEXT: dict[str, str] = {
     "active_unreachable": "no forward path leads from the active node to the target",
     "previous_invalid": "previous waypoint within active_tol_m of active, or the radar rule was asked for without one",
     "internal": "internal consistency check failed (never expected)",
+    "forecast_nonfinite": "a forecast velocity or vertex would be NaN or infinite (overflow from finite inputs)",
 }
 
 STATUS_CODE: dict[str, int] = {name: i for i, name in enumerate(STATUS_NAMES)}
@@ -53,3 +55,32 @@ class WxaError(ValueError):
         self.code = code
         self.field = field
         super().__init__(f"{field}: {detail}")
+
+
+# Fields an input error is located at (WXA-REQ-032): the C core's wxa_error_t.field, index =
+# WXA_FIELD_* code. The parameter names are those of PARAM_RANGES, then the three integer ones
+# (tests/core/test_errors_located.py checks the list against spec.core.params).
+FIELD_NAMES: tuple[str, ...] = (
+    "none", "source", "target", "active", "previous", "forecasts", "forecast_set", "cell", "vertex", "frame",
+    "d_corr_m", "zeta_c", "zeta_t", "w_obstacle", "epsilon", "a_wmin_m2", "speed_mps",
+    "n_intent", "obstacle_test", "radar_rule",
+)
+FIELD_CODE: dict[str, int] = {name: i for i, name in enumerate(FIELD_NAMES)}
+AXIS_NONE = 2
+
+
+def field_text(field: str, k: int = 0, c: int = 0, i: int = 0, axis: int = AXIS_NONE) -> str:
+    """The field string of a located error, as the Python engine names it: `source[0]`,
+    `forecasts[1]`, `forecasts[1][2]`, `forecasts[1][2].vertex[3][0]`, `params.radar_rule`, ..."""
+    ax = f"[{axis}]" if axis != AXIS_NONE else ""
+    if field == "forecasts":
+        return "forecasts"
+    if field == "forecast_set":
+        return f"forecasts[{k}]"
+    if field == "cell":
+        return f"forecasts[{k}][{c}]"
+    if field == "vertex":
+        return f"forecasts[{k}][{c}].vertex[{i}]{ax}"
+    if field == "radar_rule":
+        return "params.radar_rule"
+    return f"{field}{ax}"

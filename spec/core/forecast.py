@@ -44,6 +44,14 @@ order: T_s and dT_s finite and > 0; lead_s finite and lead_s + dT_s >= 0;
 gate_mps > 0 (not NaN; +inf disables the gate); n an integer in 1..3; every
 cell of scan 1, then of scan 2, a (k, 2) array with k >= 3 and finite vertices.
 Convexity is not required: the rules hold for any ring.
+
+Output check (DESIGN: every forecast output is finite): finite inputs can
+still overflow (a subnormal T_s with the gate off gives an infinite velocity,
+and h = 0 times it, at lead_s = -dT_s, is NaN; a huge dT_s moves a vertex to
+infinity). Every velocity component and every moved vertex is checked, cell
+by cell in scan-2 order, velocity first, then forecast by forecast, vertex by
+vertex: the first non-finite value raises ValueError naming it (in C,
+status forecast_nonfinite, and the output is not to be used).
 """
 
 from __future__ import annotations
@@ -115,6 +123,11 @@ def velocities(scan1: Sequence[np.ndarray], scan2: Sequence[np.ndarray], T_s: fl
     return out
 
 
+def _finite_or_raise(i: int, what: str, *values: float) -> None:
+    if not all(math.isfinite(v) for v in values):
+        raise ValueError(f"scan2[{i}]: {what} is not finite (overflow), got {values!r}")
+
+
 def _check(T_s: float, dT_s: float, n: int, lead_s: float, gate_mps: float,
            scans: tuple[Sequence[np.ndarray], Sequence[np.ndarray]]) -> None:
     for name, v in (("T_s", T_s), ("dT_s", dT_s)):
@@ -141,15 +154,15 @@ def forecast(scan1: Sequence[np.ndarray], scan2: Sequence[np.ndarray], T_s: floa
     _check(T_s, dT_s, n, lead_s, gate_mps, (scan1, scan2))
     rings2 = [np.asarray(r, dtype=np.float64) for r in scan2]
     vel = velocities([np.asarray(r, dtype=np.float64) for r in scan1], rings2, float(T_s), float(gate_mps))
-    out: list[list[np.ndarray]] = []
-    for nt in range(1, n + 1):
-        h = float(lead_s) + float(nt) * float(dT_s)
-        cells = []
-        for ring, (vx, vy) in zip(rings2, vel):
+    out: list[list[np.ndarray]] = [[] for _ in range(n)]
+    for c, (ring, (vx, vy)) in enumerate(zip(rings2, vel)):
+        _finite_or_raise(c, "velocity", vx, vy)
+        for nt in range(1, n + 1):
+            h = float(lead_s) + float(nt) * float(dT_s)
             moved = np.empty_like(ring)
             for i in range(ring.shape[0]):
                 moved[i, 0] = float(ring[i, 0]) + h * vx
                 moved[i, 1] = float(ring[i, 1]) + h * vy
-            cells.append(moved)
-        out.append(cells)
+                _finite_or_raise(c, f"forecast {nt} vertex {i}", float(moved[i, 0]), float(moved[i, 1]))
+            out[nt - 1].append(moved)
     return out

@@ -23,11 +23,14 @@ BASE = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, 10 * D],
 
 
 def _codes(doc, spec="default"):
-    out = []
+    """Both engines' codes; they must also name the same field with the same message (WXA-REQ-032)."""
+    out, located = [], []
     for engine in ("c", "python"):
         with pytest.raises(WxaError) as info:
             pywrap.plan(doc, engine=engine, spec=spec)
         out.append(info.value.code)
+        located.append((info.value.field, str(info.value)))
+    assert located[0] == located[1]
     return out
 
 
@@ -131,7 +134,7 @@ def corrupted(draw):
     return doc
 
 
-@pytest.mark.req("WXA-REQ-002", "WXA-REQ-006", "WXA-REQ-026")
+@pytest.mark.req("WXA-REQ-002", "WXA-REQ-006", "WXA-REQ-026", "WXA-REQ-032")
 @given(corrupted())
 def test_both_engines_name_the_same_first_error_for_random_corruptions(doc):
     outcomes = []
@@ -139,7 +142,7 @@ def test_both_engines_name_the_same_first_error_for_random_corruptions(doc):
         try:
             outcomes.append(pywrap.plan(doc, engine=engine))
         except WxaError as exc:
-            outcomes.append(exc.code)
+            outcomes.append((exc.code, exc.field, str(exc)))
     assert outcomes[0] == outcomes[1]
 
 

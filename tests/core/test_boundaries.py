@@ -31,9 +31,9 @@ def _both(doc, spec="default"):
         try:
             out.append(pywrap.plan(doc, engine=engine, spec=spec))
         except WxaError as exc:
-            out.append(exc.code)
+            out.append((exc.code, exc.field, str(exc)))    # the same field and message (WXA-REQ-032)
     assert out[0] == out[1]
-    return out[0]
+    return out[0][0] if isinstance(out[0], tuple) else out[0]
 
 
 def _param_doc(name, value):

@@ -138,3 +138,25 @@ def test_the_spec_uses_plain_float_arithmetic() -> None:
     for fn in (fc.centroid, fc.match, fc.velocities):
         body = inspect.getsource(fn).split('"""', 2)[2]     # past the signature and docstring
         assert "np." not in body, fn.__name__
+
+
+@pytest.mark.req("WXA-REQ-031")
+@pytest.mark.parametrize("T, dT, lead, gate, what", [
+    (5e-324, 225.0, 0.0, math.inf, "velocity"),             # subnormal T, gate off: v = inf
+    (5e-324, 225.0, -225.0, math.inf, "velocity"),          # lead = -dT: h = 0, 0 * inf = NaN
+    (60.0, 1e308, 0.0, 40.0, "forecast 1 vertex 0"),        # finite v, huge horizon: the vertex overflows
+])
+def test_overflowing_outputs_are_refused(T: float, dT: float, lead: float, gate: float, what: str) -> None:
+    a = circle_ring(0.0, 0.0, 5000.0, 8)
+    b = a + np.array([600.0, 0.0])
+    with pytest.raises(ValueError, match=rf"^scan2\[0\]: {what} is not finite"):
+        forecast([a], [b], T, dT, lead_s=lead, gate_mps=gate)
+
+
+@pytest.mark.req("WXA-REQ-031")
+def test_lead_minus_dt_with_a_finite_velocity_is_fine() -> None:
+    a = circle_ring(0.0, 0.0, 5000.0, 8)
+    b = a + np.array([600.0, 0.0])
+    out = forecast([a], [b], 60.0, 225.0, n=3, lead_s=-225.0)
+    assert out[0][0].tobytes() == b.tobytes()
+    assert all(np.all(np.isfinite(r)) for fs in out for r in fs)

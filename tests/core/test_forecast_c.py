@@ -115,3 +115,18 @@ def test_c_forecast_degenerate_ring_uses_the_vertex_mean(spec):
     a = pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="c", spec=spec)
     b = pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="python", spec=spec)
     assert all(x.tobytes() == y.tobytes() for ca, cb in zip(a, b) for x, y in zip(ca, cb))
+
+
+@pytest.mark.req("WXA-REQ-031")
+@pytest.mark.parametrize("spec", sorted(SPECS))
+@pytest.mark.parametrize("T, dT, lead, gate", [
+    (5e-324, 100.0, 0.0, math.inf), (5e-324, 100.0, -100.0, math.inf), (60.0, 1e308, 0.0, 40.0),
+    (math.ulp(0.0) * 4, 100.0, -100.0, math.inf),
+])
+def test_c_forecast_refuses_nonfinite_outputs_like_python(spec, T, dT, lead, gate):
+    ring = np.array([[0.0, 0.0], [1e3, 0.0], [0.0, 1e3]])
+    with pytest.raises(WxaError) as info:
+        pywrap.forecast([ring], [ring + 500.0], T, dT, n=3, lead_s=lead, gate_mps=gate, spec=spec)
+    assert info.value.code == "forecast_nonfinite"
+    with pytest.raises(ValueError, match="is not finite"):
+        pywrap.forecast([ring], [ring + 500.0], T, dT, n=3, lead_s=lead, gate_mps=gate, engine="python")

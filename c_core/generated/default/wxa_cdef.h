@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec afd9632aa8d15afc by codegen 1.0.0+b5a731c8 — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -15,6 +15,7 @@
 #define WXA_RADAR_OFF ...
 #define WXA_RADAR_ON ...
 #define WXA_STATUS_COUNT ...
+#define WXA_AXIS_NONE ...
 typedef int32_t wxa_status_t;
 typedef struct { double x; double y; } wxa_point_t;
 typedef struct {
@@ -52,9 +53,20 @@ typedef struct {
 } wxa_problem_t;
 typedef struct { uint16_t col; uint16_t row; } wxa_node_t;
 typedef struct {
+    uint32_t field;
+    uint32_t forecast;
+    uint32_t cell;
+    uint32_t vertex;
+    uint32_t axis;
+    double value;
+    double lo;
+    double hi;
+} wxa_error_t;
+typedef struct {
     wxa_status_t status;
     uint32_t err_forecast;
     uint32_t err_cell;
+    wxa_error_t err;
     uint32_t n;
     double spacing_m;
     double dt_s;

@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec afd9632aa8d15afc by codegen 1.0.0+b5a731c8 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -89,36 +89,71 @@ static wxa_status_t check_range_oc(double v, double lo, double hi)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026
- * mirrors: spec.core.params.Params.validated */
-static wxa_status_t validate_params(const wxa_params_t *p)
+/* Implements: WXA-REQ-032
+ * mirrors: spec.core.errors.field_text */
+static void locate(wxa_result_t *res, uint32_t field, double value, double lo, double hi)
 {
-    wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+    res->err.field = field;
+    res->err.value = value;
+    res->err.lo = lo;
+    res->err.hi = hi;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026, WXA-REQ-032
+ * mirrors: spec.core.params.Params.validated */
+static wxa_status_t validate_params(const wxa_params_t *p, wxa_result_t *res)
+{
+    wxa_status_t st = WXA_OK;
+    if (st == WXA_OK) {
+        st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_D_CORR_M, p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+        }
+    }
     if (st == WXA_OK) {
         st = check_range_cc(p->zeta_c, WXA_ZETA_C_MIN, WXA_ZETA_C_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_ZETA_C, p->zeta_c, WXA_ZETA_C_MIN, WXA_ZETA_C_MAX);
+        }
     }
     if (st == WXA_OK) {
         st = check_range_cc(p->zeta_t, WXA_ZETA_T_MIN, WXA_ZETA_T_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_ZETA_T, p->zeta_t, WXA_ZETA_T_MIN, WXA_ZETA_T_MAX);
+        }
     }
     if (st == WXA_OK) {
         st = check_range_cc(p->w_obstacle, WXA_W_OBSTACLE_MIN, WXA_W_OBSTACLE_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_W_OBSTACLE, p->w_obstacle, WXA_W_OBSTACLE_MIN, WXA_W_OBSTACLE_MAX);
+        }
     }
     if (st == WXA_OK) {
         st = check_range_oc(p->epsilon, WXA_EPSILON_MIN, WXA_EPSILON_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_EPSILON, p->epsilon, WXA_EPSILON_MIN, WXA_EPSILON_MAX);
+        }
     }
     if (st == WXA_OK) {
         st = check_range_cc(p->a_wmin_m2, WXA_A_WMIN_M2_MIN, WXA_A_WMIN_M2_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_A_WMIN_M2, p->a_wmin_m2, WXA_A_WMIN_M2_MIN, WXA_A_WMIN_M2_MAX);
+        }
     }
     if (st == WXA_OK) {
         st = check_range_cc(p->speed_mps, WXA_SPEED_MPS_MIN, WXA_SPEED_MPS_MAX);
+        if (st != WXA_OK) {
+            locate(res, WXA_FIELD_SPEED_MPS, p->speed_mps, WXA_SPEED_MPS_MIN, WXA_SPEED_MPS_MAX);
+        }
     }
     if (st == WXA_OK) {
+        st = WXA_E_PARAM_RANGE;
         if ((p->n_intent < 1u) || (p->n_intent > WXA_MAX_INTENT)) {
-            st = WXA_E_PARAM_RANGE;
+            locate(res, WXA_FIELD_N_INTENT, (double)p->n_intent, 1.0, (double)WXA_MAX_INTENT);
         } else if (p->obstacle_test > WXA_OBST_NODE) {
-            st = WXA_E_PARAM_RANGE;
+            locate(res, WXA_FIELD_OBSTACLE_TEST, (double)p->obstacle_test, (double)WXA_OBST_SEGMENT, (double)WXA_OBST_NODE);
         } else if (p->radar_rule > WXA_RADAR_ON) {
-            st = WXA_E_PARAM_RANGE;
+            locate(res, WXA_FIELD_RADAR_RULE, (double)p->radar_rule, (double)WXA_RADAR_AUTO, (double)WXA_RADAR_ON);
         } else {
             st = WXA_OK;
         }
@@ -126,9 +161,9 @@ static wxa_status_t validate_params(const wxa_params_t *p)
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-007
+/* Implements: WXA-REQ-002, WXA-REQ-007, WXA-REQ-032
  * mirrors: spec.core.problem._check_point */
-static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
+static wxa_status_t check_point(wxa_point_t p, uint32_t geo, uint32_t field, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
     const double xlim = (geo != 0u) ? 180.0 : WXA_LOCAL_COORD_LIMIT_M;
@@ -144,6 +179,12 @@ static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
     } else {
         st = WXA_OK;
     }
+    if (st != WXA_OK) {
+        const uint32_t on_y = ((isfinite(p.x) != 0) && (p.x >= -xlim) && (p.x <= xlim)) ? 1u : 0u;
+        const double lim = (on_y != 0u) ? ylim : xlim;
+        locate(res, field, (on_y != 0u) ? p.y : p.x, -lim, lim);
+        res->err.axis = on_y;
+    }
     return st;
 }
 
@@ -151,49 +192,57 @@ static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
  * mirrors: spec.core.problem.validate_inputs */
 static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
 {
-    wxa_status_t st = validate_params(&pb->params);
+    wxa_status_t st = validate_params(&pb->params, res);
     const uint32_t geo = (pb->frame == WXA_FRAME_GEO) ? 1u : 0u;
     uint32_t k;
     uint32_t c;
     uint32_t i;
     if ((st == WXA_OK) && ((pb->n_forecasts < 1u) || (pb->n_forecasts > WXA_MAX_FORECASTS))) {
         st = WXA_E_FORECAST_COUNT;
+        locate(res, WXA_FIELD_FORECASTS, (double)pb->n_forecasts, 1.0, (double)WXA_MAX_FORECASTS);
     }
     if ((st == WXA_OK) && (pb->frame > WXA_FRAME_LOCAL)) {
         st = WXA_E_PARAM_RANGE;
+        locate(res, WXA_FIELD_FRAME, (double)pb->frame, (double)WXA_FRAME_GEO, (double)WXA_FRAME_LOCAL);
     }
     if (st == WXA_OK) {
-        st = check_point(pb->source, geo);
+        st = check_point(pb->source, geo, WXA_FIELD_SOURCE, res);
     }
     if (st == WXA_OK) {
-        st = check_point(pb->target, geo);
+        st = check_point(pb->target, geo, WXA_FIELD_TARGET, res);
     }
     if ((st == WXA_OK) && (pb->has_active != 0u)) {
-        st = check_point(pb->active, geo);
+        st = check_point(pb->active, geo, WXA_FIELD_ACTIVE, res);
     }
     if ((st == WXA_OK) && (pb->has_previous != 0u)) {
-        st = check_point(pb->previous, geo);
+        st = check_point(pb->previous, geo, WXA_FIELD_PREVIOUS, res);
     }
     for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *ws = &pb->forecasts[k];
         if (ws->n_cells > WXA_MAX_CELLS) {
             st = WXA_E_TOO_MANY_CELLS;
             res->err_forecast = k;
+            locate(res, WXA_FIELD_FORECAST_SET, (double)ws->n_cells, 0.0, (double)WXA_MAX_CELLS);
+            res->err.forecast = k;
         }
         for (c = 0u; (c < cap(ws->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
             const wxa_cell_t *cp = &ws->cells[c];
             if (cp->n_vertices > WXA_MAX_VERTICES) {
                 st = WXA_E_TOO_MANY_VERTICES;
+                locate(res, WXA_FIELD_CELL, (double)cp->n_vertices, 0.0, (double)WXA_MAX_VERTICES);
             }
             for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
                 wxa_point_t v;
                 v.x = cp->x[i];
                 v.y = cp->y[i];
-                st = check_point(v, geo);
+                st = check_point(v, geo, WXA_FIELD_VERTEX, res);
+                res->err.vertex = (st != WXA_OK) ? i : 0u;
             }
             if (st != WXA_OK) {
                 res->err_forecast = k;
                 res->err_cell = c;
+                res->err.forecast = k;
+                res->err.cell = c;
             }
         }
     }
@@ -382,9 +431,9 @@ static double node_y(const search_t *s, uint32_t col)
     return (double)col * s->d;
 }
 
-/* Implements: WXA-REQ-011
+/* Implements: WXA-REQ-011, WXA-REQ-032
  * mirrors: spec.core.problem.match_active */
-static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
+static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, search_t *s, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
     s->col0 = 0u;
@@ -400,6 +449,7 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
         frw = (ax / s->d) + (double)s->mid;
         if (!((fc >= -0.5) && (fc < hi) && (frw >= -0.5) && (frw < hi))) {
             st = WXA_E_ACTIVE_OFF_GRID;
+            locate(res, WXA_FIELD_ACTIVE, 0.0, -0.5, hi);       /* node units */
         } else {
             const double col_f = floor(fc + 0.5);     /* in [0, n]: range checked above */
             const double row_f = floor(frw + 0.5);
@@ -416,8 +466,11 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
             }
             if (((ex * ex) + (ey * ey)) > (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
                 st = WXA_E_ACTIVE_OFF_GRID;
+                locate(res, WXA_FIELD_ACTIVE, 0.0, 0.0, WXA_ACTIVE_TOL_M);
             } else if (dr > ((int32_t)s->n - 1 - (int32_t)col)) {
+                const int32_t reach = (int32_t)s->n - 1 - (int32_t)col;
                 st = WXA_E_ACTIVE_UNREACHABLE;
+                locate(res, WXA_FIELD_ACTIVE, (double)dr, 0.0, (double)reach);
             } else {
                 s->col0 = col;
                 s->row0 = row;
@@ -427,9 +480,9 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
     return st;
 }
 
-/* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024
+/* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024, WXA-REQ-032
  * mirrors: spec.core.problem.prepare_previous */
-static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
+static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr, search_t *s, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
     const uint32_t rule = pb->params.radar_rule;
@@ -447,6 +500,7 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
     s->qy = 0.0;
     if ((s->radar != 0u) && (pb->has_previous == 0u)) {
         st = WXA_E_PREVIOUS_INVALID;
+        locate(res, WXA_FIELD_RADAR_RULE, (double)rule, 0.0, 0.0);
     } else if (pb->has_previous != 0u) {
         double px;
         double py;
@@ -455,6 +509,7 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
         s->vhy = node_y(s, s->col0) - py;
         if (((s->vhx * s->vhx) + (s->vhy * s->vhy)) <= (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
             st = WXA_E_PREVIOUS_INVALID;    /* no usable heading; also keeps |vh|^2 from underflowing */
+            locate(res, WXA_FIELD_PREVIOUS, 0.0, WXA_ACTIVE_TOL_M, 0.0);
         } else {
             const double sc = 1.0 + pb->params.epsilon;
             s->has_vh = 1u;
@@ -1019,6 +1074,14 @@ static void clear_result(wxa_result_t *res)
     res->status = WXA_OK;
     res->err_forecast = 0u;
     res->err_cell = 0u;
+    res->err.field = WXA_FIELD_NONE;
+    res->err.forecast = 0u;
+    res->err.cell = 0u;
+    res->err.vertex = 0u;
+    res->err.axis = WXA_AXIS_NONE;
+    res->err.value = 0.0;
+    res->err.lo = 0.0;
+    res->err.hi = 0.0;
     res->n = 0u;
     res->spacing_m = 0.0;
     res->dt_s = 0.0;
@@ -1082,7 +1145,7 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026
+/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026, WXA-REQ-032
  * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
 {
@@ -1102,21 +1165,30 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             frames_init(problem, &fr);
             if (fr.length == 0.0) {
                 st = WXA_E_DEGENERATE_LEG;
+                locate(result, WXA_FIELD_TARGET, 0.0, 0.0, 0.0);
             } else {
                 st = grid_side(fr.length, problem->params.d_corr_m, &s.n);
+                if (st != WXA_OK) {
+                    locate(result, WXA_FIELD_TARGET, fr.length, 0.0, ((double)WXA_MAX_GRID_SIDE - 1.0) * problem->params.d_corr_m);
+                }
             }
         }
         if (st == WXA_OK) {
             const uint32_t spans = s.n - 1u;
             s.mid = spans / 2u;
             s.d = fr.length / (double)spans;
-            st = match_active(problem, &fr, &s);
+            st = match_active(problem, &fr, &s, result);
         }
         if (st == WXA_OK) {
-            st = prepare_previous(problem, &fr, &s);
+            st = prepare_previous(problem, &fr, &s, result);
         }
         if (st == WXA_OK) {
             st = prepare_cells(problem, &fr, workspace, result);
+            if (st != WXA_OK) {
+                locate(result, WXA_FIELD_CELL, 0.0, 0.0, 0.0);
+                result->err.forecast = result->err_forecast;
+                result->err.cell = result->err_cell;
+            }
         }
         if (st == WXA_OK) {
             st = astar(&s, workspace, &goal, &expanded);
@@ -1254,6 +1326,33 @@ static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, doub
     }
 }
 
+/* Implements: WXA-REQ-029, WXA-REQ-031
+ * mirrors: spec.core.forecast.forecast, spec.core.forecast._finite_or_raise */
+static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t *fp, double vx, double vy, wxa_weather_t *out, uint32_t c)
+{
+    const uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);
+    wxa_status_t st = WXA_OK;
+    uint32_t k;
+    uint32_t i;
+    if ((isfinite(vx) == 0) || (isfinite(vy) == 0)) {
+        st = WXA_E_FORECAST_NONFINITE;
+    }
+    for (k = 0u; (k < cap(fp->n, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
+        const uint32_t nt = k + 1u;
+        const double h = fp->lead_s + ((double)nt * fp->dt_s);
+        wxa_cell_t *dst = &out[k].cells[c];
+        dst->n_vertices = nv;
+        for (i = 0u; (i < nv) && (st == WXA_OK); i++) {
+            dst->x[i] = cp->x[i] + (h * vx);
+            dst->y[i] = cp->y[i] + (h * vy);
+            if ((isfinite(dst->x[i]) == 0) || (isfinite(dst->y[i]) == 0)) {
+                st = WXA_E_FORECAST_NONFINITE;
+            }
+        }
+    }
+    return st;
+}
+
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030
  * mirrors: spec.core.forecast.forecast */
@@ -1274,26 +1373,15 @@ wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2
             const uint32_t nc = cap(scan2->n_cells, WXA_MAX_CELLS);
             uint32_t c;
             uint32_t k;
-            uint32_t i;
             for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
                 out[k].n_cells = nc;
             }
-            for (c = 0u; c < nc; c++) {
+            for (c = 0u; (c < nc) && (st == WXA_OK); c++) {
                 const wxa_cell_t *cp = &scan2->cells[c];
-                const uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);
                 double vx;
                 double vy;
                 cell_velocity(scan1, cp, params->t_s, g2, &vx, &vy);
-                for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
-                    const uint32_t nt = k + 1u;
-                    const double h = params->lead_s + ((double)nt * params->dt_s);
-                    wxa_cell_t *dst = &out[k].cells[c];
-                    dst->n_vertices = nv;
-                    for (i = 0u; i < nv; i++) {
-                        dst->x[i] = cp->x[i] + (h * vx);
-                        dst->y[i] = cp->y[i] + (h * vy);
-                    }
-                }
+                st = move_cell(cp, params, vx, vy, out, c);
             }
         }
     }
@@ -1323,7 +1411,8 @@ const char *wxa_status_name(wxa_status_t status)
         "active_off_grid",
         "active_unreachable",
         "previous_invalid",
-        "internal"
+        "internal",
+        "forecast_nonfinite"
     };
     const char *out = "unknown";
     if ((status >= 0) && (status < WXA_STATUS_COUNT)) {

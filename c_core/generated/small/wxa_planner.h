@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec b12533e135dcaf63 by codegen 1.0.0+b5a731c8 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -19,6 +19,26 @@ extern "C" {
 
 /** Status codes (WXA-REQ-001..011, -024): 0 = success. */
 typedef int32_t wxa_status_t;
+#ifdef __cplusplus
+/* C++ (-Wold-style-cast, -Wuseless-cast clean): plain int literals, int32_t is int on every target of this core. */
+#define WXA_OK 0
+#define WXA_E_NULL_POINTER 1
+#define WXA_E_NONFINITE 2
+#define WXA_E_PARAM_RANGE 3
+#define WXA_E_COORDINATE_RANGE 4
+#define WXA_E_FORECAST_COUNT 5
+#define WXA_E_TOO_MANY_CELLS 6
+#define WXA_E_TOO_MANY_VERTICES 7
+#define WXA_E_CELL_DEGENERATE 8
+#define WXA_E_CELL_NONCONVEX 9
+#define WXA_E_DEGENERATE_LEG 10
+#define WXA_E_LEG_TOO_LONG 11
+#define WXA_E_ACTIVE_OFF_GRID 12
+#define WXA_E_ACTIVE_UNREACHABLE 13
+#define WXA_E_PREVIOUS_INVALID 14
+#define WXA_E_INTERNAL 15
+#define WXA_E_FORECAST_NONFINITE 16
+#else
 #define WXA_OK ((wxa_status_t)0)  /* plan computed */
 #define WXA_E_NULL_POINTER ((wxa_status_t)1)  /* a required pointer argument is NULL */
 #define WXA_E_NONFINITE ((wxa_status_t)2)  /* a coordinate or parameter is NaN or infinite */
@@ -35,7 +55,9 @@ typedef int32_t wxa_status_t;
 #define WXA_E_ACTIVE_UNREACHABLE ((wxa_status_t)13)  /* no forward path leads from the active node to the target */
 #define WXA_E_PREVIOUS_INVALID ((wxa_status_t)14)  /* previous waypoint within active_tol_m of active, or the radar rule was asked for without one */
 #define WXA_E_INTERNAL ((wxa_status_t)15)  /* internal consistency check failed (never expected) */
-#define WXA_STATUS_COUNT 16
+#define WXA_E_FORECAST_NONFINITE ((wxa_status_t)16)  /* a forecast velocity or vertex would be NaN or infinite (overflow from finite inputs) */
+#endif
+#define WXA_STATUS_COUNT 17
 
 /* Input frames of wxa_problem_t.frame. */
 #define WXA_FRAME_GEO 0u    /* x = longitude, y = latitude, degrees WGS84 */
@@ -103,11 +125,47 @@ typedef struct {
     uint16_t row;
 } wxa_node_t;
 
+/* Fields of wxa_error_t.field (WXA-REQ-032): where an input error lies. */
+#define WXA_FIELD_NONE 0u
+#define WXA_FIELD_SOURCE 1u
+#define WXA_FIELD_TARGET 2u
+#define WXA_FIELD_ACTIVE 3u
+#define WXA_FIELD_PREVIOUS 4u
+#define WXA_FIELD_FORECASTS 5u
+#define WXA_FIELD_FORECAST_SET 6u
+#define WXA_FIELD_CELL 7u
+#define WXA_FIELD_VERTEX 8u
+#define WXA_FIELD_FRAME 9u
+#define WXA_FIELD_D_CORR_M 10u
+#define WXA_FIELD_ZETA_C 11u
+#define WXA_FIELD_ZETA_T 12u
+#define WXA_FIELD_W_OBSTACLE 13u
+#define WXA_FIELD_EPSILON 14u
+#define WXA_FIELD_A_WMIN_M2 15u
+#define WXA_FIELD_SPEED_MPS 16u
+#define WXA_FIELD_N_INTENT 17u
+#define WXA_FIELD_OBSTACLE_TEST 18u
+#define WXA_FIELD_RADAR_RULE 19u
+#define WXA_AXIS_NONE 2u  /* wxa_error_t.axis of a field that is not a coordinate */
+
+/** Where an input error lies (WXA-REQ-032); field == WXA_FIELD_NONE: no error, no location. */
+typedef struct {
+    uint32_t field;                 /* WXA_FIELD_* */
+    uint32_t forecast;              /* k of forecasts[k], forecasts[k][c] and their vertices, else 0 */
+    uint32_t cell;                  /* c of forecasts[k][c] and its vertices, else 0 */
+    uint32_t vertex;                /* i of WXA_FIELD_VERTEX, else 0 */
+    uint32_t axis;                  /* 0: x / longitude, 1: y / latitude, WXA_AXIS_NONE */
+    double value;                   /* the offending value (a count as a double), else 0 */
+    double lo;                      /* the limits applied, [lo, hi] (see the status), else 0 */
+    double hi;
+} wxa_error_t;
+
 /** The plan (valid when status == WXA_OK). */
 typedef struct {
     wxa_status_t status;
-    uint32_t err_forecast;          /* weather set of a cell error, else 0 */
-    uint32_t err_cell;              /* cell of a cell error, else 0 */
+    uint32_t err_forecast;          /* weather set of a cell error, else 0 (see err) */
+    uint32_t err_cell;              /* cell of a cell error, else 0 (see err) */
+    wxa_error_t err;                /* where an input error lies (WXA-REQ-032) */
     uint32_t n;                     /* grid side */
     double spacing_m;               /* m, node spacing d */
     double dt_s;                    /* s, time per column dT */
@@ -171,7 +229,8 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem);
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
 
 /** Forecasts for t2 + lead + N_t dT, N_t = 1..n, from scans at t2 - T (scan1) and t2 (scan2).
- *  Scans and output in one planar frame (metres); out points to WXA_MAX_FORECASTS weather sets. */
+ *  Scans and output in one planar frame (metres); out points to WXA_MAX_FORECASTS weather sets.
+ *  Every output is finite: an overflow gives WXA_E_FORECAST_NONFINITE (out is then not to be used). */
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
                           const wxa_forecast_params_t *params, wxa_weather_t *out);
 

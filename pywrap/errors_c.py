@@ -1,0 +1,53 @@
+"""The C core's located error (wxa_result_t.err, WXA-REQ-032) -> the WxaError the Python
+engine raises for the same input: the same code, the same field string, the same message.
+
+The field, the offending value and the limits come from the C; the few message parts the C
+cannot know (the caller's original integer or string before the binding clamped it into a
+uint32_t) come from the scenario."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, field_text
+from spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
+from spec.core.scenario import Scenario
+
+
+def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -> str:
+    v, lo, hi = float(err.value), float(err.lo), float(err.hi)
+    simple: dict[str, Any] = {   # lazy: only the status's own message is formatted
+        "nonfinite": lambda: f"must be finite, got {v!r}",
+        "coordinate_range": lambda: f"{v!r} outside [{lo!r}, {hi!r}]",
+        "forecast_count": lambda: f"{int(v)} weather sets, allowed 1..{int(hi)}",
+        "too_many_cells": lambda: f"{int(v)} cells, allowed {int(hi)}",
+        "too_many_vertices": lambda: f"{int(v)} vertices, allowed {int(hi)} (a closing vertex counts)",
+        "cell_degenerate": lambda: "is degenerate",
+        "cell_nonconvex": lambda: "is not convex",
+        "degenerate_leg": lambda: "coincides with source",
+        "active_unreachable": lambda: "the target cannot be reached by forward moves from this node",
+        "leg_too_long": lambda: (f"leg of {v:.1f} m needs more than {spec.max_grid_side} nodes per side "
+                         f"at d_corr = {scn.params.d_corr_m} m"),
+    }
+    if name in simple:
+        return simple[name]()
+    if name == "param_range" and field in PARAM_RANGES:
+        return f"{v!r} outside {PARAM_RANGES[field].text()}"
+    if name == "param_range" and field == "n_intent":
+        return f"{scn.params.n_intent!r} outside [1, {int(hi)}] (integer)"
+    if name == "param_range" and field == "obstacle_test":
+        return f"{scn.params.obstacle_test!r} not one of {OBSTACLE_TESTS}"
+    if name == "active_off_grid":
+        return f"no grid node within {hi} m" if hi == spec.active_tol_m else "lies outside the leg's grid"
+    if name == "previous_invalid":
+        return "needs a previous waypoint" if field == "radar_rule" else f"within {lo} m of active: no incoming heading"
+    return STATUS_TEXT.get(name, "unknown status") + " (C core)"
+
+
+def located_error(name: str, err: Any, scn: Scenario, spec: PlannerSpec) -> WxaError:
+    """WxaError(code, field, message) from a failed wxa_plan's status name and result->err."""
+    fid = int(err.field)
+    field = FIELD_NAMES[fid] if 0 <= fid < len(FIELD_NAMES) else "none"
+    axis = int(err.axis) if int(err.axis) in (0, 1) else AXIS_NONE
+    where = "scenario" if field == "none" else field_text(field, int(err.forecast), int(err.cell), int(err.vertex), axis)
+    return WxaError(name, where, _detail(name, field, err, scn, spec))
