@@ -16,6 +16,7 @@ import jinja2
 
 from codegen import TEMPLATES
 from codegen.inputs import c_double, template_inputs, trace
+from codegen.layout import struct_sizes
 from spec.core.params import SPECS, PlannerSpec
 from spec.core.requirements import REQ_BY_ID
 
@@ -36,6 +37,9 @@ def render(spec: PlannerSpec) -> dict[str, str]:
     )
     ctx = template_inputs(spec)
     ctx["banner"] = f"/* generated from spec {ctx['digest']} by codegen {ctx['codegen_version']} \u2014 do not edit */"
+    ctx["sizes"] = {}
+    first = {name: env.get_template(name + ".j2").render(**ctx) for name in ("wxa_config.h", "wxa_planner.h")}
+    ctx["sizes"] = struct_sizes(first["wxa_config.h"], first["wxa_planner.h"])    # WXA_SIZEOF_* (codegen/layout.py)
     out = {name: env.get_template(name + ".j2").render(**ctx) for name in OUTPUTS}
     for name, text in out.items():
         if re.search(r"\{\{|\}\}|\{%", text):

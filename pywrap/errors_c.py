@@ -49,5 +49,5 @@ def located_error(name: str, err: Any, scn: Scenario, spec: PlannerSpec) -> WxaE
     fid = int(err.field)
     field = FIELD_NAMES[fid] if 0 <= fid < len(FIELD_NAMES) else "none"
     axis = int(err.axis) if int(err.axis) in (0, 1) else AXIS_NONE
-    where = "scenario" if field == "none" else field_text(field, int(err.forecast), int(err.cell), int(err.vertex), axis)
+    where = "scenario" if field == "none" else field_text(field, int(err.forecast), int(err.cell_index), int(err.vertex), axis)
     return WxaError(name, where, _detail(name, field, err, scn, spec))

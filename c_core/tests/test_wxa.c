@@ -6,6 +6,13 @@
 
 #include "wxa_planner.h"
 
+/* WXA-REQ-033: the budgets of wxa_planner.h hold for this compiler (a negative array size stops the build). */
+typedef char check_sizeof_problem[(sizeof(wxa_problem_t) == WXA_SIZEOF_PROBLEM) ? 1 : -1];
+typedef char check_sizeof_workspace[(sizeof(wxa_workspace_t) == WXA_SIZEOF_WORKSPACE) ? 1 : -1];
+typedef char check_sizeof_result[(sizeof(wxa_result_t) == WXA_SIZEOF_RESULT) ? 1 : -1];
+typedef char check_sizeof_weather[(sizeof(wxa_weather_t) == WXA_SIZEOF_WEATHER) ? 1 : -1];
+typedef char check_expansion_bound[(WXA_MAX_EXPANDED == 3u * WXA_MAX_GRID_SIDE * WXA_MAX_GRID_SIDE + 1u) ? 1 : -1];
+
 static unsigned g_pass = 0u;
 static unsigned g_fail = 0u;
 
@@ -240,7 +247,7 @@ static void test_located_errors(void)
     base_problem();
     pb.forecasts[0].cells[0].y[2] = 2.0e8;
     CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_COORDINATE_RANGE && res.err.field == WXA_FIELD_VERTEX &&
-          res.err.forecast == 0u && res.err.cell == 0u && res.err.vertex == 2u && res.err.axis == 1u &&
+          res.err.forecast == 0u && res.err.cell_index == 0u && res.err.vertex == 2u && res.err.axis == 1u &&
           res.err.hi == WXA_LOCAL_COORD_LIMIT_M);
     base_problem();
     pb.forecasts[0].cells[0].n_vertices = 2u;

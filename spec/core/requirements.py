@@ -48,6 +48,7 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-030", "The forecast checks T and dT finite and > 0, lead finite with lead + dT >= 0, the gate > 0 and not NaN, n in 1..max_forecasts, then every cell of scan 1 and scan 2 (counts within the spec, at least 3 vertices, finite), answering a status code."),
     Requirement("WXA-REQ-031", "Every forecast output is finite: a velocity or moved vertex that overflows to infinity or NaN from finite inputs (subnormal T with the gate off, lead = -dT times an infinite velocity, a huge dT) gives forecast_nonfinite instead of ok."),
     Requirement("WXA-REQ-032", "Every input error of a plan is located: the result names the field (source, target, active, previous, frame, each parameter, the weather-set count, forecasts[k], forecasts[k][c], vertex i of it and the axis), the offending value and the limits applied, and both implementations name the same field."),
+    Requirement("WXA-REQ-033", "The header states the memory and time budgets of its spec as compile-time constants: sizeof each caller-owned struct (confirmed by the compiler), the worst-case stack per entry point (checked by the stack analysis) and the expansion bound 3n^2+1."),
 )
 
 REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}

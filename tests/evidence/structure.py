@@ -128,10 +128,14 @@ def symbols_and_stack(ctx: Context, figures: dict[str, object]) -> tuple[bool, l
         ok &= cycle is None
         if cycle:
             notes.append(f"{spec}: call cycle {' -> '.join(cycle)}")
+        header = (gen_dir(spec) / "wxa_planner.h").read_text()
         for fn in API:
             depth, path = worst_stack(fn, frames, edges)
             limit = SPECS[spec].max_stack_bytes
             ok &= depth <= limit
+            # the budget the header states for this entry point (WXA-REQ-033) is the checked bound
+            stated = re.search(rf"#define WXA_STACK_BYTES_{fn.removeprefix('wxa_').upper()} (\d+)u", header)
+            ok &= stated is not None and int(stated.group(1)) == limit
             rows_stack.append([spec, fn, depth, limit, " -> ".join(path)])
             figures[f"stack_{spec}_{fn}"] = depth
         figures[f"acyclic_{spec}"] = cycle is None
@@ -142,7 +146,13 @@ def storage_sizes(ctx: Context) -> list[list[object]]:
     """sizeof the three caller-owned structs: both specs and the largest spec the size limits allow."""
     rows_size = []
     for name, include in (("default", gen_dir("default")), ("small", gen_dir("small"))):
-        rows_size.append([name, *sizeof_probe(ctx, name, include).values()])
+        sizes = sizeof_probe(ctx, name, include)
+        header = (include / "wxa_planner.h").read_text()
+        for key, v in sizes.items():      # the header's WXA_SIZEOF_* (WXA-REQ-033) equal the compiler's sizeof
+            stated = re.search(rf"#define WXA_SIZEOF_{key.upper()} (\d+)u", header)
+            if stated is None or int(stated.group(1)) != v:
+                raise ValueError(f"{name}: WXA_SIZEOF_{key.upper()} in wxa_planner.h is not sizeof = {v}")
+        rows_size.append([name, *sizes.values()])
     big = largest_spec()
     big_dir = ctx.dir("structure/largest-gen")
     for fname, text in render(big).items():

@@ -1,4 +1,4 @@
-/* generated from spec afd9632aa8d15afc by codegen 1.0.0+b5a731c8 — do not edit */
+/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "afd9632aa8d15afc"
+#define WXA_SPEC_DIGEST "3abb0e356a3790a4"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */

@@ -1,4 +1,4 @@
-/* generated from spec afd9632aa8d15afc by codegen 1.0.0+b5a731c8 — do not edit */
+/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -242,7 +242,7 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
                 res->err_forecast = k;
                 res->err_cell = c;
                 res->err.forecast = k;
-                res->err.cell = c;
+                res->err.cell_index = c;
             }
         }
     }
@@ -1076,7 +1076,7 @@ static void clear_result(wxa_result_t *res)
     res->err_cell = 0u;
     res->err.field = WXA_FIELD_NONE;
     res->err.forecast = 0u;
-    res->err.cell = 0u;
+    res->err.cell_index = 0u;
     res->err.vertex = 0u;
     res->err.axis = WXA_AXIS_NONE;
     res->err.value = 0.0;
@@ -1145,7 +1145,7 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026, WXA-REQ-032
+/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026, WXA-REQ-032, WXA-REQ-033
  * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
 {
@@ -1187,7 +1187,7 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             if (st != WXA_OK) {
                 locate(result, WXA_FIELD_CELL, 0.0, 0.0, 0.0);
                 result->err.forecast = result->err_forecast;
-                result->err.cell = result->err_cell;
+                result->err.cell_index = result->err_cell;
             }
         }
         if (st == WXA_OK) {

@@ -1,4 +1,4 @@
-/* generated from spec afd9632aa8d15afc by codegen 1.0.0+b5a731c8 — do not edit */
+/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -152,7 +152,7 @@ typedef struct {
 typedef struct {
     uint32_t field;                 /* WXA_FIELD_* */
     uint32_t forecast;              /* k of forecasts[k], forecasts[k][c] and their vertices, else 0 */
-    uint32_t cell;                  /* c of forecasts[k][c] and its vertices, else 0 */
+    uint32_t cell_index;            /* c of forecasts[k][c] and its vertices, else 0 */
     uint32_t vertex;                /* i of WXA_FIELD_VERTEX, else 0 */
     uint32_t axis;                  /* 0: x / longitude, 1: y / latitude, WXA_AXIS_NONE */
     double value;                   /* the offending value (a count as a double), else 0 */
@@ -218,6 +218,39 @@ typedef struct {
     double gate_mps;      /* m/s, largest credible cell speed for pairing (> 0; +inf: no gate) */
     uint32_t n;           /* forecasts to make, 1..WXA_MAX_FORECASTS */
 } wxa_forecast_params_t;
+
+/* ---- Memory and time budgets of the "default" spec (WXA-REQ-033; README "Integrating in an FMS") ---- */
+/* sizeof the caller-owned structs, bytes (computed by codegen/layout.py, confirmed by the compiler below);
+ * WXA_SIZEOF_FORECAST_OUT: the out array of wxa_forecast(), WXA_MAX_FORECASTS weather sets. */
+#define WXA_SIZEOF_PROBLEM 124608u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_WORKSPACE 609544u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_RESULT 2848u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_WEATHER 41480u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_FORECAST_OUT 124440u  /* wxa-deviation: DEV-003 (budget constant) */
+/* Worst-case stack of one call, bytes, per entry point: the spec's bound max_stack_bytes, which
+ * make evidence checks against the deepest call path of every entry point (gcc -fstack-usage, -O2). */
+#define WXA_STACK_BYTES_PLAN 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_FORECAST 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PROBLEM_INIT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PARAMS_DEFAULT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_STATUS_NAME 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_SPEC_DIGEST 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+/* A* expansions per wxa_plan call: at most 3n^2 + 1 states are reachable (n <= WXA_MAX_GRID_SIDE). */
+#define WXA_MAX_EXPANDED 12676u  /* wxa-deviation: DEV-003 (budget constant) */
+
+#if defined(__cplusplus) && (__cplusplus >= 201103L)
+static_assert(sizeof(wxa_problem_t) == WXA_SIZEOF_PROBLEM, "wxa_problem_t size differs from the budget");
+static_assert(sizeof(wxa_workspace_t) == WXA_SIZEOF_WORKSPACE, "wxa_workspace_t size differs from the budget");
+static_assert(sizeof(wxa_result_t) == WXA_SIZEOF_RESULT, "wxa_result_t size differs from the budget");
+static_assert(sizeof(wxa_weather_t) == WXA_SIZEOF_WEATHER, "wxa_weather_t size differs from the budget");
+#elif defined(__STDC_VERSION__) && (__STDC_VERSION__ >= 201112L)
+_Static_assert(sizeof(wxa_problem_t) == WXA_SIZEOF_PROBLEM, "wxa_problem_t size differs from the budget");
+_Static_assert(sizeof(wxa_workspace_t) == WXA_SIZEOF_WORKSPACE, "wxa_workspace_t size differs from the budget");
+_Static_assert(sizeof(wxa_result_t) == WXA_SIZEOF_RESULT, "wxa_result_t size differs from the budget");
+_Static_assert(sizeof(wxa_weather_t) == WXA_SIZEOF_WEATHER, "wxa_weather_t size differs from the budget");
+#else
+/* C99 (the core's own build): the C tests (c_core/tests/test_wxa.c) check the sizes at compile time. */
+#endif
 
 /** Fill params with the spec's defaults. */
 wxa_status_t wxa_params_default(wxa_params_t *params);

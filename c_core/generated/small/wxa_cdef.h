@@ -1,4 +1,4 @@
-/* generated from spec b12533e135dcaf63 by codegen 1.0.0+b5a731c8 — do not edit */
+/* generated from spec afbecdbbc9553d8c by codegen 1.0.0+2084681e — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -55,7 +55,7 @@ typedef struct { uint16_t col; uint16_t row; } wxa_node_t;
 typedef struct {
     uint32_t field;
     uint32_t forecast;
-    uint32_t cell;
+    uint32_t cell_index;
     uint32_t vertex;
     uint32_t axis;
     double value;
