@@ -13,7 +13,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx install test-install test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -38,8 +38,11 @@ $(BUILD)/%/wxa_planner.o: c_core/generated/%/.stamp c_core/flags.mk
 	$(CC) $(CFLAGS_CORE) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $@
 $(BUILD)/%/libwxa.a: $(BUILD)/%/wxa_planner.o
 	rm -f $@ && ar rcs $@ $<
-$(BUILD)/%/libwxa.so: $(BUILD)/%/wxa_planner.o
-	$(CC) -shared -o $@ $< -lm
+# Library version (pyproject.toml's); the shared library's SONAME carries the major number.
+WXA_VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' pyproject.toml)
+WXA_MAJOR := $(firstword $(subst ., ,$(WXA_VERSION)))
+$(BUILD)/%/libwxa.so: $(BUILD)/%/wxa_planner.o Makefile
+	$(CC) -shared -Wl,-soname,libwxa.so.$(WXA_MAJOR) -o $@ $(filter %.o,$^) -lm
 
 wrap: $(foreach s,$(SPECS),$(BUILD)/$(s)/.wrapped)
 $(BUILD)/%/.wrapped: $(BUILD)/%/libwxa.a pywrap/ffi_build.py
@@ -97,6 +100,42 @@ $(BUILD)/default/fms_example: $(BUILD)/default/libwxa.a c_core/examples/fms_loop
 fms-example: $(BUILD)/default/fms_example
 	$(BUILD)/default/fms_example
 
+# `make install PREFIX=/opt/wxa [INSTALL_SPEC=small]`: headers (include/wxa/), libwxa.a, libwxa.so.$(WXA_VERSION)
+# (SONAME libwxa.so.$(WXA_MAJOR), symlinks), lib/pkgconfig/wxa.pc and the CMake package lib/cmake/wxa
+# (find_package(wxa) -> wxa::wxa). Templates in c_core/install/.
+PREFIX ?= /usr/local
+INSTALL_SPEC ?= default
+define wxa_subst
+sed -e 's|@PREFIX@|$(abspath $(PREFIX))|g' -e 's|@VERSION@|$(WXA_VERSION)|g' -e 's|@MAJOR@|$(WXA_MAJOR)|g' \
+    -e 's|@SPEC@|$(INSTALL_SPEC)|g' -e "s|@DIGEST@|$$(sed -n 's/^#define WXA_SPEC_DIGEST "\(.*\)"/\1/p' c_core/generated/$(INSTALL_SPEC)/wxa_config.h)|g"
+endef
+install: $(BUILD)/$(INSTALL_SPEC)/libwxa.a $(BUILD)/$(INSTALL_SPEC)/libwxa.so
+	install -d $(PREFIX)/include/wxa $(PREFIX)/lib/pkgconfig $(PREFIX)/lib/cmake/wxa
+	install -m 644 c_core/generated/$(INSTALL_SPEC)/wxa_config.h c_core/generated/$(INSTALL_SPEC)/wxa_planner.h $(PREFIX)/include/wxa/
+	install -m 644 $(BUILD)/$(INSTALL_SPEC)/libwxa.a $(PREFIX)/lib/
+	install -m 755 $(BUILD)/$(INSTALL_SPEC)/libwxa.so $(PREFIX)/lib/libwxa.so.$(WXA_VERSION)
+	ln -sf libwxa.so.$(WXA_VERSION) $(PREFIX)/lib/libwxa.so.$(WXA_MAJOR)
+	ln -sf libwxa.so.$(WXA_MAJOR) $(PREFIX)/lib/libwxa.so
+	$(wxa_subst) c_core/install/wxa.pc.in > $(PREFIX)/lib/pkgconfig/wxa.pc
+	$(wxa_subst) c_core/install/wxaConfig.cmake.in > $(PREFIX)/lib/cmake/wxa/wxaConfig.cmake
+	$(wxa_subst) c_core/install/wxaConfigVersion.cmake.in > $(PREFIX)/lib/cmake/wxa/wxaConfigVersion.cmake
+
+# The FMS example against an installed prefix, twice: pkg-config (static and shared) and CMake (find_package).
+INSTALL_TEST := $(abspath $(BUILD)/install-test)
+test-install:
+	rm -rf $(INSTALL_TEST) $(BUILD)/fms-pkgconfig $(BUILD)/fms-cmake
+	$(MAKE) --no-print-directory install PREFIX=$(INSTALL_TEST)
+	test "$$(readelf -d $(INSTALL_TEST)/lib/libwxa.so | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')" = libwxa.so.$(WXA_MAJOR)
+	mkdir -p $(BUILD)/fms-pkgconfig
+	PKG_CONFIG_PATH=$(INSTALL_TEST)/lib/pkgconfig sh -c '$(CC) -std=c99 -Wall -Wextra -Werror $$(pkg-config --cflags wxa) \
+	  c_core/examples/fms_loop.c c_core/examples/fms_main.c -o $(BUILD)/fms-pkgconfig/fms_static \
+	  $$(pkg-config --static --libs wxa | sed "s|-lwxa|$(INSTALL_TEST)/lib/libwxa.a|")' && $(BUILD)/fms-pkgconfig/fms_static
+	PKG_CONFIG_PATH=$(INSTALL_TEST)/lib/pkgconfig sh -c '$(CC) -std=c99 -Wall -Wextra -Werror $$(pkg-config --cflags wxa) \
+	  c_core/examples/fms_loop.c c_core/examples/fms_main.c -o $(BUILD)/fms-pkgconfig/fms_shared $$(pkg-config --libs wxa) -lm \
+	  -Wl,-rpath,$(INSTALL_TEST)/lib' && $(BUILD)/fms-pkgconfig/fms_shared
+	cmake -S c_core/examples/cmake -B $(BUILD)/fms-cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST) -DCMAKE_C_COMPILER=$(CC) >/dev/null
+	cmake --build $(BUILD)/fms-cmake >/dev/null && $(BUILD)/fms-cmake/fms_example
+
 # C tests of each spec under ASan + UBSan.
 test-c: generate
 	@for s in $(SPECS); do \
@@ -121,7 +160,7 @@ test-cxx: libs
 	    -o $(BUILD)/$$s/test_cxx_$$std -lm && $(BUILD)/$$s/test_cxx_$$std || exit 1; \
 	done; done
 
-test: check-generated lint-imports test-c test-cxx fms-example test-py
+test: check-generated lint-imports test-c test-cxx fms-example test-install test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60
