@@ -119,3 +119,48 @@ def test_harness_traps_on_a_contract_violation(replay, tmp_path):
     r = run_replay(replay, [bad])
     assert r.returncode != 0
     assert "contract violated" in r.stderr
+
+
+# ---- the wxa_forecast target (c_core/fuzz/fuzz_forecast.c), WXA-REQ-031 ----
+SEEDS_FORECAST = FUZZ / "corpus_forecast"
+REGRESSIONS_FORECAST = FUZZ / "regressions_forecast"
+
+
+@pytest.fixture(scope="module")
+def replay_forecast(tmp_path_factory) -> Path:
+    if CC is None:
+        pytest.skip("no C compiler")
+    exe = tmp_path_factory.mktemp("fuzz") / "replay_forecast"
+    cmd = [CC, *FLAGS, f"-I{GEN}", str(GEN / "wxa_planner.c"), str(FUZZ / "fuzz_forecast.c"), str(FUZZ / "replay_main.c"),
+           "-o", str(exe), "-lm"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-3000:]
+    return exe
+
+
+@pytest.mark.req("WXA-REQ-031")
+def test_forecast_seeds_replay_with_stated_statuses(replay_forecast):
+    seeds = sorted(p for p in SEEDS_FORECAST.iterdir() if p.is_file())
+    assert len(seeds) >= 8, "run python -m tests.evidence.make_corpus_forecast"
+    r = run_replay(replay_forecast, seeds)
+    assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
+    got = dict(re.findall(r"^replay: \S*/([^/\s]+) \(\d+ bytes\) \.\.\. (\S+)$", r.stdout, re.M))
+    assert len(got) == len(seeds)
+    wrong = {n: (expected_status(n), s) for n, s in got.items() if expected_status(n) not in (None, s)}
+    assert not wrong, wrong
+
+
+@pytest.mark.req("WXA-REQ-031")
+@pytest.mark.parametrize("path", sorted(p for p in REGRESSIONS_FORECAST.iterdir() if p.is_file() and not p.name.startswith("README")),
+                         ids=lambda p: p.name)
+def test_forecast_regression_input_replays_cleanly(replay_forecast, path):
+    r = run_replay(replay_forecast, [path])
+    assert r.returncode == 0, (r.stdout + r.stderr)[-3000:]
+    assert "forecast_nonfinite" in r.stdout
+
+
+def test_forecast_seed_files_are_current():
+    from tests.evidence.make_corpus_forecast import regressions, seeds
+    for sub, files in (("corpus_forecast", seeds()), ("regressions_forecast", regressions())):
+        for name, data in files.items():
+            assert (FUZZ / sub / name).read_bytes() == data, f"{sub}/{name}: run python -m tests.evidence.make_corpus_forecast"

@@ -208,6 +208,49 @@ def findings_body(text: str, artifacts: Path, crashes: list[str], regs: list[Pat
     return body
 
 
+FC_SRC = ROOT / "c_core" / "fuzz" / "fuzz_forecast.c"
+FC_SEEDS = ROOT / "c_core" / "fuzz" / "corpus_forecast"
+FC_REGRESSIONS = ROOT / "c_core" / "fuzz" / "regressions_forecast"
+
+
+def forecast_target(out: Path, seconds: int) -> tuple[bool, dict[str, object], list[str]]:
+    """The second target, wxa_forecast (c_core/fuzz/fuzz_forecast.c): its own seeds, run and regressions."""
+    out.mkdir(parents=True, exist_ok=True)
+    corpus, artifacts = out / "corpus", out / "artifacts"
+    for d in (corpus, artifacts):
+        if d.exists():
+            shutil.rmtree(d)
+        d.mkdir(parents=True)
+    seeds = sorted(p for p in FC_SEEDS.iterdir() if p.is_file())
+    for p in seeds:
+        shutil.copy2(p, corpus / p.name)
+    exe = out / "fuzz_forecast"
+    bcmd = [CLANG, *FUZZ_CFLAGS, "-I", str(gen_dir(SPEC)), str(gen_dir(SPEC) / "wxa_planner.c"), str(FC_SRC), "-o", str(exe), "-lm"]
+    b = sh(bcmd, timeout=600)
+    if b.returncode != 0:
+        return False, {"forecast_build": "failed"}, ["", "**wxa_forecast target**: build failed", "", "```", (b.stdout + b.stderr)[-2000:], "```"]
+    rcmd, text, rc, wall = fuzz_run(exe, out, corpus, artifacts, seconds)
+    fig = parse_run(text)
+    crashes = sorted(p.name for p in artifacts.iterdir() if p.is_file())
+    regs = sorted(p for p in FC_REGRESSIONS.iterdir() if p.is_file() and not p.name.startswith("README"))
+    still = [p.name for p in regs if sh([str(exe), f"-timeout={FUZZ_TIMEOUT_S}", str(p)], timeout=120).returncode != 0]
+    ok = rc == 0 and not crashes and not still and int(fig.get("executions", 0) or 0) > 0
+    figures = {"forecast_seconds": seconds, "forecast_executions": fig.get("executions"),
+               "forecast_exec_per_s": fig.get("exec_per_s"), "forecast_cov_edges": fig.get("cov"),
+               "forecast_crashes": len(crashes), "forecast_regressions": len(regs), "forecast_regressions_open": len(still)}
+    body = ["", "**Second target: `c_core/fuzz/fuzz_forecast.c` (wxa_forecast)**, "
+            f"{seconds} s on the {len(seeds)} seeds of `c_core/fuzz/corpus_forecast/` "
+            "(`tests/evidence/make_corpus_forecast.py`); contract: valid status, const inputs untouched, on ok the "
+            "counts of scan 2 and every vertex finite (WXA-REQ-031), a repeated call identical.", "",
+            md_table(["figure", "value"], [["executions", fig.get("executions", "?")], ["exec/s", fig.get("exec_per_s", "?")],
+                                          ["coverage (edges)", fig.get("cov", "?")], ["crashes", len(crashes)],
+                                          ["regression inputs (`c_core/fuzz/regressions_forecast/`)", len(regs)],
+                                          ["regressions still crashing", ", ".join(still) or "none"],
+                                          ["exit status", rc], ["wall time s", f"{wall:.0f}"]]),
+            "", "```", " ".join(bcmd), " ".join(rcmd), "```"]
+    return ok, figures, body
+
+
 def run(ctx: Context) -> Check:
     out = ctx.dir(NAME)
     corpus, artifacts, seeds = fresh_corpus(out)
@@ -222,7 +265,8 @@ def run(ctx: Context) -> Check:
                      f"build failed:\n\n```\n{' '.join(bcmd)}\n{(b.stdout + b.stderr)[-3000:]}\n```")
     exe = out / "fuzz_plan"
 
-    seconds = int(ctx.fuzz_seconds)
+    total = int(ctx.fuzz_seconds)
+    seconds = total - total // 2            # the fuzz time is split between the two targets
     rcmd, text, rc, wall = fuzz_run(exe, out, corpus, artifacts, seconds)
     fig = parse_run(text)
     crashes = sorted(p.name for p in artifacts.iterdir() if p.is_file())
@@ -233,4 +277,7 @@ def run(ctx: Context) -> Check:
     figures = figures_of(fig, seconds, seeds, corpus_files, crashes, regs, reg_open)
     body = run_body(fig, version, seconds, seeds, corpus_files, crashes, rc, wall, bcmd, rcmd)
     body += findings_body(text, artifacts, crashes, regs, reg_rows, reg_open)
-    return Check(NAME, passed, figures, "\n".join(body))
+    fc_ok, fc_figures, fc_body = forecast_target(out / "forecast", max(total // 2, 1))
+    figures.update(fc_figures)
+    body += fc_body
+    return Check(NAME, passed and fc_ok, figures, "\n".join(body))
