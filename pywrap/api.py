@@ -62,6 +62,18 @@ def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s
     return c_engine(spec).forecast(scan1, scan2, T_s, dT_s, n, lead_s, gate_mps)
 
 
+def project(source: Any, target: Any, p: Any, inverse: bool = False, engine: str = "c",
+            spec: str = "default") -> tuple[float, float]:
+    """The leg's projection (lon/lat -> metres, or back with inverse=True) with the chosen engine."""
+    if engine == "python":
+        from spec.core.frame import project as py_project
+
+        return py_project(source, target, p, SPECS[spec].earth_radius_m, inverse=inverse)
+    if engine != "c":
+        raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
+    return c_engine(spec).project(source, target, p, inverse)
+
+
 def simulate(scn: SimScenario, engine: str = "c", algorithm: str = "astar",
              progress: Any = None) -> SimResult:
     """Fly a SimScenario in closed loop: A* (and the forecast) on `engine`, or another

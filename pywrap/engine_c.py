@@ -132,6 +132,19 @@ class CEngine:
             out.append(cells)
         return out
 
+    def project(self, source: Any, target: Any, p: Any, inverse: bool = False) -> tuple[float, float]:
+        """wxa_project / wxa_unproject of one point for the leg source -> target (spec.core.frame.project)."""
+        ffi, lib = self.mod.ffi, self.mod.lib
+        pts = ffi.new("wxa_point_t[4]")
+        for k, q in enumerate((source, target, p)):
+            pts[k].x, pts[k].y = float(q[0]), float(q[1])
+        fn = lib.wxa_unproject if inverse else lib.wxa_project
+        st = int(fn(ffi.addressof(pts[0]), ffi.addressof(pts[1]), ffi.addressof(pts[2]), ffi.addressof(pts[3])))
+        if st != 0:
+            name = STATUS_NAMES[st] if 0 <= st < len(STATUS_NAMES) else "internal"
+            raise WxaError(name, "project", STATUS_TEXT.get(name, "unknown status") + " (C core)")
+        return (float(pts[3].x), float(pts[3].y))
+
     def run(self) -> int:
         """Call wxa_plan on the filled problem; return the status code."""
         return int(self.mod.lib.wxa_plan(self.problem, self.workspace, self.result))

@@ -233,6 +233,22 @@ static void test_garbage_never_crashes(void)
     printf("garbage: %u of 300 planned, the rest rejected with a status\n", ok);
 }
 
+/* WXA-REQ-034: the leg's projection on its own; the centre maps to (0, 0) and back. */
+static void test_project(void)
+{
+    wxa_point_t s = {9.2, 47.5};
+    wxa_point_t t = {12.0, 50.0};
+    wxa_point_t m;
+    wxa_point_t back;
+    wxa_point_t bad = {181.0, 0.0};
+    CHECK(wxa_project(&s, &t, &s, &m) == WXA_OK);
+    CHECK(wxa_unproject(&s, &t, &m, &back) == WXA_OK);
+    CHECK(fabs(back.x - s.x) < 1e-9 && fabs(back.y - s.y) < 1e-9);
+    CHECK(wxa_project(&s, &t, &bad, &m) == WXA_E_COORDINATE_RANGE);
+    CHECK(wxa_project(NULL, &t, &s, &m) == WXA_E_NULL_POINTER);
+    CHECK(wxa_unproject(&s, &t, &m, NULL) == WXA_E_NULL_POINTER);
+}
+
 /* WXA-REQ-032: every error names its field; "no error" is WXA_FIELD_NONE, distinct from cell 0 of set 0. */
 static void test_located_errors(void)
 {
@@ -306,6 +322,7 @@ int main(void)
     test_garbage_never_crashes();
     test_forecast_outputs_finite();
     test_located_errors();
+    test_project();
     printf("spec %s: sizeof problem %zu, workspace %zu, result %zu bytes\n", WXA_SPEC_NAME, sizeof(pb), sizeof(ws), sizeof(res));
     printf("%u passed, %u failed\n", g_pass, g_fail);
     return (g_fail == 0u) ? 0 : 1;

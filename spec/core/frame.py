@@ -12,6 +12,8 @@ import math
 from dataclasses import dataclass
 
 from spec.core.constants import DEG2RAD, RAD2DEG
+from spec.core.errors import WxaError
+from spec.core.params import LOCAL_COORD_LIMIT_M
 
 
 @dataclass(frozen=True)
@@ -92,3 +94,24 @@ class LegFrame:
 
     def from_leg(self, x: float, y: float) -> tuple[float, float]:
         return (self.sx + x * self.uy + y * self.ux, self.sy - x * self.ux + y * self.uy)
+
+
+def project(source: tuple[float, float], target: tuple[float, float], p: tuple[float, float], radius: float,
+            inverse: bool = False) -> tuple[float, float]:
+    """The projection wxa_plan uses for a geo leg source->target (AEQD at its great-circle midpoint,
+    WXA-REQ-034): lon/lat degrees -> metres, or back with inverse=True (C: wxa_project / wxa_unproject),
+    so forecasts (metres, spec.core.forecast) and plans (lon/lat) run on the same data. Checks in this
+    order: source, target (finite, |lon| <= 180, |lat| <= 90), then p (the same, or finite metres within
+    the local coordinate limit for inverse): ValueError naming the argument (C: nonfinite /
+    coordinate_range)."""
+    checks = [("source", source, (180.0, 90.0)), ("target", target, (180.0, 90.0)),
+              ("p", p, (LOCAL_COORD_LIMIT_M, LOCAL_COORD_LIMIT_M) if inverse else (180.0, 90.0))]
+    for name, q, lims in checks:
+        for axis in (0, 1):
+            v = float(q[axis])
+            if not math.isfinite(v):
+                raise WxaError("nonfinite", f"{name}[{axis}]", f"must be finite, got {v!r}")
+            if not -lims[axis] <= v <= lims[axis]:
+                raise WxaError("coordinate_range", f"{name}[{axis}]", f"{v!r} outside [{-lims[axis]!r}, {lims[axis]!r}]")
+    a = Aeqd.at_midpoint(source, target, radius)
+    return a.inverse(float(p[0]), float(p[1])) if inverse else a.forward(float(p[0]), float(p[1]))

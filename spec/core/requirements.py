@@ -49,6 +49,7 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-031", "Every forecast output is finite: a velocity or moved vertex that overflows to infinity or NaN from finite inputs (subnormal T with the gate off, lead = -dT times an infinite velocity, a huge dT) gives forecast_nonfinite instead of ok."),
     Requirement("WXA-REQ-032", "Every input error of a plan is located: the result names the field (source, target, active, previous, frame, each parameter, the weather-set count, forecasts[k], forecasts[k][c], vertex i of it and the axis), the offending value and the limits applied, and both implementations name the same field."),
     Requirement("WXA-REQ-033", "The header states the memory and time budgets of its spec as compile-time constants: sizeof each caller-owned struct (confirmed by the compiler), the worst-case stack per entry point (checked by the stack analysis) and the expansion bound 3n^2+1."),
+    Requirement("WXA-REQ-034", "The projection of a geo leg (azimuthal equidistant at the great-circle midpoint of source and target) is available on its own, forward and inverse, with source, target and point checked like the plan's inputs, so forecasts in metres and plans in lon/lat use the same frame."),
 )
 
 REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}

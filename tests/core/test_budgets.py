@@ -35,7 +35,7 @@ def test_header_sizes_are_the_compilers_sizeof(spec):
 def test_header_states_the_stack_and_expansion_bounds(spec):
     m, s = _macros(spec), SPECS[spec]
     assert m["WXA_MAX_EXPANDED"] == 3 * s.max_grid_side ** 2 + 1
-    for fn in ("PLAN", "FORECAST", "PROBLEM_INIT", "PARAMS_DEFAULT", "STATUS_NAME", "SPEC_DIGEST"):
+    for fn in ("PLAN", "FORECAST", "PROJECT", "UNPROJECT", "PROBLEM_INIT", "PARAMS_DEFAULT", "STATUS_NAME", "SPEC_DIGEST"):
         assert m[f"WXA_STACK_BYTES_{fn}"] == s.max_stack_bytes
 
 

@@ -15,7 +15,7 @@ from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, ROOT, SPECS as SP
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
 ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
-API = ("wxa_plan", "wxa_forecast", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest")
+API = ("wxa_plan", "wxa_forecast", "wxa_project", "wxa_unproject", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest")
 # Stack allowed for one call into libm/libc leaf routines (not visible to -fstack-usage): an assumption
 # stated in the report; glibc's double-precision sin/cos/atan2/asin keep a few hundred bytes at most.
 EXTERNAL_STACK_ALLOWANCE = 512

@@ -1,4 +1,4 @@
-/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
+/* generated from spec acdff60e63142bad by codegen 1.0.0+d7242ffc — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -92,6 +92,8 @@ typedef struct {
 } wxa_forecast_params_t;
 wxa_status_t wxa_params_default(wxa_params_t *params);
 wxa_status_t wxa_problem_init(wxa_problem_t *problem);
+wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy);
+wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat);
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
                           const wxa_forecast_params_t *params, wxa_weather_t *out);

@@ -1,4 +1,4 @@
-/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
+/* generated from spec acdff60e63142bad by codegen 1.0.0+d7242ffc — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "3abb0e356a3790a4"
+#define WXA_SPEC_DIGEST "acdff60e63142bad"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */

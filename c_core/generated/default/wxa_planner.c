@@ -1,4 +1,4 @@
-/* generated from spec 3abb0e356a3790a4 by codegen 1.0.0+2084681e — do not edit */
+/* generated from spec acdff60e63142bad by codegen 1.0.0+d7242ffc — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -347,8 +347,27 @@ static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
     }
 }
 
+/* Implements: WXA-REQ-008
+ * mirrors: spec.core.frame.Aeqd.at_midpoint */
+static void aeqd_at_midpoint(const wxa_point_t *source, const wxa_point_t *target, frames_t *fr)
+{
+    const double lam1 = source->x * WXA_DEG2RAD;
+    const double phi1 = source->y * WXA_DEG2RAD;
+    const double lam2 = target->x * WXA_DEG2RAD;
+    const double phi2 = target->y * WXA_DEG2RAD;
+    const double mx = (cos(phi1) * cos(lam1)) + (cos(phi2) * cos(lam2));
+    const double my = (cos(phi1) * sin(lam1)) + (cos(phi2) * sin(lam2));
+    const double mz = sin(phi1) + sin(phi2);
+    const double lat0 = atan2(mz, sqrt((mx * mx) + (my * my)));
+    fr->geo = 1u;
+    fr->radius = WXA_EARTH_RADIUS_M;
+    fr->lon0 = atan2(my, mx);
+    fr->sin_lat0 = sin(lat0);
+    fr->cos_lat0 = cos(lat0);
+}
+
 /* Implements: WXA-REQ-008, WXA-REQ-009
- * mirrors: spec.core.problem.frames_init, spec.core.frame.Aeqd.at_midpoint, spec.core.frame.LegFrame.between */
+ * mirrors: spec.core.problem.frames_init, spec.core.frame.LegFrame.between */
 static void frames_init(const wxa_problem_t *pb, frames_t *fr)
 {
     double sx;
@@ -363,17 +382,7 @@ static void frames_init(const wxa_problem_t *pb, frames_t *fr)
     fr->sin_lat0 = 0.0;
     fr->cos_lat0 = 1.0;
     if (fr->geo != 0u) {
-        const double lam1 = pb->source.x * WXA_DEG2RAD;
-        const double phi1 = pb->source.y * WXA_DEG2RAD;
-        const double lam2 = pb->target.x * WXA_DEG2RAD;
-        const double phi2 = pb->target.y * WXA_DEG2RAD;
-        const double mx = (cos(phi1) * cos(lam1)) + (cos(phi2) * cos(lam2));
-        const double my = (cos(phi1) * sin(lam1)) + (cos(phi2) * sin(lam2));
-        const double mz = sin(phi1) + sin(phi2);
-        const double lat0 = atan2(mz, sqrt((mx * mx) + (my * my)));
-        fr->lon0 = atan2(my, mx);
-        fr->sin_lat0 = sin(lat0);
-        fr->cos_lat0 = cos(lat0);
+        aeqd_at_midpoint(&pb->source, &pb->target, fr);
     }
     fr->sx = 0.0;
     fr->sy = 0.0;
@@ -1386,6 +1395,72 @@ wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2
         }
     }
     return st;
+}
+
+/* ---- The leg's projection for FMS data: wxa_project / wxa_unproject (mirrors spec/core/frame.py) ---- */
+
+/* Implements: WXA-REQ-034
+ * mirrors: spec.core.frame.project */
+static wxa_status_t check_geo_or_metres(wxa_point_t p, uint32_t metres)
+{
+    wxa_status_t st = WXA_OK;
+    const double xlim = (metres != 0u) ? WXA_LOCAL_COORD_LIMIT_M : 180.0;
+    const double ylim = (metres != 0u) ? WXA_LOCAL_COORD_LIMIT_M : 90.0;
+    if (isfinite(p.x) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((p.x < -xlim) || (p.x > xlim)) {
+        st = WXA_E_COORDINATE_RANGE;
+    } else if (isfinite(p.y) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((p.y < -ylim) || (p.y > ylim)) {
+        st = WXA_E_COORDINATE_RANGE;
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-008, WXA-REQ-034
+ * mirrors: spec.core.frame.project */
+static wxa_status_t project_point(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *p,
+                                  uint32_t inverse, wxa_point_t *out)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if ((source != NULL) && (target != NULL) && (p != NULL) && (out != NULL)) {
+        st = check_geo_or_metres(*source, 0u);
+        if (st == WXA_OK) {
+            st = check_geo_or_metres(*target, 0u);
+        }
+        if (st == WXA_OK) {
+            st = check_geo_or_metres(*p, inverse);
+        }
+        if (st == WXA_OK) {
+            frames_t fr;
+            aeqd_at_midpoint(source, target, &fr);
+            if (inverse != 0u) {
+                aeqd_inverse(&fr, p->x, p->y, out);
+            } else {
+                aeqd_forward(&fr, p->x, p->y, &out->x, &out->y);
+            }
+        }
+    }
+    return st;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-034
+ * mirrors: spec.core.frame.project */
+wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy)
+{
+    return project_point(source, target, lonlat, 0u, xy);
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-034
+ * mirrors: spec.core.frame.project */
+wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat)
+{
+    return project_point(source, target, xy, 1u, lonlat);
 }
 
 /* ---- Public entry points: status names, spec digest (mirrors spec/core/errors.py, spec/core/params.py) ---- */

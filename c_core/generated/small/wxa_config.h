@@ -1,4 +1,4 @@
-/* generated from spec afbecdbbc9553d8c by codegen 1.0.0+2084681e — do not edit */
+/* generated from spec 044f22ea33a8982a by codegen 1.0.0+d7242ffc — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "afbecdbbc9553d8c"
+#define WXA_SPEC_DIGEST "044f22ea33a8982a"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */

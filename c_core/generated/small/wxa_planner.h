@@ -1,4 +1,4 @@
-/* generated from spec afbecdbbc9553d8c by codegen 1.0.0+2084681e — do not edit */
+/* generated from spec 044f22ea33a8982a by codegen 1.0.0+d7242ffc — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -231,6 +231,8 @@ typedef struct {
  * make evidence checks against the deepest call path of every entry point (gcc -fstack-usage, -O2). */
 #define WXA_STACK_BYTES_PLAN 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_FORECAST 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PROJECT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_UNPROJECT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_PROBLEM_INIT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_PARAMS_DEFAULT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_STATUS_NAME 4096u  /* wxa-deviation: DEV-003 (budget constant) */
@@ -266,6 +268,13 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
  *  Every output is finite: an overflow gives WXA_E_FORECAST_NONFINITE (out is then not to be used). */
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
                           const wxa_forecast_params_t *params, wxa_weather_t *out);
+
+/** The planar frame wxa_plan uses for a geo leg source -> target (azimuthal equidistant at the leg's
+ *  great-circle midpoint, metres; WXA-REQ-034): wxa_project maps a lon/lat point (degrees) into it,
+ *  wxa_unproject maps metres back, so an FMS runs wxa_forecast (metres) and wxa_plan (lon/lat) on the
+ *  same data. source, target and the point are checked like wxa_plan's (nonfinite, coordinate_range). */
+wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy);
+wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat);
 
 /** Name of a status code ("ok", "nonfinite", ...; "unknown" if out of range). */
 const char *wxa_status_name(wxa_status_t status);
