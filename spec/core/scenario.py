@@ -65,16 +65,21 @@ def _cell(fld: str, v: Any, keys: tuple[str, str]) -> np.ndarray:
     return pts
 
 
-def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
-    """Check the scenario's structure and types; return a Scenario."""
+def check_keys(doc: Any, known: set[str], required: tuple[str, ...]) -> None:
+    """A JSON object with no unknown and every required top-level key (every scenario reader)."""
     if not isinstance(doc, dict):
         raise bad("scenario", "must be a JSON object")
-    unknown = set(doc) - _KNOWN_KEYS
+    unknown = set(doc) - known
     if unknown:
-        raise bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_KNOWN_KEYS))})")
-    for req in ("source", "target", "forecasts"):
+        raise bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(known))})")
+    for req in required:
         if req not in doc:
             raise bad(req, "missing")
+
+
+def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
+    """Check the scenario's structure and types; return a Scenario."""
+    check_keys(doc, _KNOWN_KEYS, ("source", "target", "forecasts"))
     frame = doc.get("frame", "geo")
     if frame not in FRAMES:
         raise bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")

@@ -31,7 +31,7 @@ import numpy as np
 from spec.core.constants import GATE_MPS, KMH_TO_MPS
 from spec.core.errors import WxaError
 from spec.core.scenario import bad as _bad
-from spec.core.scenario import number, point
+from spec.core.scenario import check_keys, number, point
 from spec.core.frame import Aeqd
 from spec.core.params import KT_TO_MPS, SPECS
 from spec.sim.sensors import SENSORS
@@ -168,14 +168,7 @@ def _cell(fld: str, c: Any, geo: bool, project: Any) -> MovingCell:
 
 def parse_sim_scenario(doc: Any, base_dir: Path | None = None) -> SimScenario:
     """Check a simulate scenario and return it (WxaError names the bad field)."""
-    if not isinstance(doc, dict):
-        raise _bad("scenario", "must be a JSON object")
-    unknown = set(doc) - _TOP_KEYS
-    if unknown:
-        raise _bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
-    for req in ("source", "target"):
-        if req not in doc:
-            raise _bad(req, "missing")
+    check_keys(doc, _TOP_KEYS, ("source", "target"))
     frame = doc.get("frame", "geo")
     if frame not in ("geo", "local_m"):
         raise _bad("frame", f"{frame!r} not one of ('geo', 'local_m')")
