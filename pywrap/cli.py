@@ -69,7 +69,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
-SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate")
+SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate", "pywrap.cli_campaign")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,66 @@
+"""`wxavoid campaign`: many closed-loop runs from a TOML campaign file.
+
+    wxavoid campaign CAMPAIGN.toml [--workers N | --scheduler ADDRESS] [--out RESULTS.parquet|.csv|.jsonl]
+                     [--resume] [--limit K] [--plot FIG.png] [--quiet]
+
+`--workers 1` runs in this process; N > 1 on a Dask LocalCluster of N
+processes; `--scheduler` on a running Dask cluster (see spec.campaign_exec for
+Slurm/PBS). Records are journalled as they finish; `--resume` skips run ids
+already there; `--limit K` stops after K new runs. Bad input: one line on
+stderr, exit status 2."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+
+def _campaign(a: argparse.Namespace) -> int:
+    from spec.campaign import load_campaign
+    from spec.campaign_exec import execute
+    from spec.campaign_report import group_keys, plot_campaign, summary_table
+
+    try:
+        camp = load_campaign(a.campaign)
+        runs = camp.runs()
+        out = Path(a.out or f"build/campaigns/{Path(a.campaign).stem}.jsonl")
+        if a.limit is not None and a.limit < 0:
+            raise ValueError(f"--limit: {a.limit} must not be negative")
+        t0 = time.perf_counter()
+        records = execute(runs, out, workers=a.workers, scheduler=a.scheduler, resume=a.resume,
+                          limit=a.limit, quiet=a.quiet)
+        wall = time.perf_counter() - t0
+    except OSError as exc:
+        print(f"wxavoid: {exc.filename}: {exc.strerror}", file=sys.stderr)
+        return 2
+    except ValueError as exc:
+        print(f"wxavoid: bad_campaign: {exc}", file=sys.stderr)
+        return 2
+    keys = group_keys(camp.varied, records)
+    where = f"scheduler {a.scheduler}" if a.scheduler else ("in-process" if a.workers == 1 else
+                                                             f"LocalCluster, {a.workers} processes")
+    print(f"campaign {camp.name}: {len(records)}/{len(runs)} runs done ({where}, {wall:.1f} s this call)")
+    print(summary_table(records, keys))
+    print(f"records          {out}")
+    if a.plot:
+        print(f"picture          {plot_campaign(records, keys, a.plot, camp.name)}")
+    return 0
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the `campaign` subcommand."""
+    p = sub.add_parser("campaign", help="run a campaign of closed-loop simulations (TOML), locally or on Dask")
+    p.add_argument("campaign", help="campaign TOML file")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, default=1, metavar="N",
+                       help="1: in this process; N > 1: Dask LocalCluster with N worker processes")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
+    p.add_argument("--out", default=None, metavar="RESULTS", help=".jsonl, .csv or .parquet "
+                   "(default build/campaigns/NAME.jsonl)")
+    p.add_argument("--resume", action="store_true", help="skip the runs already in the output")
+    p.add_argument("--limit", type=int, default=None, metavar="K", help="stop after K new runs")
+    p.add_argument("--plot", default=None, metavar="FIG.png", help="violin/box plots grouped by the varied settings")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_campaign)
