@@ -69,7 +69,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
-SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate", "pywrap.cli_campaign")
+SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate",
+                                        "pywrap.cli_campaign", "pywrap.cli_fly")
 
 
 def main(argv: list[str] | None = None) -> int:

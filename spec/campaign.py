@@ -151,8 +151,10 @@ def _fixed(c: dict[str, Any]) -> dict[str, Any]:
         _check_value(f"campaign.{key}", key, fixed[key])
     if not isinstance(fixed["fly"], bool):
         raise ValueError("campaign.fly: must be true or false")
-    if not isinstance(fixed["aircraft"], str):
-        raise ValueError("campaign.aircraft: must be a string")
+    from spec.flight import AIRCRAFT
+
+    if fixed["aircraft"] not in AIRCRAFT:
+        raise ValueError(f"campaign.aircraft: {fixed['aircraft']!r} not one of {sorted(AIRCRAFT)}")
     return fixed
 
 

@@ -26,8 +26,9 @@ METRICS: tuple[str, ...] = (
     "plan_time_mean_s", "plan_time_max_s",
 )
 FLY_METRICS: tuple[str, ...] = (
-    "fly_max_xte_m", "fly_rms_xte_m", "fly_max_bank_deg", "fly_cell_entries", "fly_max_corridor_violation_m",
-    "fly_worse_corridor", "fly_speed_kt",
+    "fly_max_xte_m", "fly_rms_xte_m", "fly_max_bank_deg", "fly_cell_entries", "fly_time_in_weather_s",
+    "plan_cell_entries", "fly_max_corridor_violation_m", "plan_max_corridor_violation_m", "fly_worse_corridor",
+    "fly_speed_kt", "fly_time_s", "fly_finished",
 )
 TIMING_FIELDS: tuple[str, ...] = ("plan_time_mean_s", "plan_time_max_s", "wall_s")
 
@@ -94,7 +95,7 @@ def run(params: dict[str, Any]) -> dict[str, Any]:
     res = simulate(scn, engine=st["engine"], algorithm=st["algorithm"])
     metrics = _metrics(res)
     if st.get("fly"):
-        from spec.flight import fly_sim_result
+        from spec.flight_metrics import fly_sim_result
 
         metrics.update(fly_sim_result(res, aircraft=st["aircraft"]))
     if params.get("metrics") is not None:
