@@ -62,6 +62,16 @@ def read_journal(path: Path) -> list[Record]:
     return out
 
 
+def repair_journal(path: Path) -> list[Record]:
+    """read_journal, and rewrite the file without a torn line so that appending continues cleanly."""
+    records = read_journal(path)
+    if path.exists() and path.read_text() != "".join(json.dumps(r) + "\n" for r in records):
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text("".join(json.dumps(r) + "\n" for r in records))
+        tmp.replace(path)
+    return records
+
+
 def in_process(todo: list[dict[str, Any]]) -> Iterator[Record]:
     for p in todo:
         yield safe_run(p)
@@ -119,7 +129,7 @@ def execute(runs: list[dict[str, Any]], out: Path, workers: int = 1, scheduler: 
     if not resume:
         journal.unlink(missing_ok=True)
     wanted = {p["run_id"]: p for p in runs}                   # a repeated run is run once
-    done = {r["run_id"]: r for r in read_journal(journal) if r["run_id"] in wanted}
+    done = {r["run_id"]: r for r in repair_journal(journal) if r["run_id"] in wanted}
     todo = [p for rid, p in wanted.items() if rid not in done][:limit]
     source = in_process(todo) if workers == 1 and scheduler is None else on_dask(todo, workers, scheduler)
     from tqdm import tqdm
