@@ -28,7 +28,8 @@ def _report(m: dict[str, Any], turn_lines: list[str]) -> str:
         f"cells            flown: {m['fly_cell_entries']} entries, {m['fly_time_in_weather_s']:.0f} s in weather; "
         f"plan: {m['plan_cell_entries']} entries",
         f"corridor         max violation flown {m['fly_max_corridor_violation_m']:.0f} m, plan "
-        f"{m['plan_max_corridor_violation_m']:.0f} m: {'WORSE than the plan' if m['fly_worse_corridor'] else 'no worse than the plan'}",
+        f"{m['plan_max_corridor_violation_m']:.0f} m: "
+        f"{'WORSE than the plan by %.0f m' % m['fly_extra_corridor_violation_m'] if m['fly_worse_corridor'] else 'no worse than the plan'}",
     ]
     return "\n".join(lines)
 

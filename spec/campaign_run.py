@@ -27,7 +27,8 @@ METRICS: tuple[str, ...] = (
 )
 FLY_METRICS: tuple[str, ...] = (
     "fly_max_xte_m", "fly_rms_xte_m", "fly_max_bank_deg", "fly_cell_entries", "fly_time_in_weather_s",
-    "plan_cell_entries", "fly_max_corridor_violation_m", "plan_max_corridor_violation_m", "fly_worse_corridor",
+    "plan_cell_entries", "fly_max_corridor_violation_m", "plan_max_corridor_violation_m",
+    "fly_extra_corridor_violation_m", "fly_worse_corridor",
     "fly_speed_kt", "fly_time_s", "fly_finished",
 )
 TIMING_FIELDS: tuple[str, ...] = ("plan_time_mean_s", "plan_time_max_s", "wall_s")

@@ -8,7 +8,8 @@
   t = flown distance / scenario speed (the plan's timetable: moving cells are
   where the plan expected them when the aircraft gets there);
 - corridor: largest violation of the flown track and of the plan, and whether
-  the flight left the corridor by more than the plan did (1 m tolerance).
+  the flight left the corridor by more than the plan did (1 m tolerance;
+  `fly_extra_corridor_violation_m` says by how much).
 """
 
 from __future__ import annotations
@@ -75,6 +76,7 @@ def flight_metrics(f: Flight, ctx: RouteContext) -> dict[str, Any]:
         "plan_cell_entries": len(plan.entries),
         "fly_max_corridor_violation_m": flown.max_corridor_violation_m,
         "plan_max_corridor_violation_m": plan.max_corridor_violation_m,
+        "fly_extra_corridor_violation_m": flown.max_corridor_violation_m - plan.max_corridor_violation_m,
         "fly_worse_corridor": flown.max_corridor_violation_m > plan.max_corridor_violation_m + CORRIDOR_TOL_M,
         "fly_speed_kt": f.speed_mps / KT, "fly_time_s": float(f.times[-1] - f.times[0]),
         "fly_finished": f.finished,

@@ -2,7 +2,9 @@
 
 A coordinated level turn at true airspeed v and bank φ has radius
 R = v² / (g tan φ). Flying by a waypoint where the track turns by Δ, the turn
-starts (and ends) at the anticipation distance A = R·tan(Δ/2) from it. A grid
+starts (and ends) at the anticipation distance A = R·tan(Δ/2) from it, and
+the arc passes R·(1 - cos(Δ/2)) inside the corner (the cross-track error a
+perfect fly-by makes). A grid
 segment is at least one spacing d long and may have turns at both ends, so a
 turn is flyable without overlapping the next one when A < d/2; the smallest
 flyable spacing is 2·A. On the grid Δ = 45° (0° <-> ±45°) or 90° (+45° <-> -45°).
@@ -32,6 +34,11 @@ def anticipation(speed_mps: float, bank_deg: float, turn_deg: float) -> float:
     return turn_radius(speed_mps, bank_deg) * math.tan(math.radians(turn_deg) / 2.0)
 
 
+def corner_cut(speed_mps: float, bank_deg: float, turn_deg: float) -> float:
+    """R·(1 - cos(Δ/2)): how far inside the corner the fly-by arc passes the route, metres."""
+    return turn_radius(speed_mps, bank_deg) * (1.0 - math.cos(math.radians(turn_deg) / 2.0))
+
+
 @dataclass(frozen=True)
 class TurnCheck:
     speed_mps: float
@@ -49,7 +56,8 @@ class TurnCheck:
         kt = self.speed_mps / (1852.0 / 3600.0)
         return (f"turns on paper: v = {kt:.0f} kt, bank {self.bank_deg:.0f}° -> R = {self.radius_m:.0f} m; "
                 f"fly-by anticipation 45°: {self.anticipation_45_m:.0f} m, 90°: {self.anticipation_90_m:.0f} m; "
-                f"spacing d = {self.spacing_m:.0f} m: 45° {'flyable' if self.flyable_45 else 'NOT flyable'}, "
+                f"corner cut 45°: {corner_cut(self.speed_mps, self.bank_deg, 45.0):.0f} m, 90°: "
+                f"{corner_cut(self.speed_mps, self.bank_deg, 90.0):.0f} m; spacing d = {self.spacing_m:.0f} m: 45° {'flyable' if self.flyable_45 else 'NOT flyable'}, "
                 f"90° {'flyable' if self.flyable_90 else 'NOT flyable'} (A < d/2); smallest flyable d: "
                 f"{self.min_spacing_45_m:.0f} m (45°), {self.min_spacing_90_m:.0f} m (90°)")
 

@@ -67,3 +67,19 @@ def test_fly_by_switches_at_the_anticipation_distance() -> None:
     assert route.bank_command(+500.0, on_course) < 0.0 < route.bank_command(-500.0, on_course)
     assert abs(route.bank_command(0.0, on_course + 1.0)) == pytest.approx(math.radians(g.bank_limit_deg))
     assert route.update((20000.0, 30000.0))[1]                             # beyond the last waypoint: done
+
+
+def test_corner_cut_is_the_arcs_distance_from_the_route() -> None:
+    from spec.flight_metrics import cross_track
+    from spec.turns import corner_cut
+
+    v, bank = 100.0 * KT, 20.0
+    r = turn_radius(v, bank)
+    for turn in (45.0, 90.0):
+        a = anticipation(v, bank, turn)
+        t = math.radians(turn)
+        route = np.array([[0.0, -10000.0], [0.0, 0.0], [10000.0 * math.sin(t), 10000.0 * math.cos(t)]])
+        # the fly-by arc: tangent to the first leg at (0, -a), centre to its right
+        ang = np.linspace(0.0, t, 2001)
+        arc = np.column_stack([r - r * np.cos(ang), -a + r * np.sin(ang)])
+        assert cross_track(arc, route).max() == pytest.approx(corner_cut(v, bank, turn), rel=1e-5)
