@@ -73,6 +73,7 @@ def _start(ac: Aircraft, aeqd: Aeqd, route: FlyBy, dt: float) -> Any:
     fdm.set_debug_level(0)
     if not fdm.load_model(ac.model):
         raise ValueError(f"aircraft: JSBSim could not load {ac.model!r}")
+    fdm.disable_output()                                 # c172x asks for a 7 MB CSV log in the cwd
     fdm.set_dt(dt)
     lon, lat = aeqd.inverse(float(route.wp[0, 0]), float(route.wp[0, 1]))
     psi = route.bearing[0] - _convergence(aeqd, lon, lat)
