@@ -21,6 +21,7 @@ faster than real time here, a 350 km leg at 100 kt (~1.9 h) in ~15 s.
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -73,7 +74,10 @@ def _start(ac: Aircraft, aeqd: Aeqd, route: FlyBy, dt: float) -> Any:
     fdm.set_debug_level(0)
     if not fdm.load_model(ac.model):
         raise ValueError(f"aircraft: JSBSim could not load {ac.model!r}")
-    fdm.disable_output()                                 # c172x asks for a 7 MB CSV log in the cwd
+    for n in range(8):                                   # c172x asks for a CSV log in the cwd: none
+        if not fdm.set_output_filename(n, os.devnull):
+            break
+    fdm.disable_output()
     fdm.set_dt(dt)
     lon, lat = aeqd.inverse(float(route.wp[0, 0]), float(route.wp[0, 1]))
     psi = route.bearing[0] - _convergence(aeqd, lon, lat)
