@@ -19,13 +19,13 @@ from pathlib import Path
 
 def _campaign(a: argparse.Namespace) -> int:
     from spec.campaign import load_campaign
-    from spec.campaign_exec import execute
+    from spec.campaign_exec import execute, journal_path
     from spec.campaign_report import group_keys, plot_campaign, summary_table
 
     try:
+        out = Path(a.out or f"build/campaigns/{Path(a.campaign).stem}.jsonl")
         camp = load_campaign(a.campaign)
         runs = camp.runs()
-        out = Path(a.out or f"build/campaigns/{Path(a.campaign).stem}.jsonl")
         if a.limit is not None and a.limit < 0:
             raise ValueError(f"--limit: {a.limit} must not be negative")
         t0 = time.perf_counter()
@@ -38,6 +38,10 @@ def _campaign(a: argparse.Namespace) -> int:
     except ValueError as exc:
         print(f"wxavoid: bad_campaign: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"wxavoid: interrupted; finished runs are kept in {journal_path(out)}, "
+              f"run again with --resume to complete", file=sys.stderr)
+        return 130
     keys = group_keys(camp.varied, records)
     where = f"scheduler {a.scheduler}" if a.scheduler else ("in-process" if a.workers == 1 else
                                                              f"LocalCluster, {a.workers} processes")

@@ -67,7 +67,9 @@ def test_resume_completes_an_interrupted_campaign(serial: list[dict], tmp_path: 
     assert len(read_journal(journal)) == 7
     with journal.open("a") as fh:                      # killed while writing the 8th record
         fh.write('{"run_id": "torn", "run_ind')
-    assert main(["campaign", str(toml), "--out", str(out), "--resume", "--quiet"]) == 0
+    assert main(["campaign", str(toml), "--out", str(out), "--resume", "--quiet",
+                 "--plot", str(tmp_path / "c.png")]) == 0
+    assert (tmp_path / "c.png").stat().st_size > 0
     records = read_journal(journal)
     assert _strip([r for r in records]) == _strip(serial)
     assert len(out.read_text().splitlines()) == 21     # header + 20 rows
