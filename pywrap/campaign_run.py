@@ -18,7 +18,7 @@ from importlib import metadata
 from typing import Any
 
 from spec.core.params import SPECS
-from spec.sim.campaign import FLY_METRICS, METRICS
+from spec.sim.campaign import METRICS
 
 TIMING_FIELDS: tuple[str, ...] = ("plan_time_mean_s", "plan_time_max_s", "wall_s")
 

@@ -42,6 +42,7 @@ def plot_flight(ctx: Any, flight: Any, path: str | Path) -> Path:
     import matplotlib.pyplot as plt
 
     from spec.sim.flight_metrics import cross_track
+    from spec.sim.plot import save_figure
 
     fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5.5), gridspec_kw={"width_ratios": [1.2, 1]})
     for c in ctx.cells:
@@ -58,12 +59,7 @@ def plot_flight(ctx: Any, flight: Any, path: str | Path) -> Path:
     b.set_xlabel("time, min")
     b.set_ylabel("cross-track error, m")
     b.grid(alpha=0.3)
-    fig.tight_layout()
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return save_figure(fig, path)
 
 
 def _fly(a: argparse.Namespace) -> int:

@@ -62,6 +62,8 @@ def plot_campaign(records: list[dict[str, Any]], keys: list[str], path: str | Pa
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from spec.sim.plot import save_figure
+
     g = groups([r for r in records if r.get("status") != "error"], keys)
     labels = list(g)
     fig, axes = plt.subplots(1, len(PLOTTED), figsize=(4.5 * len(PLOTTED), 4.2), squeeze=False)
@@ -76,9 +78,4 @@ def plot_campaign(records: list[dict[str, Any]], keys: list[str], path: str | Pa
         ax.set_title(name, fontsize=10)
         ax.grid(alpha=0.3)
     fig.suptitle(title or f"{len(records)} runs")
-    fig.tight_layout()
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    return out
+    return save_figure(fig, path)

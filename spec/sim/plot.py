@@ -18,6 +18,18 @@ from spec.sim.loop import PlanRecord, SimResult
 from spec.sim.weather import snapshot
 
 
+def save_figure(fig, path: str | Path, dpi: int = 120) -> Path:
+    """Lay out, write (format by extension: png, pdf, svg), close; the written path."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)
+    return out
+
+
 def _to_out(res: SimResult, pts: np.ndarray) -> np.ndarray:
     scn = res.scenario
     if scn.aeqd is None:
@@ -163,9 +175,4 @@ def plot_run(res: SimResult, out: str | Path, title: str | None = None) -> Path:
                  f"in weather {s['time_in_weather_s']:.0f} s ({s['cell_entries']} entries), "
                  f"max corridor violation {s['max_corridor_violation_m'] / 1000.0:.1f} km, "
                  f"path {s['path_ratio']:.3f} × direct, {s['heading_changes']} heading changes", fontsize=10)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out, dpi=110)
