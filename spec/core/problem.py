@@ -157,13 +157,14 @@ def prepare_previous(scn: Scenario, fr: Frames, params: Params, node: tuple[floa
 
 
 def prepare_cells(scn: Scenario, fr: Frames) -> tuple[tuple[Cell, ...], ...]:
-    """Every cell projected to the leg frame, its shape checked (WXA-REQ-005, -006)."""
+    """Every cell's shape checked in the frame it was given in, then the convex hull of its
+    vertices projected to the leg frame (WXA-REQ-005, -006)."""
     sets = []
     for k, ws in enumerate(scn.forecasts):
         cells = []
         for c, ring in enumerate(ws):
-            pts = [fr.to_leg(p) for p in drop_closing_vertex([(float(x), float(y)) for x, y in ring])]
-            cell = make_cell([x for x, _ in pts], [y for _, y in pts])
+            pts = drop_closing_vertex([(float(x), float(y)) for x, y in ring])
+            cell = make_cell([x for x, _ in pts], [y for _, y in pts], lambda x, y: fr.to_leg((x, y)))
             if isinstance(cell, str):
                 raise WxaError(cell, f"forecasts[{k}][{c}]", "is degenerate" if cell == "cell_degenerate" else "is not convex")
             cells.append(cell)

@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 3fb52ab54f868bd6 by codegen 1.0.0+f14d6362 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "1a87302987812c98"
+#define WXA_SPEC_DIGEST "3fb52ab54f868bd6"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */

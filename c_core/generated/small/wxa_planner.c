@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 3fb52ab54f868bd6 by codegen 1.0.0+f14d6362 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -500,9 +500,9 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
     return changes;
 }
 
-/* Implements: WXA-REQ-005, WXA-REQ-006
- * mirrors: spec.core.cells.make_cell */
-static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wxa_pcell_t *out)
+/* Implements: WXA-REQ-006
+ * mirrors: spec.core.cells.ring_shape */
+static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
 {
     wxa_status_t st = WXA_OK;
     uint32_t left = 0u;
@@ -543,18 +543,104 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
     }
     if (st == WXA_OK) {
         double twice = 0.0;
-        out->n_vertices = n;
         for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
-            const uint32_t src = (right != 0u) ? ((n - 1u) - i) : i;
-            out->x[i] = xs[src];
-            out->y[i] = ys[src];
+            const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+            const uint32_t a = (right != 0u) ? ((n - 1u) - i) : i;     /* counter-clockwise order */
+            const uint32_t b = (right != 0u) ? ((n - 1u) - j) : j;
+            twice = twice + ((xs[a] * ys[b]) - (xs[b] * ys[a]));
+        }
+        if (!((0.5 * twice) > 0.0)) {
+            st = WXA_E_CELL_DEGENERATE;
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.orient */
+static double orient(double ax, double ay, double bx, double by, double cx, double cy)
+{
+    return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
+}
+
+/* Implements: WXA-REQ-006, WXA-REQ-025
+ * mirrors: spec.core.cells.hull_push */
+static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, double px, double py)
+{
+    uint32_t top = k;             /* floor_k >= 2: hx[top - 2] exists while top >= floor_k */
+    uint32_t step;
+    uint32_t popping = 1u;
+    for (step = 0u; (step < (2u * WXA_MAX_VERTICES)) && (popping != 0u); step++) {
+        if ((top >= floor_k) && (orient(hx[top - 2u], hy[top - 2u], hx[top - 1u], hy[top - 1u], px, py) <= 0.0)) {
+            top--;
+        } else {
+            popping = 0u;
+        }
+    }
+    hx[top] = px;
+    hy[top] = py;
+    return top + 1u;
+}
+
+/* Implements: WXA-REQ-006, WXA-REQ-025
+ * mirrors: spec.core.cells.convex_hull */
+static uint32_t convex_hull(double *xs, double *ys, uint32_t n, double *hx, double *hy)
+{
+    uint32_t i;
+    uint32_t k = 0u;
+    uint32_t t;
+    const uint32_t m = cap(n, WXA_MAX_VERTICES);   /* n >= 3 (ring_shape) */
+    for (i = 1u; i < m; i++) {    /* insertion sort by (x, y): ties keep their order */
+        uint32_t j = i;
+        uint32_t step;
+        uint32_t moving = 1u;
+        for (step = 0u; (step < i) && (moving != 0u); step++) {
+            if ((xs[j - 1u] > xs[j]) || ((xs[j - 1u] == xs[j]) && (ys[j - 1u] > ys[j]))) {
+                const double tx = xs[j];
+                const double ty = ys[j];
+                xs[j] = xs[j - 1u];
+                ys[j] = ys[j - 1u];
+                xs[j - 1u] = tx;
+                ys[j - 1u] = ty;
+                j--;
+            } else {
+                moving = 0u;
+            }
+        }
+    }
+    for (i = 0u; i < m; i++) {    /* lower chain: at most m pushes */
+        k = hull_push(hx, hy, k, 2u, xs[i], ys[i]);
+    }
+    t = k + 1u;
+    for (i = m - 1u; i > 0u; i--) {   /* upper chain, points m-2 .. 0: at most m - 1 more pushes */
+        k = hull_push(hx, hy, k, t, xs[i - 1u], ys[i - 1u]);
+    }
+    return k - 1u;                /* the last point is the first again */
+}
+
+/* Implements: WXA-REQ-005, WXA-REQ-006
+ * mirrors: spec.core.cells.hull_cell */
+static wxa_status_t hull_cell(double *xs, double *ys, uint32_t n, wxa_workspace_t *ws, wxa_pcell_t *out)
+{
+    wxa_status_t st = WXA_OK;
+    const uint32_t m = cap(convex_hull(xs, ys, n, ws->hull_x, ws->hull_y), WXA_MAX_VERTICES);
+    uint32_t i;
+    if (m < 3u) {
+        st = WXA_E_CELL_DEGENERATE;
+    }
+    if (st == WXA_OK) {
+        double twice = 0.0;
+        out->n_vertices = m;
+        for (i = 0u; i < m; i++) {
+            out->x[i] = ws->hull_x[i];
+            out->y[i] = ws->hull_y[i];
         }
         out->xmin = out->x[0];
         out->xmax = out->x[0];
         out->ymin = out->y[0];
         out->ymax = out->y[0];
-        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
-            const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+        for (i = 0u; i < m; i++) {
+            const uint32_t j = ((i + 1u) < m) ? (i + 1u) : 0u;
             twice = twice + ((out->x[i] * out->y[j]) - (out->x[j] * out->y[i]));
             if (out->x[i] < out->xmin) {
                 out->xmin = out->x[i];
@@ -577,16 +663,29 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wx
     return st;
 }
 
+/* Implements: WXA-REQ-005, WXA-REQ-006
+ * mirrors: spec.core.cells.make_cell */
+static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, const frames_t *fr,
+                              wxa_workspace_t *ws, wxa_pcell_t *out)
+{
+    wxa_status_t st = ring_shape(xs, ys, n);      /* in the frame the cell was given in */
+    uint32_t i;
+    if (st == WXA_OK) {
+        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
+            to_leg(fr, xs[i], ys[i], &ws->cell_x[i], &ws->cell_y[i]);
+        }
+        st = hull_cell(ws->cell_x, ws->cell_y, n, ws, out);
+    }
+    return st;
+}
+
 /* Implements: WXA-REQ-005, WXA-REQ-006, WXA-REQ-026
  * mirrors: spec.core.problem.prepare_cells */
 static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, wxa_workspace_t *ws, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
-    double xs[WXA_MAX_VERTICES];
-    double ys[WXA_MAX_VERTICES];
     uint32_t k;
     uint32_t c;
-    uint32_t i;
     ws->n_forecasts = pb->n_forecasts;
     for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *w = &pb->forecasts[k];
@@ -597,10 +696,7 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
             if ((nv >= 2u) && (cp->x[0] == cp->x[nv - 1u]) && (cp->y[0] == cp->y[nv - 1u])) {
                 nv = nv - 1u;
             }
-            for (i = 0u; (i < cap(nv, WXA_MAX_VERTICES)); i++) {
-                to_leg(fr, cp->x[i], cp->y[i], &xs[i], &ys[i]);
-            }
-            st = make_cell(xs, ys, nv, &ws->cells[k][c]);
+            st = make_cell(cp->x, cp->y, nv, fr, ws, &ws->cells[k][c]);
             if (st != WXA_OK) {
                 res->err_forecast = k;
                 res->err_cell = c;
@@ -608,13 +704,6 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
         }
     }
     return st;
-}
-
-/* Implements: WXA-REQ-015
- * mirrors: spec.core.cells.orient */
-static double orient(double ax, double ay, double bx, double by, double cx, double cy)
-{
-    return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
 }
 
 /* Implements: WXA-REQ-015

@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 3fb52ab54f868bd6 by codegen 1.0.0+f14d6362 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -141,6 +141,10 @@ typedef struct {
     uint32_t n_forecasts;
     uint32_t n_cells[WXA_MAX_FORECASTS];
     wxa_pcell_t cells[WXA_MAX_FORECASTS][WXA_MAX_CELLS];
+    double cell_x[WXA_MAX_VERTICES];        /* make_cell scratch: a cell's vertices in the leg frame, m */
+    double cell_y[WXA_MAX_VERTICES];
+    double hull_x[2u * WXA_MAX_VERTICES];   /* convex_hull scratch: the monotone chain (< 2 n pushes), m */
+    double hull_y[2u * WXA_MAX_VERTICES];
     double g[WXA_MAX_STATES];         /* cost from active */
     double f[WXA_MAX_STATES];         /* g + heuristic */
     uint32_t heap[WXA_MAX_STATES];    /* OPEN: binary heap of state ids */
