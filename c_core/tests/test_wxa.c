@@ -171,6 +171,84 @@ static void test_bad_inputs(void)
     CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_COORDINATE_RANGE);
 }
 
+/* A leg along the 60th parallel, lon 0 -> 3.5 deg, and a thin cell north of it over 80 % of
+ * the leg: southern edge on lat 60.05 (middle vertex raised by south_dent), northern edge on
+ * lat 60.1 (middle vertex raised by north_bulge). Projected, parallels sag towards the equator
+ * by about a kilometre here, so a lon/lat-convex ring can be reflex in the leg frame and back. */
+static void thin_cell_problem(double south_dent, double north_bulge)
+{
+    static const double lon[6] = {0.35, 1.75, 3.15, 3.15, 1.75, 0.35};
+    const double lat[6] = {60.05, 60.05 + south_dent, 60.05, 60.1, 60.1 + north_bulge, 60.1};
+    uint32_t i;
+    wxa_problem_init(&pb);
+    pb.frame = WXA_FRAME_GEO;
+    pb.source.x = 0.0;
+    pb.source.y = 60.0;
+    pb.target.x = 3.5;
+    pb.target.y = 60.0;
+    pb.n_forecasts = 1u;
+    pb.forecasts[0].n_cells = 1u;
+    pb.forecasts[0].cells[0].n_vertices = 6u;
+    for (i = 0u; i < 6u; i++) {
+        pb.forecasts[0].cells[0].x[i] = lon[i];
+        pb.forecasts[0].cells[0].y[i] = lat[i];
+    }
+}
+
+/* Verifies: WXA-REQ-005, WXA-REQ-006 */
+static void test_cells_judged_in_their_own_frame(void)
+{
+    /* convex in lon/lat (northern middle vertex raised 0.001 deg), reflex in the leg frame: plans */
+    thin_cell_problem(0.0, 0.001);
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_OK);
+    CHECK(res.through_weather == 0u);
+    /* the same in clockwise order, closed GeoJSON-style: the same plan */
+    {
+        wxa_cell_t *c = &pb.forecasts[0].cells[0];
+        uint32_t i;
+        for (i = 0u; i < 3u; i++) {
+            const double tx = c->x[i];
+            const double ty = c->y[i];
+            c->x[i] = c->x[5u - i];
+            c->y[i] = c->y[5u - i];
+            c->x[5u - i] = tx;
+            c->y[5u - i] = ty;
+        }
+        c->x[6] = c->x[0];
+        c->y[6] = c->y[0];
+        c->n_vertices = 7u;
+    }
+    CHECK(wxa_plan(&pb, &ws, &res2) == WXA_OK);
+    CHECK(res.cost == res2.cost && res.expanded == res2.expanded);
+    /* not convex in lon/lat (southern middle vertex dented inwards), convex in the leg frame: rejected */
+    thin_cell_problem(0.001, 0.0);
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_CELL_NONCONVEX);
+    CHECK(res.err_forecast == 0u && res.err_cell == 0u);
+    /* collinear vertices on every edge: planned exactly as the plain square (same hull) */
+    base_problem();
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_OK);
+    {
+        static const double sx[8] = {D, D, D, 0.0, -D, -D, -D, 0.0};
+        static const double sy[8] = {3.0 * D, 4.0 * D, 5.0 * D, 5.0 * D, 5.0 * D, 4.0 * D, 3.0 * D, 3.0 * D};
+        uint32_t i;
+        pb.forecasts[0].cells[0].n_vertices = 8u;
+        for (i = 0u; i < 8u; i++) {
+            pb.forecasts[0].cells[0].x[i] = sx[i];
+            pb.forecasts[0].cells[0].y[i] = sy[i];
+        }
+    }
+    CHECK(wxa_plan(&pb, &ws, &res2) == WXA_OK);
+    CHECK(res.cost == res2.cost && res.n_path == res2.n_path && res.expanded == res2.expanded);
+    CHECK(memcmp(res.path_nodes, res2.path_nodes, sizeof(res.path_nodes[0]) * res.n_path) == 0);
+    /* all vertices on one line in the leg frame after a convex ring in its own frame cannot happen
+       for real cells; a ring collinear in its own frame is degenerate already */
+    base_problem();
+    pb.forecasts[0].cells[0].x[2] = 3.0 * D;
+    pb.forecasts[0].cells[0].y[2] = 3.0 * D;
+    pb.forecasts[0].cells[0].n_vertices = 3u;
+    CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_CELL_DEGENERATE);
+}
+
 /* Verifies: WXA-REQ-001 */
 static void test_status_names(void)
 {
@@ -232,6 +310,7 @@ int main(void)
     test_plan_around_a_cell();
     test_repeatable_and_reentrant();
     test_bad_inputs();
+    test_cells_judged_in_their_own_frame();
     test_status_names();
     test_garbage_never_crashes();
     printf("spec %s: sizeof problem %zu, workspace %zu, result %zu bytes\n", WXA_SPEC_NAME, sizeof(pb), sizeof(ws), sizeof(res));
