@@ -17,11 +17,19 @@ _FIELD = re.compile(r"^\s*(\w+)\s+(\w+)((?:\[[^\]]+\])*)\s*;", re.M)
 _DEFINE = re.compile(r"^#define\s+(\w+)\s+(\d+)u\b", re.M)
 
 
+def _dim(expr: str, macros: dict[str, int]) -> int:
+    """One array dimension: an integer expression of u-suffixed literals, macros, + - * / and parentheses."""
+    e = re.sub(r"\b([A-Z_][A-Z0-9_]*)\b", lambda m: str(macros[m.group(1)]), expr)
+    e = re.sub(r"\b(\d+)[uU]\b", r"\1", e).replace("/", "//")
+    if not re.fullmatch(r"[\d\s+\-*/()]+", e):
+        raise ValueError(f"codegen/layout.py: cannot evaluate array dimension {expr!r}")
+    return int(eval(e, {"__builtins__": {}}))  # noqa: S307 - digits and operators only (checked above)
+
+
 def _dims(text: str, macros: dict[str, int]) -> int:
     count = 1
     for d in re.findall(r"\[([^\]]+)\]", text):
-        d = d.strip()
-        count *= macros[d] if d in macros else int(d.rstrip("u"))
+        count *= _dim(d.strip(), macros)
     return count
 
 

@@ -1,4 +1,4 @@
-/* generated from spec acdff60e63142bad by codegen 1.0.0+d7242ffc — do not edit */
+/* generated from spec 57fa487c72f18ef0 by codegen 1.0.0+4d14e26a — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -199,6 +199,10 @@ typedef struct {
     uint32_t n_forecasts;
     uint32_t n_cells[WXA_MAX_FORECASTS];
     wxa_pcell_t cells[WXA_MAX_FORECASTS][WXA_MAX_CELLS];
+    double cell_x[WXA_MAX_VERTICES];        /* make_cell scratch: a cell's vertices in the leg frame, m */
+    double cell_y[WXA_MAX_VERTICES];
+    double hull_x[2u * WXA_MAX_VERTICES];   /* convex_hull scratch: the monotone chain (< 2 n pushes), m */
+    double hull_y[2u * WXA_MAX_VERTICES];
     double g[WXA_MAX_STATES];         /* cost from active */
     double f[WXA_MAX_STATES];         /* g + heuristic */
     uint32_t heap[WXA_MAX_STATES];    /* OPEN: binary heap of state ids */
@@ -223,7 +227,7 @@ typedef struct {
 /* sizeof the caller-owned structs, bytes (computed by codegen/layout.py, confirmed by the compiler below);
  * WXA_SIZEOF_FORECAST_OUT: the out array of wxa_forecast(), WXA_MAX_FORECASTS weather sets. */
 #define WXA_SIZEOF_PROBLEM 124608u  /* wxa-deviation: DEV-003 (budget constant) */
-#define WXA_SIZEOF_WORKSPACE 609544u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_WORKSPACE 611464u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_RESULT 2848u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_WEATHER 41480u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_FORECAST_OUT 124440u  /* wxa-deviation: DEV-003 (budget constant) */
