@@ -2,7 +2,21 @@
 PY ?= python3
 VENV := .venv
 VPY := $(VENV)/bin/python
-SPECS := default small
+# The shipped specs: spec/specs/<name>.toml (generated C committed in c_core/generated/<name>/).
+SHIPPED_SPECS := $(sort $(basename $(notdir $(wildcard spec/specs/*.toml))))
+SPECS := $(SHIPPED_SPECS)
+# A user spec: `make SPEC_FILE=my.toml` generates (c_core/generated/<name>/, not committed), builds and tests it
+# like the shipped ones; the Python side reads it through WXA_SPEC_FILE (spec.core.params.load_specs).
+SPEC_FILE ?=
+ifneq ($(SPEC_FILE),)
+USER_SPEC := $(shell sed -n 's/^name *= *"\([a-z][a-z0-9_]*\)".*/\1/p' $(SPEC_FILE))
+ifeq ($(USER_SPEC),)
+$(error SPEC_FILE=$(SPEC_FILE): needs a `name = "<lower-case identifier>"` line)
+endif
+export WXA_SPEC_FILE := $(abspath $(SPEC_FILE))
+SPECS := $(SHIPPED_SPECS) $(USER_SPEC)
+.DEFAULT_GOAL := spec-file
+endif
 BUILD := build
 CC := gcc
 CLANG ?= clang-19
@@ -13,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx install test-install test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx install test-install spec-file test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -24,13 +38,13 @@ $(STAMP): requirements.txt pyproject.toml
 	touch $@
 
 # Generated C is committed (it is the reviewed artefact); regenerate it from the spec.
-GEN_SRC := $(wildcard spec/core/*.py codegen/*.py codegen/templates/*.j2 codegen/templates/planner/*.j2)
+GEN_SRC := $(wildcard spec/core/*.py spec/specs/*.toml codegen/*.py codegen/templates/*.j2 codegen/templates/planner/*.j2) $(SPEC_FILE)
 generate: $(foreach s,$(SPECS),c_core/generated/$(s)/.stamp)
 c_core/generated/%/.stamp: $(GEN_SRC) $(STAMP)
 	$(VPY) -m codegen.generate --spec $* --out c_core/generated/$*
 	touch $@
 check-generated: $(STAMP)
-	@for s in $(SPECS); do $(VPY) -m codegen.generate --spec $$s --out c_core/generated/$$s --check || exit 1; done
+	@for s in $(SHIPPED_SPECS); do $(VPY) -m codegen.generate --spec $$s --out c_core/generated/$$s --check || exit 1; done
 
 libs: $(foreach s,$(SPECS),$(BUILD)/$(s)/libwxa.a $(BUILD)/$(s)/libwxa.so)
 $(BUILD)/%/wxa_planner.o: c_core/generated/%/.stamp c_core/flags.mk
@@ -135,6 +149,11 @@ test-install:
 	  -Wl,-rpath,$(INSTALL_TEST)/lib' && $(BUILD)/fms-pkgconfig/fms_shared
 	cmake -S c_core/examples/cmake -B $(BUILD)/fms-cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST) -DCMAKE_C_COMPILER=$(CC) >/dev/null
 	cmake --build $(BUILD)/fms-cmake >/dev/null && $(BUILD)/fms-cmake/fms_example
+
+# `make SPEC_FILE=my.toml`: the user spec generated, built, wrapped and tested like the shipped ones (C tests under
+# ASan+UBSan, C++ headers, the pytest cases parametrized by spec that name it).
+spec-file: generate libs wrap test-c test-cxx
+	$(VPY) -m pytest -q -p no:cacheprovider tests/core -k "$(USER_SPEC)"
 
 # C tests of each spec under ASan + UBSan.
 test-c: generate

@@ -17,7 +17,7 @@ import jinja2
 from codegen import TEMPLATES
 from codegen.inputs import c_double, template_inputs, trace
 from codegen.layout import struct_sizes
-from spec.core.params import SPECS, PlannerSpec
+from spec.core.params import PlannerSpec, SPECS, spec_from_toml
 from spec.core.requirements import REQ_BY_ID
 
 __all__ = ["OUTPUTS", "c_double", "main", "render", "trace", "traced_ids"]
@@ -54,13 +54,16 @@ def traced_ids(text: str) -> set[str]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--spec", choices=sorted(SPECS), default="default")
+    ap.add_argument("--spec-file", type=Path, help="a spec TOML file (keys: PlannerSpec's fields and prefix); overrides --spec")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--check", action="store_true", help="compare with the files in --out; write nothing")
     a = ap.parse_args(argv)
     try:
-        files = render(SPECS[a.spec])
-    except (ValueError, jinja2.TemplateError) as exc:
-        print(f"codegen: spec {a.spec!r}: {exc}", file=sys.stderr)
+        spec = spec_from_toml(a.spec_file) if a.spec_file else SPECS[a.spec]
+        a.spec = spec.name
+        files = render(spec)
+    except (ValueError, OSError, jinja2.TemplateError) as exc:
+        print(f"codegen: spec {str(a.spec_file or a.spec)!r}: {exc}", file=sys.stderr)
         return 2
     missing = set(REQ_BY_ID) - traced_ids(files["wxa_planner.c"])
     if missing:

@@ -9,7 +9,11 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import os
+import re
+import tomllib
 from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
 
 from spec.core.errors import WxaError
 
@@ -75,6 +79,7 @@ class PlannerSpec:
     """Fixed sizes and parameter defaults of one generated planner."""
 
     name: str = "default"
+    prefix: str = "wxa_"           # C identifier prefix of every exported symbol (macros: upper case)
     max_grid_side: int = 65        # nodes per grid side (odd); 1000 km legs need 55 at d_corr = 10 NM
     max_cells: int = 64            # cells per weather set
     max_vertices: int = 40         # vertices per cell, a closing vertex included
@@ -94,8 +99,11 @@ class PlannerSpec:
     obstacle_test: str = "segment"
 
     def __post_init__(self) -> None:
-        if not self.name.isidentifier() or not self.name.islower():
+        if not isinstance(self.name, str) or not self.name.isidentifier() or not self.name.islower():
             raise ValueError(f"name: {self.name!r} must be a lower-case identifier")
+        if not isinstance(self.prefix, str) or not re.fullmatch(r"[a-z][a-z0-9]{0,14}_", self.prefix):
+            raise ValueError(f"prefix: {self.prefix!r} must be a lower-case C identifier prefix ending in '_' "
+                             "(letters and digits, at most 16 characters, e.g. 'wxa_')")
         for f, (lo, hi) in SIZE_LIMITS.items():
             v = getattr(self, f)
             if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
@@ -170,6 +178,55 @@ class Params:
         return replace(self, **kw)  # type: ignore[arg-type]
 
 
-DEFAULT_SPEC = PlannerSpec()
-SMALL_SPEC = PlannerSpec(name="small", max_grid_side=15, max_cells=8, max_vertices=12, max_intent=4)
-SPECS: dict[str, PlannerSpec] = {s.name: s for s in (DEFAULT_SPEC, SMALL_SPEC)}
+# ---- spec files (TOML): the shipped specs in spec/specs/*.toml, a user spec via --spec-file / WXA_SPEC_FILE ----
+SPEC_DIR = Path(__file__).resolve().parents[1] / "specs"
+_TYPES = {"int": (int,), "float": (int, float), "str": (str,)}
+
+
+def spec_from_dict(doc: dict[str, object], source: str = "spec") -> PlannerSpec:
+    """A PlannerSpec from a TOML table: every key known and of its field's type; every value then
+    validated by PlannerSpec (ValueError naming the key)."""
+    kinds = {f.name: str(f.type) for f in fields(PlannerSpec)}
+    kw: dict[str, object] = {}
+    for key, v in doc.items():
+        if key not in kinds:
+            raise ValueError(f"{key}: unknown key in {source} (known: {', '.join(kinds)})")
+        if isinstance(v, bool) or not isinstance(v, _TYPES[kinds[key]]):
+            raise ValueError(f"{key}: must be {'a number' if kinds[key] == 'float' else 'an integer' if kinds[key] == 'int' else 'a string'}"
+                             f" in {source}, got {v!r}")
+        kw[key] = float(v) if kinds[key] == "float" else v  # type: ignore[arg-type]
+    return PlannerSpec(**kw)  # type: ignore[arg-type]
+
+
+def spec_from_toml(path: str | Path) -> PlannerSpec:
+    """Read one spec file (keys: PlannerSpec's fields; `name` defaults to "default")."""
+    p = Path(path)
+    try:
+        with p.open("rb") as f:
+            doc = tomllib.load(f)
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{p}: not TOML ({exc})") from None
+    return spec_from_dict(doc, str(p))
+
+
+def load_specs() -> dict[str, PlannerSpec]:
+    """The shipped specs (spec/specs/<name>.toml, each file named after its spec), then the user spec
+    file named by the environment variable WXA_SPEC_FILE (`make SPEC_FILE=...`), if any."""
+    specs: dict[str, PlannerSpec] = {}
+    for p in sorted(SPEC_DIR.glob("*.toml")):
+        s = spec_from_toml(p)
+        if s.name != p.stem:
+            raise ValueError(f"name: {s.name!r} in {p} must equal the file name {p.stem!r}")
+        specs[s.name] = s
+    extra = os.environ.get("WXA_SPEC_FILE")
+    if extra:
+        s = spec_from_toml(extra)
+        if s.name in specs and s != specs[s.name]:
+            raise ValueError(f"name: {s.name!r} in {extra} is a shipped spec; choose another name")
+        specs[s.name] = s
+    return specs
+
+
+SPECS: dict[str, PlannerSpec] = load_specs()
+DEFAULT_SPEC = SPECS["default"]
+SMALL_SPEC = SPECS["small"]

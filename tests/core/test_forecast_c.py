@@ -42,6 +42,9 @@ def _outcome(engine, *args, **kw):
        lead_frac=st.floats(-1.0, 3.0), gate=st.sampled_from([40.0, 5.0, 1e-3, math.inf]), n=st.integers(1, 3))
 def test_c_forecast_equals_python_bit_for_bit(spec, s1, s2, T, dT, lead_frac, gate, n):
     lead = lead_frac * dT
+    sp = SPECS[spec]                  # within the spec's sizes (a user spec may be smaller than the strategy)
+    s1, s2 = ([r[: sp.max_vertices] for r in s[: sp.max_cells]] for s in (s1, s2))
+    n = min(n, sp.max_forecasts)
     a = _outcome("c", s1, s2, T, dT, n=n, lead_s=lead, gate_mps=gate, spec=spec)
     b = _outcome("python", s1, s2, T, dT, n=n, lead_s=lead, gate_mps=gate)
     assert a[0] == b[0]

@@ -1,4 +1,4 @@
-/* generated from spec 57fa487c72f18ef0 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec d9a459ae6de28ef3 by codegen 1.0.0+4d14e26a — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

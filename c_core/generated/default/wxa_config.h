@@ -1,4 +1,4 @@
-/* generated from spec 57fa487c72f18ef0 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec d9a459ae6de28ef3 by codegen 1.0.0+4d14e26a — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "57fa487c72f18ef0"
+#define WXA_SPEC_DIGEST "d9a459ae6de28ef3"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */

@@ -1,4 +1,4 @@
-/* generated from spec 57fa487c72f18ef0 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec d9a459ae6de28ef3 by codegen 1.0.0+4d14e26a — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md

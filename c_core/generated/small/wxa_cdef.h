@@ -1,4 +1,4 @@
-/* generated from spec 36a55e9675753655 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec de5241755d7173db by codegen 1.0.0+4d14e26a — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec 36a55e9675753655 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec de5241755d7173db by codegen 1.0.0+4d14e26a — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "36a55e9675753655"
+#define WXA_SPEC_DIGEST "de5241755d7173db"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */

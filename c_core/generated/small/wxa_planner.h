@@ -1,4 +1,4 @@
-/* generated from spec 36a55e9675753655 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec de5241755d7173db by codegen 1.0.0+4d14e26a — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
