@@ -65,7 +65,8 @@ from spec.core.frame import LegFrame
 from spec.core.params import SPECS
 from spec.core.problem import grid_side
 from spec.core.result import column_time
-from spec.sim.sensors import Radar, Scan, make_sensor
+from spec.sim.sensors import Scan, make_sensor, radar_of
+from spec.sim.tracking import Motion, Tracks, observe
 from spec.sim.metrics import Metrics, heading_changes, max_track_error
 from spec.core.constants import KMH_TO_MPS
 from spec.sim.scenario import SimScenario
@@ -188,7 +189,9 @@ class _Loop:
         self.sensor = make_sensor(self.cfg.sensor, scn.cells, radar_range_m=self.cfg.radar_range_km * 1000.0,
                                   radar_half_angle_deg=self.cfg.radar_half_angle_deg,
                                   ground_period_s=self.cfg.ground_period_s, ground_phase_s=self.cfg.ground_phase_s)
-        self.radar_rule = self.cfg.sensor == "radar" and self.cfg.radar_rule
+        self.radar = radar_of(self.sensor)
+        self.radar_rule = self.radar is not None and self.cfg.radar_rule
+        self.tracks = Tracks()          # radar velocities kept between plans
         self.plans: list[PlanRecord] = []
         self.intent: list[IntentEntry] = []
 
@@ -217,35 +220,39 @@ class _Loop:
         }
 
     def weather_sets(self, s1: Scan, s2: Scan, now: float, eta_start: float, dt_col: float) -> list[list[np.ndarray]]:
+        """The planner's weather: forecast off, the cells as observed; on, 3 forecasts (point 4),
+        one forecaster call per Motion of spec.sim.tracking, swept (point 5)."""
         if not self.cfg.forecast:
-            return [list(s2.cells)]
-        lead = (now - s2.data_time_s) + eta_start
-        gap = s2.data_time_s - s1.data_time_s
-        # Velocities come from whole cells only: a cell cut by the radar's coverage
-        # (in either scan) is kept where it is, like a cell without a partner.
-        earlier = [c for i, c in enumerate(s1.cells) if not s1.is_partial(i)] if gap > 0.0 else []
-        whole = [c for i, c in enumerate(s2.cells) if not s2.is_partial(i)]
-        kept = [c for i, c in enumerate(s2.cells) if s2.is_partial(i)]
-        gap = gap if gap > 0.0 else 1.0
+            return [s2.all_cells()]
         gate = self.cfg.gate_kmh * KMH_TO_MPS
+        seen = observe(self.cfg.sensor, s1, s2, now, gate, self.tracks)
+        sets: list[list[np.ndarray]] = [[], [], []]
+        for m in seen.motions:
+            for k, cells in enumerate(self._forecast(m, now + eta_start, dt_col, gate)):
+                sets[k] += cells
+        return [cells + list(seen.kept) for cells in sets]
+
+    def _forecast(self, m: Motion, start_s: float, dt_col: float, gate: float) -> list[list[np.ndarray]]:
+        """One Motion's 3 forecasts for start_s + kΔT, extrapolated from its data time; swept (point 5)."""
         # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
         lim = SPECS[self.cfg.spec].max_vertices
-        earlier = [r if len(r) <= lim else fit_vertices(r, lim) for r in earlier]
-        whole = [r if len(r) <= lim else fit_vertices(r, lim) for r in whole]
-        sets = self.forecast_fn(earlier, whole, gap, dt_col, n=3, lead_s=lead, gate_mps=gate)
-        if self.cfg.sweep:
-            # The planner tests the move into column k against set k only, i.e. where the
-            # cell is when the end node is reached; a cell moving off the segment meanwhile
-            # is missed. Set k is therefore widened to the hull of the cell's positions at
-            # the start and the end of that move (it holds the cell at every moment between).
-            before = self.forecast_fn(earlier, whole, gap, dt_col, n=1, lead_s=lead - dt_col, gate_mps=gate)[0]
-            swept = []
-            for cells in sets:
-                hulls = [convex_clean(np.vstack([a, b])) for a, b in zip(before, cells)]
-                swept.append([h for h in hulls if h is not None])
-                before = cells
-            sets = swept
-        return [cells + kept for cells in sets]
+        earlier = [r if len(r) <= lim else fit_vertices(r, lim) for r in m.earlier]
+        latest = [r if len(r) <= lim else fit_vertices(r, lim) for r in m.latest]
+        lead = start_s - m.data_time_s
+        sets = self.forecast_fn(earlier, latest, m.T_s, dt_col, n=3, lead_s=lead, gate_mps=gate)
+        if not self.cfg.sweep:
+            return sets
+        # The planner tests the move into column k against set k only, i.e. where the
+        # cell is when the end node is reached; a cell moving off the segment meanwhile
+        # is missed. Set k is therefore widened to the hull of the cell's positions at
+        # the start and the end of that move (it holds the cell at every moment between).
+        before = self.forecast_fn(earlier, latest, m.T_s, dt_col, n=1, lead_s=lead - dt_col, gate_mps=gate)[0]
+        swept = []
+        for cells in sets:
+            hulls = [convex_clean(np.vstack([a, b])) for a, b in zip(before, cells)]
+            swept.append([h for h in hulls if h is not None])
+            before = cells
+        return swept
 
     def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
              s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
@@ -259,8 +266,8 @@ class _Loop:
         path = np.array(res["path"], dtype=np.float64)
         new = [Waypoint(nodes[i], (float(path[i, 0]), float(path[i, 1]))) for i in range(1, min(1 + count, len(nodes)))]
         blind = None
-        if isinstance(self.sensor, Radar):
-            blind = any(not self.sensor.sees(w.xy, pos, gamma) for w in new)
+        if self.radar is not None:
+            blind = any(not self.radar.sees(w.xy, pos, gamma) for w in new)
         rec = PlanRecord(t, pos, gamma, start, previous, path, nodes, sets, s2, s1, eta_start, new, blind, elapsed,
                          bool(res["through_weather"]))
         self.plans.append(rec)
@@ -413,7 +420,7 @@ def summarize(res: SimResult) -> dict[str, Any]:
         "max_track_error_m": max_track_error(res.track, np.array([w.xy for w in res.flown_waypoints])),
         "plans": len(res.plans),
         "plan_time_s": {"mean": sum(times) / len(times), "max": max(times), "per_call": times},
-        "blind_waypoints": res.blind_waypoints if scn.config.sensor == "radar" else None,
+        "blind_waypoints": res.blind_waypoints if "radar" in scn.config.sensor else None,
         "grid": res.grid,
         "intent": [{"order": e.order, "node": list(e.waypoint.node), "at": list(scn.to_output(e.waypoint.xy)),
                     "frozen_at_s": e.frozen_at_s, "reported_ahead_s": e.reported_ahead_s,

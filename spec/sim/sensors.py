@@ -18,7 +18,14 @@ those cells describe (the forecast measures velocities over data times).
           (`arc_step_deg` per edge), i.e. the radar sees slightly less than
           the true disc sector, never more. Cells cut by the coverage's edge
           are flagged `partial`: their centroids move with the coverage, not
-          with the weather, so the forecast takes no velocity from them.
+          with the weather (spec.sim.tracking estimates their velocity from
+          the part of the boundary really seen).
+- radar+ground: both on board: the radar's scan, with the ground service's
+          scan beside it (`Scan.ground`); spec.sim.tracking fuses them.
+
+A ground scan carries the snapshot before it (`Scan.earlier`, `period_s`
+older): a receiver keeps the last two snapshots, and Alg. 7 needs two distinct
+observations, not two reads of the same snapshot (DESIGN §7).
 """
 
 from __future__ import annotations
@@ -31,7 +38,7 @@ import numpy as np
 
 from spec.sim.weather import MovingCell, clip_convex, signed_area, snapshot
 
-SENSORS = ("radar", "ground", "truth")
+SENSORS = ("radar", "ground", "truth", "radar+ground")
 
 
 @dataclass(frozen=True)
@@ -41,9 +48,15 @@ class Scan:
     cells: tuple[np.ndarray, ...]
     coverage: np.ndarray | None = None   # CCW ring of what the radar saw; None: everything
     partial: tuple[bool, ...] = ()       # per cell: only part of it was in view (radar)
+    earlier: Scan | None = None          # ground service: the previous snapshot
+    ground: Scan | None = None           # radar+ground: the ground service's scan at the same time
 
     def is_partial(self, i: int) -> bool:
         return bool(self.partial) and self.partial[i]
+
+    def all_cells(self) -> list[np.ndarray]:
+        """Every cell reported now, as observed (the weather set with forecasts off)."""
+        return list(self.cells) + (list(self.ground.cells) if self.ground is not None else [])
 
 
 class Sensor(Protocol):
@@ -78,7 +91,9 @@ class GroundService:
 
     def scan(self, t: float, pos: tuple[float, float], heading: float) -> Scan:
         ti = self.issue_time(t)
-        return Scan(t, ti, tuple(snapshot(self.cells, ti)))
+        before = ti - self.period_s
+        earlier = Scan(t, before, tuple(snapshot(self.cells, before)))
+        return Scan(t, ti, tuple(snapshot(self.cells, ti)), earlier=earlier)
 
 
 @dataclass(frozen=True)
@@ -129,6 +144,29 @@ class Radar:
         return Scan(t, t, tuple(seen), cov, tuple(partial))
 
 
+@dataclass(frozen=True)
+class RadarGround:
+    """The radar and the ground service on one aircraft."""
+
+    radar: Radar
+    ground: GroundService
+    name: str = "radar+ground"
+
+    def sees(self, p: tuple[float, float], pos: tuple[float, float], heading: float) -> bool:
+        return self.radar.sees(p, pos, heading)
+
+    def scan(self, t: float, pos: tuple[float, float], heading: float) -> Scan:
+        r = self.radar.scan(t, pos, heading)
+        return Scan(r.time_s, r.data_time_s, r.cells, r.coverage, r.partial, ground=self.ground.scan(t, pos, heading))
+
+
+def radar_of(sensor: Sensor) -> Radar | None:
+    """The radar of a sensor that has one (its coverage decides what is seen), else None."""
+    if isinstance(sensor, Radar):
+        return sensor
+    return sensor.radar if isinstance(sensor, RadarGround) else None
+
+
 def make_sensor(name: str, cells: tuple[MovingCell, ...], *, radar_range_m: float = 60000.0,
                 radar_half_angle_deg: float = 60.0, ground_period_s: float = 900.0,
                 ground_phase_s: float = 0.0) -> Sensor:
@@ -138,4 +176,7 @@ def make_sensor(name: str, cells: tuple[MovingCell, ...], *, radar_range_m: floa
         return GroundService(cells, ground_period_s, ground_phase_s)
     if name == "radar":
         return Radar(cells, radar_range_m, radar_half_angle_deg)
+    if name == "radar+ground":
+        return RadarGround(Radar(cells, radar_range_m, radar_half_angle_deg),
+                           GroundService(cells, ground_period_s, ground_phase_s))
     raise ValueError(f"sensor: {name!r} not one of {SENSORS}")

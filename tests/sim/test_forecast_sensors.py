@@ -49,27 +49,27 @@ def seeing(res: SimResult) -> list[PlanRecord]:
     return [p for p in res.plans if p.scan.cells and p.scan1.cells]
 
 
-@pytest.mark.parametrize("sensor", [
-    "truth",
-    pytest.param("ground", marks=pytest.mark.xfail(strict=True, reason="issue 15: one snapshot read twice")),
-    pytest.param("radar", marks=pytest.mark.xfail(strict=True, reason="issue 15: cut cells are kept in place")),
-])
+@pytest.mark.parametrize("sensor", ["truth", "ground", "radar", "radar+ground"])
 def test_forecast_sets_hold_the_cells_true_future_position(sensor: str) -> None:
+    """Every plan that sees the cell gets, for each column k: the cell where it will be (or for the
+    radar the part it saw, moved with the cell), nothing outside the true cell, and sets that differ
+    from the forecast-off ones (the observed cells) by at least the cell's travel until t_k."""
     on = fly(sensor, True)
+    (cell,) = on.scenario.cells
+    speed = float(np.hypot(*cell.velocity))
     plans = seeing(on)
     assert len(plans) >= MIN_PLANS_SEEING
     for p in plans:
         assert len(p.weather_sets) == 3
         for k, cells in enumerate(p.weather_sets, start=1):
-            want = expected(on, p, k)
-            assert len(cells) == len(want), (p.t_s, k)
-            for ring in want:
+            t_k = p.t_s + p.eta_start_s + k * on.grid["dt_s"]
+            true_cell = Polygon(cell.at(t_k)).buffer(TOL_M)
+            assert cells and all(true_cell.contains(Polygon(c)) for c in cells), (p.t_s, k)
+            for ring in expected(on, p, k):
                 assert min(hausdorff(c, ring) for c in cells) <= TOL_M, (p.t_s, k)
-            # forecast off would hand the scan's cells: the forecast moved them by the cell's travel
-            moved = min(hausdorff(c, s) for c in cells for s in p.scan.cells)
-            lead = p.t_s + p.eta_start_s + k * on.grid["dt_s"] - p.scan.data_time_s
-            assert moved >= np.hypot(*on.scenario.cells[0].velocity) * lead - TOL_M, (p.t_s, k)
+                off = min(hausdorff(ring, s) for s in p.scan.all_cells())
+                assert off >= speed * (t_k - p.t_s) - TOL_M, (p.t_s, k)
     off = fly(sensor, False)
     for p in seeing(off):
-        assert [len(s) for s in p.weather_sets] == [len(p.scan.cells)]
-        assert all(np.array_equal(a, b) for a, b in zip(p.weather_sets[0], p.scan.cells))
+        assert len(p.weather_sets) == 1 and len(p.weather_sets[0]) == len(p.scan.all_cells())
+        assert all(np.array_equal(a, b) for a, b in zip(p.weather_sets[0], p.scan.all_cells()))

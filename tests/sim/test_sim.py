@@ -111,15 +111,16 @@ def test_the_planner_gets_forecasts_for_the_times_it_assumes() -> None:
                             assert any(c.shape == ring.shape and np.allclose(c, ring, atol=1e-6) for c in cells)
 
 
-def test_a_ground_snapshot_seen_twice_gives_no_motion() -> None:
+def test_the_ground_service_forecasts_from_two_distinct_snapshots() -> None:
+    """Issue 15: each ground scan carries the snapshot issued one period before it (Alg. 7 needs two
+    distinct observations), and the forecast moves the cells (the cell moves at 50 km/h)."""
     res = simulate(parse_sim_scenario(example("sim_4_11.json")).with_config(sensor="ground", forecast=True))
-    same = [p for p in res.plans if p.scan1.data_time_s == p.scan.data_time_s]
-    assert len(same) >= len(res.plans) - 5
-    for p in same:
+    for p in res.plans:
+        assert p.scan.data_time_s == 900.0 * math.floor(p.t_s / 900.0)
+        assert p.scan.earlier is not None and p.scan.earlier.data_time_s == p.scan.data_time_s - 900.0
         for cells in p.weather_sets:
-            assert len(cells) == len(p.scan.cells)
-            for c, s in zip(cells, p.scan.cells):
-                assert Polygon(c).symmetric_difference(Polygon(s)).area < 1e-3
+            assert len(cells) == len(p.scan.cells) == 1
+            assert Polygon(cells[0]).intersection(Polygon(p.scan.cells[0])).area < Polygon(cells[0]).area
 
 
 # ---------------------------------------------------------------- random closed loops
