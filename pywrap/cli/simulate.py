@@ -1,6 +1,6 @@
 """`wxavoid simulate`: fly one scenario in closed loop.
 
-    wxavoid simulate SCENARIO.json [--algorithm astar|rrt-astar|nlp|dql] [--engine c|python] [--sensor radar|ground|truth]
+    wxavoid simulate SCENARIO.json [--algorithm astar|rrt-astar|nlp|dql] [--engine c|python] [--sensor radar|ground|truth|radar+ground]
                      [--forecast on|off] [--intent N] [--plot OUT.png] [--json OUT.json]
 
 Prints the run's metrics; --json writes them all (intent log, entries, flown

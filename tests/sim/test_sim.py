@@ -151,7 +151,7 @@ def scenarios(draw) -> dict:
         cells.append(cell)
     return {"frame": "local_m", "source": [0.0, 0.0], "target": [length * ux, length * uy], "speed_kt": speed_kt,
             "weather": cells,
-            "sim": {"sensor": draw(st.sampled_from(["truth", "ground", "radar"])), "forecast": draw(st.booleans()),
+            "sim": {"sensor": draw(st.sampled_from(["truth", "ground", "radar", "radar+ground"])), "forecast": draw(st.booleans()),
                     "n_intent": draw(st.integers(1, 4)), "radar_rule": draw(st.booleans())}}
 
 
@@ -222,7 +222,7 @@ def test_4_4_1_a_cell_appearing_between_ground_snapshots_catches_the_aircraft() 
     assert first < issue                                    # entered before the service could show it ...
     k = int(np.searchsorted(ground.times, issue))
     assert segment_interval(ground.track[k], ground.track[k], cell.ring) is not None   # ... and inside then
-    for sensor in ("truth", "radar"):                       # real-time data avoid it
+    for sensor in ("truth", "radar", "radar+ground"):       # real-time data avoid it
         assert run(doc, sensor=sensor)["cell_entries"] == 0
 
 
