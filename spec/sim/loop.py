@@ -27,12 +27,15 @@ One run:
    - with the target active and r <= vT the aircraft flies straight to it: done.
 4. Forecast horizons (N_t real, §3.1.2): the planner evaluates the node k
    columns ahead of its start against forecast k, reached k·ΔT after the start
-   node. The forecast therefore extrapolates from scan 2's data time to
-   (now - data time) + ETA(start node) + k·ΔT, ETA along the frozen chain.
-   Velocities come from the two scans' data times; when those are equal (a
-   ground snapshot seen twice) nothing is known of motion and the cells are
-   kept where they are. So are radar cells cut by the coverage's edge (their
-   centroids move with the coverage).
+   node. The forecast therefore extrapolates from each observation's data
+   time by (now - data time) + ETA(start node) + k·ΔT, ETA along the frozen
+   chain.
+   Which observations give the velocities depends on the sensor
+   (spec.sim.tracking, docs/forecast_sensors.md): the two scans (truth); the
+   last two distinct ground snapshots, 15 min apart (ground); for radar views
+   cut by the coverage, the motion of the boundary really seen (radar); the
+   ground's cells and velocities with the radar's current views (radar+ground).
+   Each group is one forecaster call, extrapolated from its own data time.
 5. Sweep (sim.sweep, default on): the planner checks the move into column k
    against set k alone, i.e. where a cell is when the end node is reached, so
    an aircraft passing just behind a cell that moves off its segment would be
@@ -46,8 +49,8 @@ One run:
    aircraft in 5 of the 100 §4.11 runs with forecasts; with K = 8 the track
    stays within about 1.5 km of the plan (fly-by corners) and the fastest
    turn on the §4.11 grid is about the standard rate (3°/s).
-7. Radar: the planner's half-plane rule (DESIGN §6) is on when sim.radar_rule
-   is; each newly frozen waypoint is checked against the coverage of the scan
+7. Radar (sensors radar and radar+ground): the planner's half-plane rule
+   (DESIGN §6) is on when sim.radar_rule is; each newly frozen waypoint is checked against the coverage of the scan
    it was planned from ("blind" when the radar could not see it).
 """
 
