@@ -153,7 +153,7 @@ class Tracks:
         self.seen = [(r, t, v) for r, v in measured] + old
 
 
-def radar_scans(s1: Scan, s2: Scan, tracks: Tracks, only: Sequence[int] | None = None) -> Observed:
+def radar_scans(s1: Scan, s2: Scan, gate_mps: float, tracks: Tracks, only: Sequence[int] | None = None) -> Observed:
     """Radar: whole cells by Alg. 7; cut cells by their boundary's motion, else by the remembered
     velocity, else kept. `only`: just these scan-2 cells."""
     gap = s2.data_time_s - s1.data_time_s
@@ -178,7 +178,7 @@ def radar_scans(s1: Scan, s2: Scan, tracks: Tracks, only: Sequence[int] | None =
             motions.append(known_motion(ring, v, t))
     if whole:
         motions.insert(0, Motion(tuple(whole1), tuple(whole), gap, s2.data_time_s))
-        measured += list(zip(whole, velocities(whole1, whole, gap)))
+        measured += list(zip(whole, velocities(whole1, whole, gap, gate_mps)))
     tracks.remember(measured, s2.data_time_s)
     return Observed(tuple(motions), tuple(kept))
 
@@ -187,7 +187,7 @@ def fused(s1: Scan, s2: Scan, now: float, gate_mps: float, tracks: Tracks) -> Ob
     """Radar + ground service (module docstring)."""
     g = s2.ground
     if g is None or g.earlier is None or not g.data_time_s > g.earlier.data_time_s:
-        return radar_scans(s1, s2, tracks)
+        return radar_scans(s1, s2, gate_mps, tracks)
     gap = g.data_time_s - g.earlier.data_time_s
     vel = velocities(list(g.earlier.cells), list(g.cells), gap, gate_mps)
     tracked = [j >= 0 for j in match(list(g.earlier.cells), list(g.cells), gap, gate_mps)]
@@ -199,7 +199,7 @@ def fused(s1: Scan, s2: Scan, now: float, gate_mps: float, tracks: Tracks) -> Ob
             if not all(inside(p, s2.coverage, 0.0) for p in c)]     # wholly in view: the radar's word counts
     motions = [Motion(tuple(g.earlier.cells), tuple(g.cells[i] for i in keep), gap, g.data_time_s)] if keep else []
     motions += [known_motion(r, vel[j], s2.data_time_s) for r, j in zip(s2.cells, partner) if j >= 0]
-    alone = radar_scans(s1, s2, tracks, [i for i, j in enumerate(partner) if j < 0])
+    alone = radar_scans(s1, s2, gate_mps, tracks, [i for i, j in enumerate(partner) if j < 0])
     return Observed(tuple(motions) + alone.motions, alone.kept)
 
 
@@ -208,7 +208,7 @@ def observe(sensor: str, s1: Scan, s2: Scan, now: float, gate_mps: float, tracks
     if sensor == "ground":
         return ground_snapshots(s2)
     if sensor == "radar":
-        return radar_scans(s1, s2, tracks)
+        return radar_scans(s1, s2, gate_mps, tracks)
     if sensor == "radar+ground":
         return fused(s1, s2, now, gate_mps, tracks)
     return two_scans(s1, s2)
