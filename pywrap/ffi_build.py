@@ -3,11 +3,17 @@
     python -m pywrap.ffi_build --spec default [--lib build/default/libwxa.a] [--variant asan]
 
 The extension is `pywrap._wxa_<spec>` (`_wxa_<spec>_<variant>` for a variant);
-cffi checks the generated cdef against the generated header while compiling."""
+cffi checks the generated cdef against the generated header while compiling.
+
+`pip install .` builds the same extensions through cffi's setuptools integration
+(`cffi_modules` in setup.py: `ffi_default`, `ffi_small`), compiling the committed
+generated C directly with c_core/flags.mk's CFLAGS_BASE (no make, no libwxa.a)."""
 
 from __future__ import annotations
 
 import argparse
+import os
+import re
 import shutil
 import sys
 from pathlib import Path
@@ -15,6 +21,36 @@ from pathlib import Path
 import cffi
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def flags_mk(name: str, path: Path = ROOT / "c_core" / "flags.mk") -> list[str]:
+    """The value of one `NAME := value` variable of c_core/flags.mk, `$(REF)`s expanded."""
+    text = path.read_text().replace("\\\n", " ")
+    values: dict[str, str] = {}
+    for line in text.splitlines():
+        m = re.match(r"^([A-Z_]+)\s*:=\s*(.*?)\s*(?:#.*)?$", line)
+        if m:
+            values[m.group(1)] = re.sub(r"\$\((\w+)\)", lambda r: values.get(r.group(1), ""), m.group(2))
+    if name not in values:
+        raise KeyError(f"{name}: not defined in {path}")
+    return values[name].split()
+
+
+def install_ffi(spec: str) -> cffi.FFI:
+    """The FFI that setup.py builds for `spec`: the generated C compiled as a source (relative paths)."""
+    gen = ROOT / "c_core" / "generated" / spec
+    rel = Path(os.path.relpath(gen, Path.cwd()))
+    ffi = cffi.FFI()
+    ffi.cdef((gen / "wxa_cdef.h").read_text())
+    ffi.set_source(
+        f"pywrap._wxa_{spec}",
+        '#include "wxa_planner.h"\n',
+        sources=[str(rel / "wxa_planner.c")],
+        include_dirs=[str(rel)],
+        extra_compile_args=flags_mk("CFLAGS_BASE"),
+        extra_link_args=["-lm"],
+    )
+    return ffi
 
 
 def build(spec: str, lib: Path, variant: str | None, cflags: list[str], ldflags: list[str]) -> Path:
@@ -52,6 +88,16 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print(build(a.spec, lib, a.variant, a.cflags.split(), a.ldflags.split()).relative_to(ROOT))
     return 0
+
+
+def ffi_default() -> cffi.FFI:
+    """setup.py's `cffi_modules` entry of the default spec."""
+    return install_ffi("default")
+
+
+def ffi_small() -> cffi.FFI:
+    """setup.py's `cffi_modules` entry of the small spec."""
+    return install_ffi("small")
 
 
 if __name__ == "__main__":
