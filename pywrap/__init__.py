@@ -1,13 +1,21 @@
-"""Python API over the generated C core and the Python reference.
+"""Python API over the generated C core and the Python reference (also importable as `wxavoid`).
 
-    pywrap.plan(scenario_dict, engine="c" | "python", spec="default") -> result dict
-    pywrap.forecast(scan1, scan2, T_s, dT_s, ...)                   -> weather sets
-    pywrap.simulate(sim_scenario, engine="c", algorithm="astar")    -> SimResult
+    plan(scenario, engine="c" | "python", spec="default", algorithm="astar")  -> result dict
+    forecast(scan1, scan2, T_s, dT_s, n=3, ...)                              -> weather sets
+    simulate(sim_scenario, engine="c", algorithm="astar")                    -> SimResult
+    simulation_json(sim_result, timings=False)                               -> the run's JSON
 
-Bad input raises spec.WxaError (a ValueError) whose `.code` is the status name
-and whose message names the field."""
+`scenario` is a dict (lists, tuples or numpy arrays) or a path to a JSON file.
+Bad input raises WxaError (a ValueError) whose `.code` is the status name and
+whose message names the field."""
 
-from pywrap.api import ENGINES, c_engine, forecast, plan, simulate
+from pywrap.api import (ENGINES, ScenarioLike, __version__, c_engine, forecast, plan, provenance, simulate,
+                        simulation_json, warnings_of)
 from spec.core.errors import WxaError
 
-__all__ = ["plan", "forecast", "simulate", "c_engine", "ENGINES", "WxaError"]
+__all__ = ["plan", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "c_engine",
+           "ENGINES", "ScenarioLike", "WxaError", "__version__"]
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

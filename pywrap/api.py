@@ -1,34 +1,55 @@
-"""The Python API: plan, forecast and simulate on the C core or the Python reference."""
+"""The Python API: plan, forecast and simulate on the C core or the Python reference.
+
+A layer above the core: it reads scenarios from a path or a dict, adds the
+`warnings` of a result (the same for both engines; never part of the C or of
+spec.core) and the `provenance` block of every JSON output."""
 
 from __future__ import annotations
 
+import json
+import os
 import threading
-from typing import Any
+from dataclasses import replace
+from importlib import metadata
+from pathlib import Path
+from typing import Any, Callable, Mapping, Union
+
+import numpy as np
 
 from spec.core.constants import GATE_MPS
+from spec.core.errors import WxaError
 from spec.core.params import SPECS
-from spec.core.problem import prepare
+from spec.core.problem import Problem, prepare
 from spec.core.result import plan_problem
-from spec.core.scenario import parse_scenario
+from spec.core.scenario import Scenario, parse_scenario
 from spec.planners import registry
 from spec.sim.loop import SimResult
 from spec.sim.loop import simulate as simulate_loop
-from spec.sim.scenario import SimScenario
+from spec.sim.scenario import SimScenario, parse_sim_scenario
 
-ENGINES = ("c", "python")
+ENGINES: tuple[str, ...] = ("c", "python")
+PACKAGE = "wxavoid"
+ScenarioLike = Union[Mapping[str, Any], str, "os.PathLike[str]"]
 _local = threading.local()
+
+
+def _version() -> str:
+    try:
+        return metadata.version(PACKAGE)
+    except metadata.PackageNotFoundError:            # a bare source tree, never installed
+        return "0+unknown"
+
+
+__version__: str = _version()
 
 
 def c_engine(spec: str = "default", variant: str | None = None) -> Any:
     """This thread's CEngine for a spec (created on first use). The default build
     can be swapped for an instrumented one with WXA_C_VARIANT (e.g. cov, mcdc)."""
-    import os
-
     from pywrap.engine_c import CEngine
 
     if variant is None:
         variant = os.environ.get("WXA_C_VARIANT") or None
-
     key = (spec, variant)
     cache = getattr(_local, "engines", None)
     if cache is None:
@@ -38,46 +59,209 @@ def c_engine(spec: str = "default", variant: str | None = None) -> Any:
     return cache[key]
 
 
-def plan(scenario: dict[str, Any], engine: str = "c", spec: str = "default") -> dict[str, Any]:
-    """Plan one scenario (the Scenario JSON as a dict) with the chosen engine."""
-    if engine not in ENGINES:
-        raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
-    if spec not in SPECS:
-        raise ValueError(f"spec: {spec!r} not one of {sorted(SPECS)}")
-    scn = parse_scenario(scenario, SPECS[spec])
-    if engine == "python":
-        return plan_problem(prepare(scn, SPECS[spec]))
-    return c_engine(spec).plan(scn)
+def provenance(spec: str = "default", engine: str = "c", algorithm: str = "astar") -> dict[str, str]:
+    """What produced an output: package, version, spec name and digest, engine, algorithm (git-free)."""
+    return {"package": PACKAGE, "version": __version__, "spec": spec, "spec_digest": SPECS[spec].digest(),
+            "engine": engine if algorithm == "astar" else "python", "algorithm": algorithm}
+
+
+def load_document(scenario: Any, what: str = "scenario") -> tuple[dict[str, Any], Path | None]:
+    """A scenario given as a dict or as a path to a JSON file -> (dict, the file's folder or None)."""
+    if isinstance(scenario, Mapping):
+        return dict(scenario), None
+    if not isinstance(scenario, (str, os.PathLike)):
+        raise WxaError("bad_scenario", what, f"must be a dict (the {what} JSON) or a path to a JSON file, "
+                                             f"got {type(scenario).__name__}")
+    path = Path(scenario)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise WxaError("no_file", str(path), exc.strerror or "cannot be read") from None
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise WxaError("bad_json", str(path), f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+    if not isinstance(doc, dict):
+        raise WxaError("bad_scenario", str(path), f"must hold a JSON object, got {type(doc).__name__}")
+    return doc, path.parent
+
+
+def _check_choice(fld: str, value: str, choices: Any) -> None:
+    if value not in choices:
+        raise ValueError(f"{fld}: {value!r} not one of {tuple(sorted(choices))}")
+
+
+def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algorithm: str = "astar",
+         *, with_provenance: bool = False) -> dict[str, Any]:
+    """Plan one scenario.
+
+    `scenario`: the scenario JSON as a dict (points and coordinates may be lists,
+    tuples or numpy arrays; a cell an object or a (k, 2) array) or a path to a
+    JSON file. `engine` ("c" or "python") runs A*; the other algorithms of
+    spec.planners.registry are Python only. Returns the result dict with a
+    `warnings` list (dicts with `code`, `field`, `message`); with_provenance adds
+    the `provenance` block. Bad input raises WxaError (a ValueError naming the field)."""
+    _check_choice("engine", engine, ENGINES)
+    _check_choice("spec", spec, SPECS)
+    registry.planner(algorithm)                          # ValueError naming the algorithm
+    doc, _ = load_document(scenario)
+    scn = parse_scenario(doc, SPECS[spec])
+    if algorithm != "astar":
+        res = registry.plan(doc, algorithm, SPECS[spec])
+    elif engine == "python":
+        res = plan_problem(prepare(scn, SPECS[spec]))
+    else:
+        res = c_engine(spec).plan(scn)
+    res["warnings"] = warnings_of(scn, spec)
+    if with_provenance:
+        res["provenance"] = provenance(spec, engine, algorithm)
+    return res
+
+
+def _warning(code: str, fld: str, message: str) -> dict[str, str]:
+    return {"code": code, "field": fld, "message": message}
+
+
+def _cells_near_leg(scn: Scenario, spec: str) -> bool | None:
+    """Does any cell's box overlap the grid's extent? None when the scenario does not plan."""
+    try:
+        p = prepare(scn, SPECS[spec])
+    except WxaError:
+        return None
+    half, length = p.mid * p.d, (p.n - 1) * p.d
+    return any(c.xmin <= half and c.xmax >= -half and c.ymin <= length and c.ymax >= 0.0
+               for ws in p.forecasts for c in ws)
+
+
+def _swap(pt: tuple[float, float] | None) -> tuple[float, float] | None:
+    return None if pt is None else (pt[1], pt[0])
+
+
+def _swap_warnings(scn: Scenario, spec: str) -> list[dict[str, str]]:
+    """Lon/lat swaps that would bring leg and cells together."""
+    out = []
+    legs = replace(scn, source=_swap(scn.source), target=_swap(scn.target),
+                   active=_swap(scn.active), previous=_swap(scn.previous))
+    if all(abs(v) <= 90.0 for v in scn.source + scn.target) and _cells_near_leg(legs, spec):
+        out.append(_warning("swapped_coordinates", "source", (
+            f"source {list(scn.source)} and target {list(scn.target)} look like [lat, lon]: swapped, the leg "
+            "passes the cells; points are [lon, lat] degrees")))
+    cells = replace(scn, forecasts=tuple(tuple(np.ascontiguousarray(r[:, ::-1]) for r in ws) for ws in scn.forecasts))
+    if _cells_near_leg(cells, spec):
+        out.append(_warning("swapped_coordinates", "forecasts", (
+            "the cells look like lon/lat swapped: swapped, they lie on the leg; cells are {\"lon\": [...], "
+            "\"lat\": [...]}")))
+    return out
+
+
+def _area_warnings(p: Problem) -> list[dict[str, str]]:
+    a_min = p.params.a_wmin_m2
+    out = []
+    for k, ws in enumerate(p.forecasts):
+        small = [c for c, cell in enumerate(ws) if cell.area < a_min]
+        if small:
+            out.append(_warning("cells_filtered", f"forecasts[{k}]", (
+                f"{len(small)} of {len(ws)} cells (indices {small}) have an area below a_wmin_m2 = {a_min:g} m² "
+                "and are ignored (WXA-REQ-016)")))
+    return out
+
+
+def _identical_sets(scn: Scenario) -> list[dict[str, str]]:
+    out = []
+    for k in range(1, len(scn.forecasts)):
+        a, b = scn.forecasts[k - 1], scn.forecasts[k]
+        if len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b)):
+            out.append(_warning("identical_forecasts", f"forecasts[{k}]", (
+                f"identical to forecasts[{k - 1}]: the cells do not move; give one weather set for static "
+                "weather, or forecasts of the moving cells (wxavoid.forecast)")))
+    return out
+
+
+def warnings_of(scn: Scenario, spec: str = "default") -> list[dict[str, str]]:
+    """The warnings of a scenario that plans: leg far from every cell, swapped-looking
+    coordinates, cells ignored by area, identical forecast sets. The same for every engine."""
+    p = prepare(scn, SPECS[spec])
+    out: list[dict[str, str]] = []
+    if any(p.forecasts) and not _cells_near_leg(scn, spec):
+        out.append(_warning("leg_far_from_cells", "forecasts", (
+            "no cell lies within the grid's extent (the leg's square, "
+            f"{(p.n - 1) * p.d / 1000.0:.1f} km a side): the plan is the straight leg")))
+        if scn.frame == "geo":
+            out += _swap_warnings(scn, spec)
+    if p.params.a_wmin_m2 > 0.0:
+        out += _area_warnings(p)
+    return out + _identical_sets(scn)
 
 
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
              gate_mps: float = GATE_MPS, engine: str = "c", spec: str = "default") -> list[list[Any]]:
-    """Thesis Alg. 7 forecast (spec.core.forecast rules) with the chosen engine."""
+    """Thesis Alg. 7: `n` forecast weather sets from two scans `T_s` apart (lists of (k, 2)
+    arrays, metres), each `dT_s` further ahead, on the chosen engine (spec.core.forecast rules)."""
+    _check_choice("engine", engine, ENGINES)
     if engine == "python":
         from spec.core.forecast import forecast as py_forecast
 
         return py_forecast(scan1, scan2, T_s, dT_s, n=n, lead_s=lead_s, gate_mps=gate_mps)
-    if engine != "c":
-        raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
     return c_engine(spec).forecast(scan1, scan2, T_s, dT_s, n, lead_s, gate_mps)
 
 
-def simulate(scn: SimScenario, engine: str = "c", algorithm: str = "astar",
-             progress: Any = None) -> SimResult:
-    """Fly a SimScenario in closed loop: A* (and the forecast) on `engine`, or another
-    planner of spec.planners (Python references) by `algorithm`."""
+def load_sim(scenario: SimScenario | ScenarioLike) -> tuple[SimScenario, list[dict[str, str]]]:
+    """A simulate scenario (SimScenario, dict or path) and its warnings."""
+    if isinstance(scenario, SimScenario):
+        return scenario, []
+    doc, base = load_document(scenario, "simulate scenario")
+    warns = []
+    if "forecasts" in doc and not ({"weather", "weather_xml", "sim"} & set(doc)):
+        warns.append(_warning("plan_scenario", "forecasts", (
+            "a plan scenario (no weather, weather_xml or sim): flown with its first weather set as static "
+            "true weather")))
+    return parse_sim_scenario(doc, base), warns
+
+
+def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm: str = "astar",
+             progress: Callable[[float], None] | None = None) -> SimResult:
+    """Fly a simulate scenario (a SimScenario, its JSON as a dict, or a path) in closed loop:
+    A* (and the forecast) on `engine`, or another planner of spec.planners (Python
+    references) by `algorithm`; `progress(fraction)` is called as the flight goes.
+    The result's `summary` holds the metrics and `warnings`; simulation_json() the JSON output."""
     registry.planner(algorithm)                          # ValueError naming the algorithm
-    if engine not in ENGINES:
-        raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
+    _check_choice("engine", engine, ENGINES)
+    scn, warns = load_sim(scenario)
     name = scn.config.spec
 
     def planner(doc: dict[str, Any]) -> dict[str, Any]:
         if algorithm == "astar":
-            return plan(doc, engine=engine, spec=name)
+            return _plan_astar(doc, engine, name)
         return registry.plan(doc, algorithm, SPECS[name])
 
     def forecaster(*args: Any, **kw: Any) -> list[list[Any]]:
         return forecast(*args, engine=engine, spec=name, **kw)
 
-    return simulate_loop(scn, planner, forecaster, progress, engine=engine, algorithm=algorithm)
+    res = simulate_loop(scn, planner, forecaster, progress, engine=engine, algorithm=algorithm)
+    res.summary["warnings"] = warns
+    return res
 
+
+def _plan_astar(doc: dict[str, Any], engine: str, spec: str) -> dict[str, Any]:
+    """A* without the warnings (the closed loop's planner)."""
+    scn = parse_scenario(doc, SPECS[spec])
+    return plan_problem(prepare(scn, SPECS[spec])) if engine == "python" else c_engine(spec).plan(scn)
+
+
+def simulation_json(res: SimResult, timings: bool = False) -> dict[str, Any]:
+    """The JSON output of a run: its summary, the flown trajectory (t_s, position in the
+    scenario's frame, heading in degrees clockwise from north/+y) and provenance; the wall-clock
+    `plan_time_s` only with timings (else the output is the same byte for byte on every run)."""
+    out = {k: v for k, v in res.summary.items() if timings or k != "plan_time_s"}
+    to_out = res.scenario.to_output
+    out["trajectory"] = {
+        "t_s": [float(t) for t in res.times],
+        "at": [list(to_out((float(x), float(y)))) for x, y in res.track],
+        "heading_deg": [float((90.0 - np.degrees(h)) % 360.0) for h in res.headings],
+    }
+    out["provenance"] = provenance(res.scenario.config.spec, res.engine, res.algorithm)
+    return out
+
+
+__all__ = ["plan", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "load_document",
+           "c_engine", "ENGINES", "ScenarioLike", "__version__"]

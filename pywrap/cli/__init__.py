@@ -1,24 +1,47 @@
 """wxavoid command line: one module per subcommand, each with register(sub).
 
-    wxavoid plan | simulate | bench-planners | train-dql ...   (wxavoid -h)"""
+    wxavoid plan | simulate | bench-planners | train-dql ...   (wxavoid -h, wxavoid --version)"""
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
 SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners", "pywrap.cli.simulate")
+EXIT_BROKEN_PIPE = 141          # 128 + SIGPIPE, what a C tool killed by SIGPIPE reports
 
 
-def main(argv: list[str] | None = None) -> int:
+def _version() -> str:
+    from pywrap.api import PACKAGE, __version__
+    from spec.core.params import SPECS
+
+    specs = ", ".join(f"{name} {spec.digest()}" for name, spec in sorted(SPECS.items()))
+    return f"{PACKAGE} {__version__} (specs: {specs})"
+
+
+def parser() -> argparse.ArgumentParser:
+    """The `wxavoid` parser with every subcommand."""
     ap = argparse.ArgumentParser(prog="wxavoid", description="weather-avoidance planner")
+    ap.add_argument("--version", action="version", version=_version())
     sub = ap.add_subparsers(dest="cmd", required=True)
     for name in SUBCOMMAND_MODULES:
         importlib.import_module(name).register(sub)
-    a = ap.parse_args(argv)
-    return int(a.func(a))
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    a = parser().parse_args(argv)
+    try:
+        code = int(a.func(a))
+        sys.stdout.flush()
+    except BrokenPipeError:                 # `wxavoid ... | head`: the reader left; stop quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_BROKEN_PIPE
+    return code
 
 
 if __name__ == "__main__":

@@ -1,54 +1,74 @@
 """`wxavoid plan`: plan one scenario.
 
     wxavoid plan SCENARIO.json [--algorithm astar|rrt-astar|nlp|dql] [--engine c|python]
-                 [--spec default|small] [--waypoints]
+                 [--spec default|small] [--waypoints] [--timings] [--quiet]
 
-Prints the result JSON (or, with --waypoints, one turn point per line). Bad
-input: the error JSON on stdout, one line on stderr, exit status 2."""
+Prints the result JSON (with `warnings` and `provenance`; the same bytes on every
+run unless --timings) or, with --waypoints, one turn point per line. One stderr
+line per warning. Bad input or a missing file: the error JSON on stdout, one line
+on stderr, exit status 2."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-from pathlib import Path
+import time
+from typing import Any
 
+from pywrap.cli.progress import bar, enabled, print_error, print_warnings, ticking
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
 
 
-def _plan(a: argparse.Namespace) -> int:
+def _read(name: str) -> dict[str, Any]:
+    """The scenario argument: a path, or '-' for a JSON document on stdin."""
+    from pywrap.api import load_document
+
+    if name != "-":
+        return load_document(name)[0]
+    try:
+        return json.loads(sys.stdin.read())
+    except json.JSONDecodeError as exc:
+        raise WxaError("bad_json", "-", f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+
+
+def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
+    """pywrap.plan, with a bar over the NLP's node solves (the one planner that takes seconds)."""
     import pywrap
 
-    try:
-        text = Path(a.scenario).read_text() if a.scenario != "-" else sys.stdin.read()
-    except OSError as exc:
-        print(f"wxavoid: {a.scenario}: {exc.strerror}", file=sys.stderr)
-        return 2
-    try:
-        try:
-            doc = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise WxaError("bad_json", a.scenario, f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
-        if a.algorithm == "astar":
-            res = pywrap.plan(doc, engine=a.engine, spec=a.spec)
-        else:                                   # the other planners exist in Python only
-            from spec.planners.registry import plan as plan_with
+    if a.algorithm != "nlp":
+        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+    from spec.planners import nlp
 
-            res = plan_with(doc, a.algorithm, SPECS[a.spec])
+    with bar("nlp: node solves", show=enabled(a.quiet), unit="solve") as b, ticking(nlp, "solve_node", b):
+        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+
+
+def _print_waypoints(res: dict[str, Any], frame: str) -> None:
+    g, pv = res["grid"], res["provenance"]
+    who = f"{pv['engine']} engine" if pv["algorithm"] == "astar" else pv["algorithm"]
+    print(f"# {who}: grid {g['n']}x{g['n']}, spacing {g['spacing_m'] / 1000.0:.3f} km, "
+          f"cost {res['cost']:.1f}, through weather: {res['through_weather']}, expanded {res['expanded']}")
+    print(f"# {pv['package']} {pv['version']}, spec {pv['spec']} ({pv['spec_digest']}), algorithm {pv['algorithm']}")
+    print(f"# waypoint: {'x_m, y_m' if frame == 'local_m' else 'lon_deg, lat_deg'}")
+    for i, (x, y) in enumerate(res["waypoints"]):
+        print(f"{i:2d}: {x:.6f}, {y:.6f}")
+
+
+def _plan(a: argparse.Namespace) -> int:
+    try:
+        scenario = _read(a.scenario)
+        t0 = time.perf_counter()
+        res = _run(a, scenario)
+        elapsed = time.perf_counter() - t0
     except WxaError as exc:
-        print(json.dumps({"status": exc.code, "message": str(exc)}))
-        print(f"wxavoid: {exc.code}: {exc}", file=sys.stderr)
-        return 2
+        return print_error(exc.code, str(exc))
+    print_warnings(res["warnings"], a.quiet)
+    if a.timings:
+        res["timings"] = {"plan_s": elapsed}
     if a.waypoints:
-        frame = "x_m, y_m" if doc.get("frame") == "local_m" else "lon_deg, lat_deg"
-        g = res["grid"]
-        who = f"{a.engine} engine" if a.algorithm == "astar" else a.algorithm
-        print(f"# {who}: grid {g['n']}x{g['n']}, spacing {g['spacing_m'] / 1000.0:.3f} km, "
-              f"cost {res['cost']:.1f}, through weather: {res['through_weather']}, expanded {res['expanded']}")
-        print(f"# waypoint: {frame}")
-        for i, (x, y) in enumerate(res["waypoints"]):
-            print(f"{i:2d}: {x:.6f}, {y:.6f}")
+        _print_waypoints(res, str(scenario.get("frame", "geo")))
     else:
         print(json.dumps(res))
     return 0
@@ -58,11 +78,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     """Add the `plan` subcommand."""
     from spec.planners.registry import ALGORITHMS
 
-    p = sub.add_parser("plan", help="plan one scenario")
+    p = sub.add_parser("plan", help="plan one scenario", description=__doc__,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", help="scenario JSON file, or - for stdin")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="astar",
-                   help="planner; all but astar run in Python (--engine applies to astar)")
-    p.add_argument("--engine", choices=("c", "python"), default="c")
-    p.add_argument("--spec", choices=sorted(SPECS), default="default")
+                   help="planner (default astar); all but astar run in Python (--engine applies to astar)")
+    p.add_argument("--engine", choices=("c", "python"), default="c",
+                   help="engine of A*: the generated C core (default) or the Python reference; bit-identical")
+    p.add_argument("--spec", choices=sorted(SPECS), default="default",
+                   help="planner spec, i.e. the size limits (default: default; see README 'Limits')")
     p.add_argument("--waypoints", action="store_true", help="print the turn points instead of JSON")
+    p.add_argument("--timings", action="store_true", help="add the wall-clock planning time (timings.plan_s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar, no warning lines on stderr")
     p.set_defaults(func=_plan)

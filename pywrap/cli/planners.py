@@ -1,14 +1,19 @@
 """`wxavoid train-dql` (thesis §4.12) and `wxavoid bench-planners` (§4.8, §4.9).
 
     wxavoid train-dql [--iterations 3000] [--seed 0] [--hidden 1000,500] [--plot OUT.png]
-                      [--out POLICY.npz] [--eval 500]
-    wxavoid bench-planners [--cases 10] [--solver trust-constr|slsqp] [--next-max 10]"""
+                      [--out POLICY.npz] [--eval 500] [--quiet]
+    wxavoid bench-planners [--cases 10] [--solver trust-constr|slsqp] [--next-max 10] [--quiet]
+
+Both show a progress bar on stderr when it is a terminal (not with --quiet)."""
 
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from typing import Any
+
+from pywrap.cli.progress import bar, enabled, ticking
 
 
 def _hidden(text: str) -> tuple[int, ...]:
@@ -35,6 +40,14 @@ def turned_positive(mean_reward: list[float], window: int = 10) -> int | None:
         else:
             first = None
     return first
+
+
+def log_rows(n: int, rows: int = 10) -> list[int]:
+    """About `rows` evenly spaced log indices, the last one included, none twice."""
+    if n <= 0:
+        return []
+    k = max(1, n // rows)
+    return sorted(set(range(0, n, k)) | {n - 1})
 
 
 def plot_training(log: Any, path: str, title: str) -> None:
@@ -68,12 +81,12 @@ def _train_dql(a: argparse.Namespace) -> int:
     print(f"DQL (§4.12): {cfg.n * cfg.n} nodes, {cfg.n_cols} columns ({cfg.n_cols * cfg.n} inputs), network {sizes}, "
           f"{cfg.iterations} iterations, seed {cfg.seed}, obstacle test {cfg.obstacle_test}")
     t0 = time.perf_counter()
-    policy, log = dql.train(cfg)
+    with bar("training", total=cfg.iterations, show=enabled(a.quiet), unit="iteration") as b:
+        policy, log = dql.train(cfg, progress=lambda it, _log: b.update(it - b.n))
     dt = time.perf_counter() - t0
     print(f"trained in {dt:.1f} s, {log.moves[-1] if log.moves else 0} moves")
-    k = max(1, len(log.moves) // 10)
     print("   moves   mean batch Q   batch error   mean reward/move")
-    for i in list(range(0, len(log.moves), k)) + ([len(log.moves) - 1] if log.moves else []):
+    for i in log_rows(len(log.moves)):
         print(f"{log.moves[i]:8d}   {log.batch_q[i]:12.2f}   {log.batch_error[i]:11.2f}   {log.mean_reward[i]:16.2f}")
     tail = log.mean_reward[-10:]
     at = turned_positive(log.mean_reward)
@@ -97,28 +110,43 @@ def _train_dql(a: argparse.Namespace) -> int:
 
 
 def _bench(a: argparse.Namespace) -> int:
+    """bench_planners.run with a counter of planning problems and timed calls; provenance in its JSON."""
     from pywrap.cli import bench_planners
 
-    return bench_planners.run(a)
+    with bar("bench-planners", show=enabled(a.quiet), unit="step") as b, \
+            ticking(bench_planners, "problem", b), ticking(bench_planners, "best_time", b):
+        code = bench_planners.run(a)
+    if a.json:
+        from pywrap.api import provenance
+
+        with open(a.json) as fh:
+            out = json.load(fh)
+        out["provenance"] = provenance("default", "python", "astar") | {"algorithm": "astar,rrt-astar,nlp"}
+        with open(a.json, "w") as fh:
+            json.dump(out, fh, indent=1)
+    return code
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add `train-dql` and `bench-planners`."""
     t = sub.add_parser("train-dql", help="train the DQL agent (thesis §4.12) and report its success rate")
-    t.add_argument("--iterations", type=int, default=3000)
-    t.add_argument("--seed", type=int, default=0)
+    t.add_argument("--iterations", type=int, default=3000, help="training iterations (default 3000, the thesis's)")
+    t.add_argument("--seed", type=int, default=0, help="seed of the scenarios and of the network (default 0)")
     t.add_argument("--hidden", type=_hidden, default=(1000, 500), help="hidden layer sizes (default 1000,500)")
     t.add_argument("--n", type=int, default=7, help="grid side (default 7: 49 nodes)")
     t.add_argument("--cols", type=int, default=4, help="state columns (default 4)")
-    t.add_argument("--obstacle-test", choices=("node", "segment"), default="node")
+    t.add_argument("--obstacle-test", choices=("node", "segment"), default="node",
+                   help="weather test of a move in training: its end node (default, the thesis's) or the segment")
     t.add_argument("--plot", metavar="OUT.png", help="plot mean batch Q, batch error and mean reward")
     t.add_argument("--out", metavar="POLICY.npz", help="save the trained policy")
     t.add_argument("--eval", type=int, default=500, metavar="N", help="held-out scenarios to measure (0: none)")
-    t.add_argument("--eval-seed", type=int, default=10_000)
+    t.add_argument("--eval-seed", type=int, default=10_000, help="seed of the held-out scenarios (default 10000)")
+    t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(func=_train_dql)
 
     from pywrap.cli import bench_planners
 
     b = sub.add_parser("bench-planners", help="time A*, RRT-A* and NLP end to end (thesis §4.8, §4.9)")
     bench_planners.add_arguments(b)
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.set_defaults(func=_bench)

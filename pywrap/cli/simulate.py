@@ -4,46 +4,29 @@
                      [--forecast on|off] [--intent N] [--plot OUT.png] [--json OUT.json]
 
 Prints the run's metrics; --json writes them all (intent log, entries, flown
-waypoints), --plot the picture. Bad input: one line on stderr, exit status 2."""
+waypoints, the trajectory, warnings, provenance; wall-clock times only with
+--timings), --plot the picture. A plan scenario (no weather, weather_xml or sim)
+is flown with its first weather set as static weather, with a warning. Bad
+input: one line on stderr, exit status 2."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
-from spec.planners.registry import ALGORITHMS
+from pywrap.cli.progress import bar, finish, print_error, print_warnings
 from spec.core.errors import WxaError
+from spec.planners.registry import ALGORITHMS
+from spec.sim.scenario import SimScenario
 from spec.sim.sensors import SENSORS
 
-LONG_RUN_STEPS = 400     # a progress bar is shown for runs longer than this
+LONG_RUN_STEPS = 400     # by default, a progress bar is shown for runs longer than this (on a terminal)
 
 
-class ProgressBar:
-    """A one-line bar on stderr, redrawn at most every 0.1 s."""
-
-    def __init__(self, stream: Any = sys.stderr, width: int = 40) -> None:
-        self.stream, self.width, self.last = stream, width, 0.0
-
-    def __call__(self, frac: float) -> None:
-        now = time.monotonic()
-        if now - self.last < 0.1 and frac < 1.0:
-            return
-        self.last = now
-        n = int(round(frac * self.width))
-        self.stream.write(f"\rsimulating [{'#' * n}{'.' * (self.width - n)}] {100.0 * frac:5.1f}%")
-        self.stream.flush()
-
-    def close(self) -> None:
-        self.stream.write("\n")
-        self.stream.flush()
-
-
-def _report(s: dict[str, Any]) -> str:
-    pt = s["plan_time_s"]
+def _report(s: dict[str, Any], timings: bool) -> str:
     lines = [
         f"status           {s['status']}  (engine {s['engine']}, sensor {s['sensor']}, "
         f"forecast {'on' if s['forecast'] else 'off'}, N_intent {s['n_intent']}, T = {s['step_s']:.1f} s)",
@@ -55,7 +38,9 @@ def _report(s: dict[str, Any]) -> str:
         f"path             {s['path_length_m'] / 1000.0:.1f} km = {s['path_ratio']:.4f} × direct "
         f"({s['direct_leg_m'] / 1000.0:.1f} km), {s['heading_changes']} heading changes, "
         f"track within {s['max_track_error_m'] / 1000.0:.2f} km of the plan",
-        f"planning         {s['plans']} calls, mean {pt['mean'] * 1000.0:.2f} ms, max {pt['max'] * 1000.0:.2f} ms",
+        f"planning         {s['plans']} calls" + (
+            f", mean {s['plan_time_s']['mean'] * 1000.0:.2f} ms, max {s['plan_time_s']['max'] * 1000.0:.2f} ms"
+            if timings else ""),
     ]
     ahead = [e["reported_ahead_s"] for e in s["intent"] if e["frozen_at_s"] > 0.0]
     if ahead:
@@ -66,39 +51,48 @@ def _report(s: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _simulate(a: argparse.Namespace) -> int:
-    from pywrap import simulate
+def _show_bar(a: argparse.Namespace, scn: SimScenario) -> bool:
+    """--progress/--no-progress win; --quiet or a non-terminal stderr: none; else on long runs."""
     from spec.sim.loop import default_step, leg_grid
-    from spec.sim.scenario import load_sim_scenario
+
+    if a.progress is not None or a.quiet or not sys.stderr.isatty():
+        return bool(a.progress)
+    grid = leg_grid(scn)
+    step = scn.config.step_s or default_step(grid, scn.speed_mps)
+    return grid["spacing_m"] * (grid["n"] - 1) / (scn.speed_mps * step) > LONG_RUN_STEPS
+
+
+def _fly(a: argparse.Namespace) -> Any:
+    """Load, configure and fly the scenario (with its progress bar); the SimResult."""
+    from pywrap.api import load_sim, simulate
+
+    scn, warns = load_sim(a.scenario)
+    scn = scn.with_config(sensor=a.sensor, n_intent=a.intent, step_s=a.step, gain_k=a.gain,
+                          forecast=None if a.forecast is None else a.forecast == "on")
+    with bar("simulating", total=100.0, show=_show_bar(a, scn), unit="%") as b:
+        def progress(frac: float) -> None:
+            b.update(100.0 * frac - b.n)
+
+        res = simulate(scn, engine=a.engine, progress=progress, algorithm=a.algorithm)
+        finish(b)
+    res.summary["warnings"] = warns
+    return res
+
+
+def _simulate(a: argparse.Namespace) -> int:
+    from pywrap.api import simulation_json
 
     try:
-        scn = load_sim_scenario(a.scenario)
-        scn = scn.with_config(sensor=a.sensor, n_intent=a.intent, step_s=a.step, gain_k=a.gain,
-                              forecast=None if a.forecast is None else a.forecast == "on")
-        bar = None
-        if a.progress or (a.progress is None and sys.stderr.isatty()):
-            grid = leg_grid(scn)
-            step = scn.config.step_s or default_step(grid, scn.speed_mps)
-            est = grid["spacing_m"] * (grid["n"] - 1) / (scn.speed_mps * step)
-            if a.progress or est > LONG_RUN_STEPS:
-                bar = ProgressBar()
-        res = simulate(scn, engine=a.engine, progress=bar, algorithm=a.algorithm)
-        if bar is not None:
-            bar(1.0)
-            bar.close()
-    except OSError as exc:
-        print(f"wxavoid: {a.scenario}: {exc.strerror}", file=sys.stderr)
-        return 2
+        res = _fly(a)
     except WxaError as exc:
-        print(f"wxavoid: {exc.code}: {exc}", file=sys.stderr)
-        return 2
+        return print_error(exc.code, str(exc), as_json=False)
     except ValueError as exc:
-        print(f"wxavoid: bad_scenario: {exc}", file=sys.stderr)
-        return 2
-    print(_report(res.summary))
+        return print_error("bad_scenario", str(exc), as_json=False)
+    print_warnings(res.summary["warnings"], a.quiet)
+    print(_report(res.summary, a.timings))
     if a.json:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.json).write_text(json.dumps(res.summary, indent=1) + "\n")
+        Path(a.json).write_text(json.dumps(simulation_json(res, timings=a.timings), indent=1) + "\n")
         print(f"metrics          {a.json}")
     if a.plot:
         from spec.sim.plot import plot_run
@@ -109,17 +103,23 @@ def _simulate(a: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `simulate` subcommand."""
-    p = sub.add_parser("simulate", help="fly a scenario in closed loop and report metrics")
-    p.add_argument("scenario", help="simulate scenario JSON file")
+    p = sub.add_parser("simulate", help="fly a scenario in closed loop and report metrics", description=__doc__,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scenario", help="simulate scenario JSON file (examples/sim_*.json)")
     p.add_argument("--engine", choices=("c", "python"), default="c", help="engine of A* (and of the forecast)")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="astar", help="planner (non-A* planners are Python only)")
     p.add_argument("--sensor", choices=SENSORS, default=None, help="weather source (default: the scenario's sim.sensor)")
-    p.add_argument("--forecast", choices=("on", "off"), default=None)
+    p.add_argument("--forecast", choices=("on", "off"), default=None,
+                   help="plan on forecasts of the moving cells (default: the scenario's sim.forecast)")
     p.add_argument("--intent", type=int, default=None, metavar="N", help="N_intent frozen waypoints")
     p.add_argument("--step", type=float, default=None, metavar="T", help="guidance step, s")
     p.add_argument("--gain", type=float, default=None, metavar="K", help="pure-pursuit gain K > 2")
-    p.add_argument("--plot", default=None, metavar="OUT.png")
-    p.add_argument("--json", default=None, metavar="OUT.json")
+    p.add_argument("--plot", default=None, metavar="OUT.png", help="draw the run")
+    p.add_argument("--json", default=None, metavar="OUT.json",
+                   help="write the metrics, trajectory, intent log and provenance as JSON")
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                    help="progress bar on stderr (default: on long runs, when stderr is a terminal)")
+    p.add_argument("--timings", action="store_true",
+                   help="report and write the wall-clock planning times (plan_time_s); off: deterministic output")
+    p.add_argument("--quiet", action="store_true", help="no progress bar, no warning lines on stderr")
     p.set_defaults(func=_simulate)

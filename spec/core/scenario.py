@@ -3,7 +3,11 @@
 Values (finiteness, ranges, counts against the spec, cell shapes) are checked
 by the planners themselves, in WXA-REQ-026 order, so that the Python reference
 and the C core are judged on the same raw input. Structural problems raise
-WxaError("bad_scenario", field, ...)."""
+WxaError("bad_scenario", field, ...).
+
+Besides JSON's lists and numbers, points and coordinate lists may be tuples or
+numpy arrays (numpy scalars count as numbers), and a cell may be given as a
+(k, 2) array (or list of pairs) of [x, y] vertices instead of an object."""
 
 from __future__ import annotations
 
@@ -39,25 +43,45 @@ def bad(fld: str, detail: str) -> WxaError:
 
 
 def number(fld: str, v: Any) -> float:
-    """A JSON number (not a bool) as float; finiteness and ranges are the validator's (WXA-REQ-002)."""
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
+    """A JSON number (not a bool; numpy integer and real scalars count) as float; finiteness and
+    ranges are the validator's (WXA-REQ-002)."""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer, np.floating)):
         raise bad(fld, f"must be a number, got {type(v).__name__}")
     return float(v)
 
 
+def _seq(v: Any) -> list[Any] | None:
+    """A list, tuple or 1-D numpy array as a list; anything else None."""
+    if isinstance(v, np.ndarray):
+        return list(v) if v.ndim == 1 else None
+    return list(v) if isinstance(v, (list, tuple)) else None
+
+
 def point(fld: str, v: Any) -> tuple[float, float]:
-    """A pair [x, y] of numbers."""
-    if not isinstance(v, (list, tuple)) or len(v) != 2:
-        raise bad(fld, "must be a pair [x, y] ([lon, lat] in degrees, or metres with frame local_m)")
-    return (number(f"{fld}[0]", v[0]), number(f"{fld}[1]", v[1]))
+    """A pair [x, y] of numbers (list, tuple or numpy array of 2)."""
+    pair = _seq(v)
+    if pair is None or len(pair) != 2:
+        raise bad(fld, "must be a pair [x, y] ([lon, lat] in degrees, or metres with frame local_m), "
+                       f"got {type(v).__name__}" + (f" of length {len(pair)}" if pair is not None else ""))
+    return (number(f"{fld}[0]", pair[0]), number(f"{fld}[1]", pair[1]))
+
+
+def _vertex_rows(fld: str, v: Any, keys: tuple[str, str]) -> dict[str, list[Any]]:
+    """A cell given as (k, 2) vertices -> {keys[0]: xs, keys[1]: ys}."""
+    rows = np.asarray(v, dtype=object) if isinstance(v, (list, tuple)) else v
+    if not isinstance(rows, np.ndarray) or rows.ndim != 2 or rows.shape[1] != 2:
+        raise bad(fld, f"must be an object with exactly the keys {list(keys)}, or a (k, 2) array of [x, y] vertices")
+    return {keys[0]: list(rows[:, 0]), keys[1]: list(rows[:, 1])}
 
 
 def _cell(fld: str, v: Any, keys: tuple[str, str]) -> np.ndarray:
-    if not isinstance(v, dict) or set(v) != set(keys):
-        raise bad(fld, f"must be an object with exactly the keys {list(keys)}")
-    xs, ys = v[keys[0]], v[keys[1]]
-    if not isinstance(xs, list) or not isinstance(ys, list) or len(xs) != len(ys):
-        raise bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists of equal length")
+    if not isinstance(v, dict):
+        v = _vertex_rows(fld, v, keys)
+    if set(v) != set(keys):
+        raise bad(fld, f"must be an object with exactly the keys {list(keys)}, or a (k, 2) array of [x, y] vertices")
+    xs, ys = _seq(v[keys[0]]), _seq(v[keys[1]])
+    if xs is None or ys is None or len(xs) != len(ys):
+        raise bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists (or 1-D arrays) of equal length")
     pts = np.empty((len(xs), 2), dtype=np.float64)
     for i, (a, b) in enumerate(zip(xs, ys)):
         pts[i, 0] = number(f"{fld}.{keys[0]}[{i}]", a)
@@ -68,7 +92,7 @@ def _cell(fld: str, v: Any, keys: tuple[str, str]) -> np.ndarray:
 def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
     """Check the scenario's structure and types; return a Scenario."""
     if not isinstance(doc, dict):
-        raise bad("scenario", "must be a JSON object")
+        raise bad("scenario", f"must be a JSON object (a dict), got {type(doc).__name__}")
     unknown = set(doc) - _KNOWN_KEYS
     if unknown:
         raise bad(sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_KNOWN_KEYS))})")
@@ -79,12 +103,12 @@ def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
     if frame not in FRAMES:
         raise bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")
     keys = ("lon", "lat") if frame == "geo" else ("x", "y")
-    fc = doc["forecasts"]
-    if not isinstance(fc, list):
-        raise bad("forecasts", "must be a list of weather sets")
+    fc = doc["forecasts"] if isinstance(doc["forecasts"], (list, tuple)) else None
+    if fc is None:
+        raise bad("forecasts", "must be a list of weather sets (each a list of cells)")
     sets = []
     for k, ws in enumerate(fc):
-        if not isinstance(ws, list):
+        if not isinstance(ws, (list, tuple)):
             raise bad(f"forecasts[{k}]", "must be a list of cells")
         sets.append(tuple(_cell(f"forecasts[{k}][{c}]", cell, keys) for c, cell in enumerate(ws)))
     params = spec.defaults()
