@@ -138,20 +138,21 @@ def _swap(pt: tuple[float, float] | None) -> tuple[float, float] | None:
 
 
 def _swap_warnings(scn: Scenario, spec: str) -> list[dict[str, str]]:
-    """Lon/lat swaps that would bring leg and cells together."""
-    out = []
+    """One warning when swapping lon and lat of the leg's points, or of the cells, brings leg and cells
+    together (both do when everything is swapped alike: the warning then names both)."""
     legs = replace(scn, source=_swap(scn.source), target=_swap(scn.target),
                    active=_swap(scn.active), previous=_swap(scn.previous))
-    if all(abs(v) <= 90.0 for v in scn.source + scn.target) and _cells_near_leg(legs, spec):
-        out.append(_warning("swapped_coordinates", "source", (
-            f"source {list(scn.source)} and target {list(scn.target)} look like [lat, lon]: swapped, the leg "
-            "passes the cells; points are [lon, lat] degrees")))
+    leg_swapped = all(abs(v) <= 90.0 for v in scn.source + scn.target) and bool(_cells_near_leg(legs, spec))
     cells = replace(scn, forecasts=tuple(tuple(np.ascontiguousarray(r[:, ::-1]) for r in ws) for ws in scn.forecasts))
-    if _cells_near_leg(cells, spec):
-        out.append(_warning("swapped_coordinates", "forecasts", (
-            "the cells look like lon/lat swapped: swapped, they lie on the leg; cells are {\"lon\": [...], "
-            "\"lat\": [...]}")))
-    return out
+    cells_swapped = bool(_cells_near_leg(cells, spec))
+    if not (leg_swapped or cells_swapped):
+        return []
+    what = [f"source {list(scn.source)} and target {list(scn.target)}"] if leg_swapped else []
+    what += ["the cells' lon and lat"] if cells_swapped else []
+    fld = "source" if not cells_swapped else ("forecasts" if not leg_swapped else "source, forecasts")
+    return [_warning("swapped_coordinates", fld, (
+        f"coordinates look swapped: with {' or '.join(what)} swapped, the leg passes the cells; points are "
+        '[lon, lat] degrees and cells {"lon": [...], "lat": [...]}'))]
 
 
 def _area_warnings(p: Problem) -> list[dict[str, str]]:
