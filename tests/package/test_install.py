@@ -1,0 +1,106 @@
+"""Issue 14, build: `pip install` of an sdist / wheel gives a working package with both engines,
+declared dependencies and the generated C inside; planned from another directory in a fresh venv."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+import sysconfig
+import tarfile
+import tomllib
+import zipfile
+from pathlib import Path
+
+import pytest
+from packaging.requirements import Requirement
+
+ROOT = Path(__file__).resolve().parents[2]
+RUNTIME = {"numpy", "cffi", "jinja2", "scipy", "threadpoolctl", "matplotlib", "tqdm"}
+
+
+def _pins() -> dict[str, str]:
+    pins = {}
+    for line in (ROOT / "requirements.txt").read_text().splitlines():
+        if "==" in line and not line.startswith("#"):
+            name, ver = line.split("==")
+            pins[name.strip().lower()] = ver.strip()
+    return pins
+
+
+def test_declared_dependencies_admit_the_pinned_versions() -> None:
+    proj = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    pins = _pins()
+    runtime = [Requirement(r) for r in proj["dependencies"]]
+    test = [Requirement(r) for r in proj["optional-dependencies"]["test"]]
+    assert {r.name.lower() for r in runtime} == RUNTIME
+    assert {"pytest", "hypothesis"} <= {r.name.lower() for r in test}
+    assert not {r.name.lower() for r in test} & RUNTIME
+    for r in runtime + test:
+        assert r.specifier.contains(pins[r.name.lower()]), f"{r} excludes the pinned {pins[r.name.lower()]}"
+
+
+@pytest.fixture(scope="module")
+def dist(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """An sdist built from the tree, then a wheel built from that sdist (as `python -m build` does)."""
+    out = tmp_path_factory.mktemp("dist")
+    code = f"from setuptools import build_meta as b; print(b.build_sdist({str(out)!r}))"
+    name = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True,
+                          text=True).stdout.split()[-1]
+    sdist = out / name
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w", str(out),
+                    str(sdist)], check=True, capture_output=True, text=True)
+    return {"sdist": sdist, "wheel": next(out.glob("wxavoid-*.whl"))}
+
+
+def test_sdist_carries_the_generated_c_and_its_flags(dist: dict[str, Path]) -> None:
+    with tarfile.open(dist["sdist"]) as tf:
+        names = {n.split("/", 1)[1] for n in tf.getnames() if "/" in n}
+    for spec in ("default", "small"):
+        for f in ("wxa_planner.c", "wxa_planner.h", "wxa_config.h", "wxa_cdef.h"):
+            assert f"c_core/generated/{spec}/{f}" in names
+    assert {"c_core/flags.mk", "setup.py", "pywrap/ffi_build.py", "wxavoid/py.typed"} <= names
+
+
+def test_wheel_holds_both_engines_and_declares_dependencies(dist: dict[str, Path]) -> None:
+    with zipfile.ZipFile(dist["wheel"]) as zf:
+        names = zf.namelist()
+        meta = zf.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
+    for spec in ("default", "small"):
+        assert any(re.fullmatch(rf"pywrap/_wxa_{spec}\..*so", n) for n in names), spec
+    assert {"wxavoid/__init__.py", "wxavoid/py.typed", "pywrap/py.typed", "spec/planners/data/dql_policy_n7.npz",
+            "codegen/templates/planner/search.c.j2"} <= set(names)
+    required = {Requirement(m.group(1)).name for m in re.finditer(r"^Requires-Dist: (.*)$", meta, re.M)
+                if "extra ==" not in m.group(1)}
+    assert required == RUNTIME
+
+
+def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
+        dist: dict[str, Path], tmp_path: Path) -> None:
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
+    py = venv / "bin" / "python"
+    subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", "--no-deps", "--no-index",
+                    str(dist["wheel"])], check=True, capture_output=True, text=True)
+    # The dependencies come from this venv's site-packages (offline), added after the install.
+    site = Path(subprocess.run([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+                               check=True, capture_output=True, text=True).stdout.strip())
+    (site / "_deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    work = tmp_path / "elsewhere"
+    work.mkdir()
+    scenario = work / "leg.json"
+    scenario.write_text((ROOT / "examples" / "thesis_4_11.json").read_text())
+    code = ("import json, wxavoid, pywrap._wxa_default as m, pywrap._wxa_small as s; "
+            "c = wxavoid.plan('leg.json'); p = wxavoid.plan('leg.json', engine='python'); "
+            "print(json.dumps([wxavoid.__file__, m.__file__, s.__file__, c == p, c['provenance'] if 'provenance' in c "
+            "else wxavoid.provenance(), wxavoid.__version__, c['waypoints']]))")
+    out = json.loads(subprocess.run([str(py), "-c", code], cwd=work, check=True, capture_output=True,
+                                    text=True).stdout)
+    assert all(str(venv) in f for f in out[:3]), out[:3]
+    assert out[3] is True                                  # C engine of the wheel == Python reference, bit for bit
+    assert out[5] == tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"]
+    assert len(out[6]) > 2                                 # planned around the cell
+    cli = subprocess.run([str(venv / "bin" / "wxavoid"), "plan", "leg.json"], cwd=work, check=True,
+                         capture_output=True, text=True)
+    assert json.loads(cli.stdout)["provenance"]["engine"] == "c"
