@@ -148,5 +148,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
     b = sub.add_parser("bench-planners", help="time A*, RRT-A* and NLP end to end (thesis §4.8, §4.9)")
     bench_planners.add_arguments(b)
+    for act in b._actions:
+        if "--solver" in act.option_strings and not act.help:
+            act.help = "scipy.optimize method of the NLP's node solves (default trust-constr)"
     b.add_argument("--quiet", action="store_true", help="no progress bar")
     b.set_defaults(func=_bench)

@@ -1,0 +1,139 @@
+"""Issue 14, CLI: provenance and deterministic JSON, --version, --timings, the simulate trajectory,
+errors for a missing file, a closed pipe, train-dql's log, option help, progress bars, plan files
+given to simulate."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pywrap.cli import main, parser
+from pywrap.cli.planners import log_rows
+from spec.core.params import SPECS
+
+ROOT = Path(__file__).resolve().parents[2]
+THESIS = str(ROOT / "examples" / "thesis_4_11.json")
+SIM = str(ROOT / "examples" / "sim_4_11.json")
+LOCAL = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, 120000.0], "forecasts": [[
+    {"x": [-8000.0, 9000.0, 9000.0, -8000.0], "y": [50000.0, 50000.0, 70000.0, 70000.0]}]]}
+
+
+def _run(argv: list[str], capsys: pytest.CaptureFixture) -> tuple[int, str, str]:
+    code = main(argv)
+    io = capsys.readouterr()
+    return code, io.out, io.err
+
+
+def test_plan_json_has_provenance_and_is_the_same_bytes_every_run(capsys: pytest.CaptureFixture) -> None:
+    runs = [_run(["plan", THESIS, "--engine", e], capsys) for e in ("c", "c", "python")]
+    assert runs[0] == runs[1]
+    res = json.loads(runs[0][1])
+    assert res["provenance"] == {"package": "wxavoid", "version": res["provenance"]["version"], "spec": "default",
+                                 "spec_digest": SPECS["default"].digest(), "engine": "c", "algorithm": "astar"}
+    assert "timings" not in res
+    other = json.loads(runs[2][1])
+    assert other["provenance"]["engine"] == "python"
+    assert {k: v for k, v in other.items() if k != "provenance"} == {k: v for k, v in res.items() if k != "provenance"}
+    code, out, _ = _run(["plan", THESIS, "--timings"], capsys)
+    assert json.loads(out)["timings"]["plan_s"] > 0.0
+
+
+def test_version_names_package_version_and_spec_digests(capsys: pytest.CaptureFixture) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main(["--version"])
+    out = capsys.readouterr().out
+    import wxavoid
+
+    assert exc.value.code == 0 and out.startswith(f"wxavoid {wxavoid.__version__} ")
+    assert all(spec.digest() in out for spec in SPECS.values())
+
+
+def test_simulate_json_is_deterministic_and_has_the_trajectory(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    a, b, t = tmp_path / "a.json", tmp_path / "b.json", tmp_path / "t.json"
+    for out, extra in ((a, []), (b, []), (t, ["--timings"])):
+        code, text, _ = _run(["simulate", SIM, "--json", str(out)] + extra, capsys)
+        assert code == 0
+    assert a.read_bytes() == b.read_bytes()
+    s, st = json.loads(a.read_text()), json.loads(t.read_text())
+    assert "plan_time_s" not in s and len(st["plan_time_s"]["per_call"]) == s["plans"]
+    tr = s["trajectory"]
+    assert len(tr["t_s"]) == len(tr["at"]) == len(tr["heading_deg"]) > 10
+    assert tr["at"][0] == pytest.approx([9.2, 47.5]) and tr["t_s"][-1] == s["flight_time_s"]
+    assert all(0.0 <= h < 360.0 for h in tr["heading_deg"])
+    assert s["provenance"]["engine"] == "c" and s["provenance"]["spec_digest"] == SPECS["default"].digest()
+    assert s["warnings"] == []
+
+
+def test_a_missing_file_prints_the_error_json(capsys: pytest.CaptureFixture) -> None:
+    code, out, err = _run(["plan", "/nonexistent/leg.json"], capsys)
+    assert code == 2 and json.loads(out)["status"] == "no_file" and "No such file" in err
+
+
+def test_a_closed_pipe_ends_quietly() -> None:
+    proc = subprocess.Popen([sys.executable, "-m", "pywrap", "plan", THESIS, "--waypoints"], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()                                  # the reader is gone before the first line
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 141 and "Traceback" not in err and "BrokenPipeError" not in err
+
+
+@pytest.mark.parametrize("n", [0, 1, 9, 10, 11, 50, 51, 3000])
+def test_train_dql_prints_each_log_row_once(n: int) -> None:
+    rows = log_rows(n)
+    assert rows == sorted(set(rows)) and (not n or rows[-1] == n - 1) and len(rows) <= 11
+
+
+def _options(name: str) -> dict[str, argparse.Action]:
+    sub = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return {opt: act for act in sub.choices[name]._actions for opt in act.option_strings}
+
+
+@pytest.mark.parametrize("cmd", ["plan", "simulate", "train-dql", "bench-planners"])
+def test_every_option_has_help(cmd: str) -> None:
+    missing = [o for o, act in _options(cmd).items() if not act.help and o not in ("-h", "--help")]
+    assert missing == []
+    assert "--quiet" in _options(cmd)
+
+
+def test_simulate_warns_about_a_plan_file(capsys: pytest.CaptureFixture) -> None:
+    code, out, err = _run(["simulate", THESIS], capsys)
+    assert code == 0 and "warning: plan_scenario" in err and "static" in err
+
+
+def test_simulate_bar_is_tqdm_and_off_unless_asked(capsys: pytest.CaptureFixture) -> None:
+    code, _, err = _run(["simulate", SIM, "--progress"], capsys)
+    assert code == 0 and "simulating [" in err and "100.0%" in err and "#" * 40 in err
+    code, _, err = _run(["simulate", SIM], capsys)           # stderr is not a terminal here
+    assert code == 0 and "simulating" not in err
+
+
+def test_nlp_plan_shows_a_counter_of_node_solves(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    import pywrap.cli.plan as cli_plan
+    from spec.planners import nlp
+
+    f = tmp_path / "leg.json"
+    f.write_text(json.dumps(LOCAL))
+    original = nlp.solve_node
+    monkeypatch.setattr(cli_plan, "enabled", lambda quiet: not quiet)
+    code, out, err = _run(["plan", str(f), "--algorithm", "nlp"], capsys)
+    assert code == 0 and "nlp: node solves" in err and json.loads(out)["provenance"]["algorithm"] == "nlp"
+    assert nlp.solve_node is original                       # the counter is removed afterwards
+    code, out, err = _run(["plan", str(f), "--algorithm", "nlp", "--quiet"], capsys)
+    assert code == 0 and err == ""
+
+
+def test_train_dql_shows_a_bar_over_its_iterations(capsys: pytest.CaptureFixture,
+                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    import pywrap.cli.planners as cli_planners
+
+    monkeypatch.setattr(cli_planners, "enabled", lambda quiet: not quiet)
+    code, out, err = _run(["train-dql", "--iterations", "20", "--hidden", "8", "--eval", "0"], capsys)
+    assert code == 0 and "training [" in err and "100.0%" not in out
+    rows = [ln for ln in out.splitlines() if ln[:8].strip().isdigit()]
+    assert len(rows) == len(set(rows))
