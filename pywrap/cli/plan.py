@@ -16,7 +16,7 @@ import sys
 import time
 from typing import Any
 
-from pywrap.cli.progress import bar, enabled, print_error, print_warnings, ticking
+from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings, ticking
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
 
@@ -42,7 +42,9 @@ def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
     from spec.planners import nlp
 
     with bar("nlp: node solves", show=enabled(a.quiet), unit="solve") as b, ticking(nlp, "solve_node", b):
-        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+        res = pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+        finish(b)
+    return res
 
 
 def _print_waypoints(res: dict[str, Any], frame: str) -> None:

@@ -13,7 +13,7 @@ import json
 import time
 from typing import Any
 
-from pywrap.cli.progress import bar, enabled, ticking
+from pywrap.cli.progress import bar, enabled, finish, ticking
 
 
 def _hidden(text: str) -> tuple[int, ...]:
@@ -83,6 +83,7 @@ def _train_dql(a: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     with bar("training", total=cfg.iterations, show=enabled(a.quiet), unit="iteration") as b:
         policy, log = dql.train(cfg, progress=lambda it, _log: b.update(it - b.n))
+        finish(b)
     dt = time.perf_counter() - t0
     print(f"trained in {dt:.1f} s, {log.moves[-1] if log.moves else 0} moves")
     print("   moves   mean batch Q   batch error   mean reward/move")
@@ -116,6 +117,7 @@ def _bench(a: argparse.Namespace) -> int:
     with bar("bench-planners", show=enabled(a.quiet), unit="step") as b, \
             ticking(bench_planners, "problem", b), ticking(bench_planners, "best_time", b):
         code = bench_planners.run(a)
+        finish(b)
     if a.json:
         from pywrap.api import provenance
 

@@ -137,3 +137,23 @@ def test_train_dql_shows_a_bar_over_its_iterations(capsys: pytest.CaptureFixture
     assert code == 0 and "training [" in err and "100.0%" not in out
     rows = [ln for ln in out.splitlines() if ln[:8].strip().isdigit()]
     assert len(rows) == len(set(rows))
+
+
+def test_bench_planners_counts_its_steps_and_writes_provenance(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                                                monkeypatch: pytest.MonkeyPatch) -> None:
+    import pywrap.cli.planners as cli_planners
+    from pywrap.cli import bench_planners
+
+    def fake_run(a: argparse.Namespace) -> int:             # the real one takes minutes
+        bench_planners.problem(LOCAL)
+        bench_planners.best_time(lambda: None, 1)
+        Path(a.json).write_text(json.dumps({"end_to_end": {}}))
+        return 0
+
+    monkeypatch.setattr(bench_planners, "run", fake_run)
+    monkeypatch.setattr(cli_planners, "enabled", lambda quiet: not quiet)
+    out = tmp_path / "bench.json"
+    code, _, err = _run(["bench-planners", "--json", str(out)], capsys)
+    assert code == 0 and "bench-planners: 2 step" in err
+    doc = json.loads(out.read_text())
+    assert doc["end_to_end"] == {} and doc["provenance"]["package"] == "wxavoid"

@@ -1,0 +1,5 @@
+import sys
+
+from pywrap.cli import main
+
+sys.exit(main())
