@@ -104,3 +104,14 @@ def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
     cli = subprocess.run([str(venv / "bin" / "wxavoid"), "plan", "leg.json"], cwd=work, check=True,
                          capture_output=True, text=True)
     assert json.loads(cli.stdout)["provenance"]["engine"] == "c"
+
+
+def test_install_build_compiles_with_the_makefiles_cflags_base() -> None:
+    from pywrap.ffi_build import flags_mk, install_ffi
+
+    make = subprocess.run(["make", "-s", "--no-print-directory", "print-CFLAGS_BASE"], cwd=ROOT, check=True,
+                          capture_output=True, text=True).stdout.split()
+    assert flags_mk("CFLAGS_BASE") == make and "-ffp-contract=off" in make
+    _, _, _, kwds = install_ffi("default")._assigned_source
+    assert kwds["extra_compile_args"] == make
+    assert [Path(s).name for s in kwds["sources"]] == ["wxa_planner.c"]
