@@ -65,3 +65,15 @@ def test_the_closing_vertex_counts_toward_max_vertices(engine: str, spec: str) -
         wxavoid.plan(_scenario(_polygon(m, closed=True)), engine=engine, spec=spec)
     assert exc.value.code == "too_many_vertices"
     assert "counts toward the vertex" in README.replace("**", "")
+
+
+def test_the_readme_python_api_example_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    import numpy as np
+
+    code = README.split("### Python API", 1)[1].split("```python", 1)[1].split("```", 1)[0]
+    sq = np.array([[0.0, 0.0], [5000.0, 0.0], [5000.0, 5000.0], [0.0, 5000.0]])
+    monkeypatch.chdir(ROOT)
+    scope = {"scan1": [sq], "scan2": [sq + 1000.0]}
+    exec(compile(code, "README.md", "exec"), scope)                       # noqa: S102 (our own README)
+    assert scope["res"]["provenance"]["engine"] == "c" and len(scope["sets"]) == 3
+    assert scope["doc"]["trajectory"]["t_s"] and len(scope["res"]["waypoints"]) > 2
