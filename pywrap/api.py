@@ -92,15 +92,17 @@ def _check_choice(fld: str, value: str, choices: Any) -> None:
 
 
 def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algorithm: str = "astar",
-         *, with_provenance: bool = False) -> dict[str, Any]:
+         *, with_provenance: bool = False, warnings: bool = True) -> dict[str, Any]:
     """Plan one scenario.
 
     `scenario`: the scenario JSON as a dict (points and coordinates may be lists,
     tuples or numpy arrays; a cell an object or a (k, 2) array) or a path to a
     JSON file. `engine` ("c" or "python") runs A*; the other algorithms of
     spec.planners.registry are Python only. Returns the result dict with a
-    `warnings` list (dicts with `code`, `field`, `message`); with_provenance adds
-    the `provenance` block. Bad input raises WxaError (a ValueError naming the field)."""
+    `warnings` list (dicts with `code`, `field`, `message`; warnings=False leaves
+    it out and saves the Python-side check, about 1 ms, when timing the C engine);
+    with_provenance adds the `provenance` block. Bad input raises WxaError (a
+    ValueError naming the field)."""
     _check_choice("engine", engine, ENGINES)
     _check_choice("spec", spec, SPECS)
     registry.planner(algorithm)                          # ValueError naming the algorithm
@@ -112,7 +114,8 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
         res = plan_problem(prepare(scn, SPECS[spec]))
     else:
         res = c_engine(spec).plan(scn)
-    res["warnings"] = warnings_of(scn, spec)
+    if warnings:
+        res["warnings"] = warnings_of(scn, spec)
     if with_provenance:
         res["provenance"] = provenance(spec, engine, algorithm)
     return res
@@ -122,15 +125,19 @@ def _warning(code: str, fld: str, message: str) -> dict[str, str]:
     return {"code": code, "field": fld, "message": message}
 
 
-def _cells_near_leg(scn: Scenario, spec: str) -> bool | None:
-    """Does any cell's box overlap the grid's extent? None when the scenario does not plan."""
-    try:
-        p = prepare(scn, SPECS[spec])
-    except WxaError:
-        return None
+def _near(p: Problem) -> bool:
+    """Does any cell's box overlap the grid's extent (the leg's square)?"""
     half, length = p.mid * p.d, (p.n - 1) * p.d
     return any(c.xmin <= half and c.xmax >= -half and c.ymin <= length and c.ymax >= 0.0
                for ws in p.forecasts for c in ws)
+
+
+def _cells_near_leg(scn: Scenario, spec: str) -> bool | None:
+    """_near for a scenario; None when it does not plan."""
+    try:
+        return _near(prepare(scn, SPECS[spec]))
+    except WxaError:
+        return None
 
 
 def _swap(pt: tuple[float, float] | None) -> tuple[float, float] | None:
@@ -183,7 +190,7 @@ def warnings_of(scn: Scenario, spec: str = "default") -> list[dict[str, str]]:
     coordinates, cells ignored by area, identical forecast sets. The same for every engine."""
     p = prepare(scn, SPECS[spec])
     out: list[dict[str, str]] = []
-    if any(p.forecasts) and not _cells_near_leg(scn, spec):
+    if any(p.forecasts) and not _near(p):
         out.append(_warning("leg_far_from_cells", "forecasts", (
             "no cell lies within the grid's extent (the leg's square, "
             f"{(p.n - 1) * p.d / 1000.0:.1f} km a side): the plan is the straight leg")))

@@ -94,3 +94,9 @@ def test_the_cli_prints_one_stderr_line_per_warning(tmp_path: Path, capsys: pyte
     assert len(lines) == 2 and "swapped_coordinates" in lines[1]
     assert main(["plan", str(f), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_warnings_can_be_left_out_for_timing() -> None:
+    d = _swap_leg(_doc())
+    res = wxavoid.plan(d, warnings=False)
+    assert "warnings" not in res and res["path"] == wxavoid.plan(d)["path"]
