@@ -72,6 +72,22 @@ def plot_training(log: Any, path: str, title: str) -> None:
     plt.close(fig)
 
 
+def _evaluate(dql: Any, policy: Any, cfg: Any, a: argparse.Namespace) -> list[str]:
+    """Held-out success of the policy and of a random agent, node and segment test (with a bar)."""
+    lines = []
+    with bar("held-out evaluation", total=4 * a.eval, show=enabled(a.quiet), unit="scenario") as b, \
+            ticking(dql, "problem_of", b):
+        for test in ("node", "segment"):
+            ev = dql.evaluate(policy, a.eval, a.eval_seed, test)
+            base = dql.random_policy_evaluation(cfg.n, a.eval, a.eval_seed, test, cfg.zeta_c)
+            lines.append(f"held-out ({a.eval} random single-cell scenarios, seed {a.eval_seed}, {test} test): "
+                         f"success {ev.success}/{ev.eligible} = {ev.success_rate:.3f} where A* avoids weather "
+                         f"(random agent {base.success_rate:.3f}); equal to A*'s cost {ev.astar_equal_cost}; "
+                         f"masked moves {ev.masked_moves}")
+        finish(b)
+    return lines
+
+
 def _train_dql(a: argparse.Namespace) -> int:
     from spec.planners import dql
 
@@ -100,13 +116,8 @@ def _train_dql(a: argparse.Namespace) -> int:
         policy.save(a.out)
         print(f"policy: {a.out}")
     if a.eval:
-        for test in ("node", "segment"):
-            ev = dql.evaluate(policy, a.eval, a.eval_seed, test)
-            base = dql.random_policy_evaluation(cfg.n, a.eval, a.eval_seed, test, cfg.zeta_c)
-            print(f"held-out ({a.eval} random single-cell scenarios, seed {a.eval_seed}, {test} test): "
-                  f"success {ev.success}/{ev.eligible} = {ev.success_rate:.3f} where A* avoids weather "
-                  f"(random agent {base.success_rate:.3f}); equal to A*'s cost {ev.astar_equal_cost}; "
-                  f"masked moves {ev.masked_moves}")
+        for line in _evaluate(dql, policy, cfg, a):
+            print(line)
     return 0
 
 

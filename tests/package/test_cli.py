@@ -157,3 +157,12 @@ def test_bench_planners_counts_its_steps_and_writes_provenance(tmp_path: Path, c
     assert code == 0 and "bench-planners: 2 step" in err
     doc = json.loads(out.read_text())
     assert doc["end_to_end"] == {} and doc["provenance"]["package"] == "wxavoid"
+
+
+def test_train_dql_evaluation_has_its_own_bar(capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch) -> None:
+    import pywrap.cli.planners as cli_planners
+
+    monkeypatch.setattr(cli_planners, "enabled", lambda quiet: not quiet)
+    code, out, err = _run(["train-dql", "--iterations", "5", "--hidden", "8", "--eval", "5"], capsys)
+    assert code == 0 and "held-out evaluation [" in err and "100.0%" in err
+    assert sum(ln.startswith("held-out (5 random") for ln in out.splitlines()) == 2
