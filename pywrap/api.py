@@ -140,15 +140,16 @@ def _cells_near_leg(scn: Scenario, spec: str) -> bool | None:
         return None
 
 
-def _swap(pt: tuple[float, float] | None) -> tuple[float, float] | None:
-    return None if pt is None else (pt[1], pt[0])
+def _swap(pt: tuple[float, float]) -> tuple[float, float]:
+    return (pt[1], pt[0])
 
 
 def _swap_warnings(scn: Scenario, spec: str) -> list[dict[str, str]]:
     """One warning when swapping lon and lat of the leg's points, or of the cells, brings leg and cells
     together (both do when everything is swapped alike: the warning then names both)."""
     legs = replace(scn, source=_swap(scn.source), target=_swap(scn.target),
-                   active=_swap(scn.active), previous=_swap(scn.previous))
+                   active=None if scn.active is None else _swap(scn.active),
+                   previous=None if scn.previous is None else _swap(scn.previous))
     leg_swapped = all(abs(v) <= 90.0 for v in scn.source + scn.target) and bool(_cells_near_leg(legs, spec))
     cells = replace(scn, forecasts=tuple(tuple(np.ascontiguousarray(r[:, ::-1]) for r in ws) for ws in scn.forecasts))
     cells_swapped = bool(_cells_near_leg(cells, spec))
@@ -243,7 +244,7 @@ def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm:
         return registry.plan(doc, algorithm, SPECS[name])
 
     def forecaster(*args: Any, **kw: Any) -> list[list[Any]]:
-        return forecast(*args, engine=engine, spec=name, **kw)
+        return forecast(*args, **{**kw, "engine": engine, "spec": name})
 
     res = simulate_loop(scn, planner, forecaster, progress, engine=engine, algorithm=algorithm)
     res.summary["warnings"] = warns
