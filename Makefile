@@ -27,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx install test-install spec-file test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx test-abi install test-install spec-file test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -171,6 +171,13 @@ test-py: all $(if $(HAVE_CLANG),wrap-clang)
 lint-imports: $(STAMP)
 	$(VENV)/bin/lint-imports --no-cache
 
+# ABI check (WXA-REQ-035): the small spec's headers against the default spec's library, under ASan + UBSan.
+test-abi: generate
+	mkdir -p $(BUILD)/abi
+	$(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/default -c c_core/generated/default/wxa_planner.c -o $(BUILD)/abi/default.o
+	$(CC) $(CORE_FLAGS) -Wall -Wextra -Werror $(SAN) -g -Ic_core/generated/small c_core/tests/test_abi.c $(BUILD)/abi/default.o \
+	  -o $(BUILD)/abi/test_abi -lm && $(BUILD)/abi/test_abi
+
 # The headers as C++11 and C++17 (CXX_WARN), linked against each spec's libwxa.a.
 CXX ?= g++
 test-cxx: libs
@@ -179,7 +186,7 @@ test-cxx: libs
 	    -o $(BUILD)/$$s/test_cxx_$$std -lm && $(BUILD)/$$s/test_cxx_$$std || exit 1; \
 	done; done
 
-test: check-generated lint-imports test-c test-cxx fms-example test-install test-py
+test: check-generated lint-imports test-c test-cxx test-abi fms-example test-install test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60

@@ -22,6 +22,7 @@ STATUS_NAMES: tuple[str, ...] = (
     "previous_invalid",
     "internal",
     "forecast_nonfinite",
+    "abi_mismatch",
 )
 
 STATUS_TEXT: dict[str, str] = {
@@ -42,6 +43,7 @@ STATUS_TEXT: dict[str, str] = {
     "previous_invalid": "previous waypoint within active_tol_m of active, or the radar rule was asked for without one",
     "internal": "internal consistency check failed (never expected)",
     "forecast_nonfinite": "a forecast velocity or vertex would be NaN or infinite (overflow from finite inputs)",
+    "abi_mismatch": "the caller was compiled against another spec's header or struct layout than this library",
 }
 
 STATUS_CODE: dict[str, int] = {name: i for i, name in enumerate(STATUS_NAMES)}

@@ -1,4 +1,4 @@
-/* generated from spec d9a459ae6de28ef3 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+ecc2ad4f — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -94,6 +94,13 @@ wxa_status_t wxa_params_default(wxa_params_t *params);
 wxa_status_t wxa_problem_init(wxa_problem_t *problem);
 wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy);
 wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat);
+wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
+                          uint32_t digest, size_t size_problem, size_t size_workspace, size_t size_result);
+wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
+                              const wxa_forecast_params_t *params, wxa_weather_t *out,
+                              uint32_t digest, size_t size_weather, size_t size_params);
+wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
+#define WXA_ABI_DIGEST ...
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
                           const wxa_forecast_params_t *params, wxa_weather_t *out);

@@ -1,4 +1,4 @@
-/* generated from spec d9a459ae6de28ef3 by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+ecc2ad4f — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -10,6 +10,7 @@
 #ifndef WXA_PLANNER_H
 #define WXA_PLANNER_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include "wxa_config.h"
 
@@ -38,6 +39,7 @@ typedef int32_t wxa_status_t;
 #define WXA_E_PREVIOUS_INVALID 14
 #define WXA_E_INTERNAL 15
 #define WXA_E_FORECAST_NONFINITE 16
+#define WXA_E_ABI_MISMATCH 17
 #else
 #define WXA_OK ((wxa_status_t)0)  /* plan computed */
 #define WXA_E_NULL_POINTER ((wxa_status_t)1)  /* a required pointer argument is NULL */
@@ -56,8 +58,9 @@ typedef int32_t wxa_status_t;
 #define WXA_E_PREVIOUS_INVALID ((wxa_status_t)14)  /* previous waypoint within active_tol_m of active, or the radar rule was asked for without one */
 #define WXA_E_INTERNAL ((wxa_status_t)15)  /* internal consistency check failed (never expected) */
 #define WXA_E_FORECAST_NONFINITE ((wxa_status_t)16)  /* a forecast velocity or vertex would be NaN or infinite (overflow from finite inputs) */
+#define WXA_E_ABI_MISMATCH ((wxa_status_t)17)  /* the caller was compiled against another spec's header or struct layout than this library */
 #endif
-#define WXA_STATUS_COUNT 17
+#define WXA_STATUS_COUNT 18
 
 /* Input frames of wxa_problem_t.frame. */
 #define WXA_FRAME_GEO 0u    /* x = longitude, y = latitude, degrees WGS84 */
@@ -241,6 +244,12 @@ typedef struct {
 #define WXA_STACK_BYTES_PARAMS_DEFAULT 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_STATUS_NAME 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_SPEC_DIGEST 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PLAN_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_FORECAST_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PROJECT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_UNPROJECT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PROBLEM_INIT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_STACK_BYTES_PARAMS_DEFAULT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 /* A* expansions per wxa_plan call: at most 3n^2 + 1 states are reachable (n <= WXA_MAX_GRID_SIDE). */
 #define WXA_MAX_EXPANDED 12676u  /* wxa-deviation: DEV-003 (budget constant) */
 
@@ -285,6 +294,33 @@ const char *wxa_status_name(wxa_status_t status);
 
 /** The spec digest this core was generated from. */
 const char *wxa_spec_digest(void);
+
+/* ---- ABI check (WXA-REQ-035) ----
+ * The entry points above are reached through the macros below, which pass what the caller was
+ * compiled with: the spec digest (its first 32 bits) and the sizes of the structs the call takes.
+ * A library built from another spec, or by a compiler with another layout, answers
+ * WXA_E_ABI_MISMATCH and touches nothing, instead of writing past the caller's storage. Define
+ * WXA_NO_ABI_CHECK before including this header to call the unchecked functions directly. */
+#define WXA_ABI_DIGEST 0x7654af80u  /* wxa-deviation: DEV-004 (ABI check macro) */
+wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params);
+wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
+wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
+                          uint32_t digest, size_t size_problem, size_t size_workspace, size_t size_result);
+wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
+                              const wxa_forecast_params_t *params, wxa_weather_t *out,
+                              uint32_t digest, size_t size_weather, size_t size_params);
+wxa_status_t wxa_project_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat,
+                             wxa_point_t *xy, uint32_t digest, size_t size_point);
+wxa_status_t wxa_unproject_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy,
+                               wxa_point_t *lonlat, uint32_t digest, size_t size_point);
+#ifndef WXA_NO_ABI_CHECK
+#define wxa_params_default(p) wxa_params_default_abi((p), WXA_ABI_DIGEST, sizeof(wxa_params_t))  /* wxa-deviation: DEV-004 */
+#define wxa_problem_init(p) wxa_problem_init_abi((p), WXA_ABI_DIGEST, sizeof(wxa_problem_t))  /* wxa-deviation: DEV-004 */
+#define wxa_plan(p, w, r) wxa_plan_abi((p), (w), (r), WXA_ABI_DIGEST, sizeof(wxa_problem_t), sizeof(wxa_workspace_t), sizeof(wxa_result_t))  /* wxa-deviation: DEV-004 */
+#define wxa_forecast(s1, s2, fp, out) wxa_forecast_abi((s1), (s2), (fp), (out), WXA_ABI_DIGEST, sizeof(wxa_weather_t), sizeof(wxa_forecast_params_t))  /* wxa-deviation: DEV-004 */
+#define wxa_project(s, t, p, o) wxa_project_abi((s), (t), (p), (o), WXA_ABI_DIGEST, sizeof(wxa_point_t))  /* wxa-deviation: DEV-004 */
+#define wxa_unproject(s, t, p, o) wxa_unproject_abi((s), (t), (p), (o), WXA_ABI_DIGEST, sizeof(wxa_point_t))  /* wxa-deviation: DEV-004 */
+#endif
 
 #ifdef __cplusplus
 }

@@ -1,10 +1,11 @@
-/* generated from spec de5241755d7173db by codegen 1.0.0+4d14e26a — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+ecc2ad4f — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
  *        §2-§7 and its errata). Mirrors spec/ operation by operation: build
  *        with -ffp-contract=off and without fast-math.
  */
+#define WXA_NO_ABI_CHECK  /* the entry points themselves: no ABI macros here (WXA-REQ-035) */
 #include "wxa_planner.h"
 
 #include <math.h>
@@ -688,12 +689,12 @@ static wxa_status_t hull_cell(double *xs, double *ys, uint32_t n, wxa_workspace_
 {
     wxa_status_t st = WXA_OK;
     const uint32_t m = cap(convex_hull(xs, ys, n, ws->hull_x, ws->hull_y), WXA_MAX_VERTICES);
-    uint32_t i;
     if (m < 3u) {
         st = WXA_E_CELL_DEGENERATE;
     }
     if (st == WXA_OK) {
         double twice = 0.0;
+        uint32_t i;
         out->n_vertices = m;
         for (i = 0u; i < m; i++) {
             out->x[i] = ws->hull_x[i];
@@ -733,8 +734,8 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, co
                               wxa_workspace_t *ws, wxa_pcell_t *out)
 {
     wxa_status_t st = ring_shape(xs, ys, n);      /* in the frame the cell was given in */
-    uint32_t i;
     if (st == WXA_OK) {
+        uint32_t i;
         for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
             to_leg(fr, xs[i], ys[i], &ws->cell_x[i], &ws->cell_y[i]);
         }
@@ -1196,7 +1197,7 @@ static void clear_result(wxa_result_t *res)
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-003
  * mirrors: spec.core.params.PlannerSpec.defaults */
-wxa_status_t wxa_params_default(wxa_params_t *params)
+wxa_status_t wxa_params_default(wxa_params_t *params)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
     if (params != NULL) {
@@ -1217,7 +1218,7 @@ wxa_status_t wxa_params_default(wxa_params_t *params)
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001 */
-wxa_status_t wxa_problem_init(wxa_problem_t *problem)
+wxa_status_t wxa_problem_init(wxa_problem_t *problem)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
     if (problem != NULL) {
@@ -1245,7 +1246,7 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026, WXA-REQ-032, WXA-REQ-033
  * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
-wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
+wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
     if ((problem != NULL) && (workspace != NULL) && (result != NULL)) {
@@ -1454,7 +1455,7 @@ static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030
  * mirrors: spec.core.forecast.forecast */
-wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
     if ((scan1 != NULL) && (scan2 != NULL) && (params != NULL) && (out != NULL)) {
@@ -1539,7 +1540,7 @@ static wxa_status_t project_point(const wxa_point_t *source, const wxa_point_t *
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-034
  * mirrors: spec.core.frame.project */
-wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy)
+wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     return project_point(source, target, lonlat, 0u, xy);
 }
@@ -1547,7 +1548,7 @@ wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, c
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-034
  * mirrors: spec.core.frame.project */
-wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat)
+wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     return project_point(source, target, xy, 1u, lonlat);
 }
@@ -1576,7 +1577,8 @@ const char *wxa_status_name(wxa_status_t status)
         "active_unreachable",
         "previous_invalid",
         "internal",
-        "forecast_nonfinite"
+        "forecast_nonfinite",
+        "abi_mismatch"
     };
     const char *out = "unknown";
     if ((status >= 0) && (status < WXA_STATUS_COUNT)) {
@@ -1591,4 +1593,68 @@ const char *wxa_status_name(wxa_status_t status)
 const char *wxa_spec_digest(void)
 {
     return WXA_SPEC_DIGEST;
+}
+
+/* ---- ABI-checked entry points: the caller's spec digest and struct sizes (WXA-REQ-035) ---- */
+
+/* Implements: WXA-REQ-035 */
+static uint32_t abi_ok(uint32_t digest, size_t got, size_t want)
+{
+    return ((digest == WXA_ABI_DIGEST) && (got == want)) ? 1u : 0u;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params)
+{
+    return (abi_ok(digest, size_params, sizeof(wxa_params_t)) != 0u) ? wxa_params_default(params) : WXA_E_ABI_MISMATCH;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem)
+{
+    return (abi_ok(digest, size_problem, sizeof(wxa_problem_t)) != 0u) ? wxa_problem_init(problem) : WXA_E_ABI_MISMATCH;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
+                          uint32_t digest, size_t size_problem, size_t size_workspace, size_t size_result)
+{
+    wxa_status_t st = WXA_E_ABI_MISMATCH;
+    if ((abi_ok(digest, size_problem, sizeof(wxa_problem_t)) != 0u) && (size_workspace == sizeof(wxa_workspace_t)) &&
+        (size_result == sizeof(wxa_result_t))) {
+        st = wxa_plan(problem, workspace, result);
+    }
+    return st;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
+                              const wxa_forecast_params_t *params, wxa_weather_t *out,
+                              uint32_t digest, size_t size_weather, size_t size_params)
+{
+    wxa_status_t st = WXA_E_ABI_MISMATCH;
+    if ((abi_ok(digest, size_weather, sizeof(wxa_weather_t)) != 0u) && (size_params == sizeof(wxa_forecast_params_t))) {
+        st = wxa_forecast(scan1, scan2, params, out);
+    }
+    return st;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_project_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat,
+                             wxa_point_t *xy, uint32_t digest, size_t size_point)
+{
+    return (abi_ok(digest, size_point, sizeof(wxa_point_t)) != 0u) ? wxa_project(source, target, lonlat, xy) : WXA_E_ABI_MISMATCH;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-035 */
+wxa_status_t wxa_unproject_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy,
+                               wxa_point_t *lonlat, uint32_t digest, size_t size_point)
+{
+    return (abi_ok(digest, size_point, sizeof(wxa_point_t)) != 0u) ? wxa_unproject(source, target, xy, lonlat) : WXA_E_ABI_MISMATCH;
 }
