@@ -39,7 +39,7 @@ def render(spec: PlannerSpec) -> dict[str, str]:
     ctx["banner"] = f"/* generated from spec {ctx['digest']} by codegen {ctx['codegen_version']} \u2014 do not edit */"
     ctx["sizes"] = {}
     first = {name: env.get_template(name + ".j2").render(**ctx) for name in ("wxa_config.h", "wxa_planner.h")}
-    ctx["sizes"] = struct_sizes(first["wxa_config.h"], first["wxa_planner.h"])    # WXA_SIZEOF_* (codegen/layout.py)
+    ctx["sizes"] = struct_sizes(first["wxa_config.h"], first["wxa_planner.h"], spec.prefix)    # WXA_SIZEOF_* (codegen/layout.py)
     out = {name: env.get_template(name + ".j2").render(**ctx) for name in OUTPUTS}
     for name, text in out.items():
         if re.search(r"\{\{|\}\}|\{%", text):

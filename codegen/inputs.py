@@ -61,6 +61,8 @@ def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
     kinds = {k: range_kind(r.lo_open, r.hi_open) for k, r in PARAM_RANGES.items()}
     return {
         "spec": spec,
+        "prefix": spec.prefix,                 # C identifier prefix of every exported name (codegen/apply_prefix.py)
+        "PREFIX": spec.prefix.upper(),         # of every macro and include guard
         "digest": spec.digest(),
         "codegen_version": codegen_version(),
         "ranges": list(PARAM_RANGES.items()),

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-SCALARS = {"uint8_t": 1, "uint16_t": 2, "uint32_t": 4, "int32_t": 4, "double": 8, "wxa_status_t": 4}
+SCALARS = {"uint8_t": 1, "uint16_t": 2, "uint32_t": 4, "int32_t": 4, "double": 8, "size_t": 8}
 _STRUCT = re.compile(r"typedef struct \{(.*?)\}\s*(\w+)\s*;", re.S)
 _FIELD = re.compile(r"^\s*(\w+)\s+(\w+)((?:\[[^\]]+\])*)\s*;", re.M)
 _DEFINE = re.compile(r"^#define\s+(\w+)\s+(\d+)u\b", re.M)
@@ -33,10 +33,11 @@ def _dims(text: str, macros: dict[str, int]) -> int:
     return count
 
 
-def struct_sizes(config_h: str, planner_h: str) -> dict[str, tuple[int, int]]:
-    """typedef name -> (sizeof, alignof) of every struct of wxa_planner.h."""
+def struct_sizes(config_h: str, planner_h: str, prefix: str = "wxa_") -> dict[str, tuple[int, int]]:
+    """typedef name -> (sizeof, alignof) of every struct of wxa_planner.h (`prefix`: the spec's)."""
     macros = {m.group(1): int(m.group(2)) for m in _DEFINE.finditer(config_h + planner_h)}
     known: dict[str, tuple[int, int]] = {k: (v, v) for k, v in SCALARS.items()}
+    known[prefix + "status_t"] = (4, 4)
     out: dict[str, tuple[int, int]] = {}
     for m in _STRUCT.finditer(re.sub(r"/\*.*?\*/", "", planner_h, flags=re.S)):
         off, align = 0, 1
