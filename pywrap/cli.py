@@ -13,6 +13,7 @@ import json
 import sys
 from pathlib import Path
 
+from pywrap.cli_weather import add_plan_options, apply_weather, write_route
 from spec.errors import WxaError
 from spec.params import SPECS
 
@@ -30,6 +31,7 @@ def _plan(a: argparse.Namespace) -> int:
             doc = json.loads(text)
         except json.JSONDecodeError as exc:
             raise WxaError("bad_json", a.scenario, f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+        doc = apply_weather(doc, a.weather)
         if a.algorithm == "astar":
             res = pywrap.plan(doc, engine=a.engine, spec=a.spec)
         else:                                   # the other planners exist in Python only
@@ -40,6 +42,7 @@ def _plan(a: argparse.Namespace) -> int:
         print(json.dumps({"status": exc.code, "message": str(exc)}))
         print(f"wxavoid: {exc.code}: {exc}", file=sys.stderr)
         return 2
+    write_route(a, res, doc)
     if a.waypoints:
         frame = "x_m, y_m" if doc.get("frame") == "local_m" else "lon_deg, lat_deg"
         g = res["grid"]
@@ -65,11 +68,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--engine", choices=("c", "python"), default="c")
     p.add_argument("--spec", choices=sorted(SPECS), default="default")
     p.add_argument("--waypoints", action="store_true", help="print the turn points instead of JSON")
+    add_plan_options(p)
     p.set_defaults(func=_plan)
 
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
-SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate")
+SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli", "pywrap.cli_planners", "pywrap.cli_simulate",
+                                         "pywrap.cli_weather")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -12,6 +12,7 @@ class IngestError(ValueError):
 
     def __init__(self, field: str, detail: str) -> None:
         self.field = field
+        self.detail = detail
         super().__init__(f"{field}: {detail}")
 
 
