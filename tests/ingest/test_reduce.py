@@ -1,0 +1,58 @@
+"""Outward vertex reduction: the reduced ring contains the original, is convex
+and counter-clockwise, and has at most max_vertices vertices."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given
+from hypothesis import strategies as st
+
+from spec.cells import make_cell
+from spec.ingest.reduce import reduce_outward
+
+# containment up to rounding: 1e-9 of the ring's size
+REL_TOL = 1e-9
+
+
+def hull_ring(pts: np.ndarray) -> np.ndarray:
+    """Counter-clockwise convex hull ring of points (empty when the hull is no polygon)."""
+    hull = shapely.convex_hull(shapely.multipoints(pts))
+    if not isinstance(hull, shapely.Polygon):
+        return np.empty((0, 2))
+    return np.asarray(shapely.orient_polygons(hull, exterior_cw=False).exterior.coords)[:-1]
+
+
+rings = st.lists(st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)), min_size=8, max_size=60).map(
+    lambda p: hull_ring(np.array(p))).filter(lambda r: r.shape[0] >= 5)
+lonlat_offset = st.tuples(st.floats(-170.0, 170.0), st.floats(-80.0, 80.0), st.floats(1e-3, 2.0))
+
+
+@given(rings, st.integers(4, 40), lonlat_offset)
+def test_reduced_ring_contains_original_and_is_convex(ring: np.ndarray, m: int, off: tuple[float, float, float]) -> None:
+    ring = ring * off[2] + np.array(off[:2])
+    out = reduce_outward(ring, m)
+    assert out.shape[0] <= max(m, 3) and out.shape[0] <= ring.shape[0]
+    cell = make_cell(list(out[:, 0]), list(out[:, 1]))
+    assert not isinstance(cell, str), cell
+    assert cell.xs == tuple(out[:, 0])          # already counter-clockwise
+    size = float(np.ptp(ring, axis=0).max())
+    assert shapely.Polygon(out).buffer(REL_TOL * size).contains(shapely.Polygon(ring))
+
+
+@given(rings)
+def test_no_reduction_needed_returns_the_ring(ring: np.ndarray) -> None:
+    assert np.array_equal(reduce_outward(ring, ring.shape[0]), ring)
+
+
+def test_least_area_edge_goes_first() -> None:
+    # a square with one corner cut by a short edge: removing that edge restores the square
+    ring = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.9], [0.9, 1.0], [0.0, 1.0]])
+    out = reduce_outward(ring, 4)
+    assert shapely.Polygon(out).equals(shapely.box(0.0, 0.0, 1.0, 1.0))
+
+
+def test_too_few_vertices_rejected() -> None:
+    with pytest.raises(ValueError, match="max_vertices"):
+        reduce_outward(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]), 3)
