@@ -44,7 +44,7 @@ def ccw_ring(lon: Any, lat: Any) -> list[list[float]]:
         pts = pts[:-1]
     x, y = pts[:, 0], pts[:, 1]
     if float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)) < 0.0:
-        pts = pts[::-1]
+        pts = np.concatenate([pts[:1], pts[:0:-1]])      # reverse, keeping the first vertex
     return [[float(a), float(b)] for a, b in pts] + [[float(pts[0, 0]), float(pts[0, 1])]]
 
 

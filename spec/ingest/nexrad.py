@@ -141,8 +141,15 @@ def polar_maps(az_deg: np.ndarray, elev_deg: np.ndarray, range_m: np.ndarray,
     def centres(rows: np.ndarray, cols: np.ndarray) -> LonLat:
         return to_lonlat(np.asarray(az_deg[rows]), ground_range(range_m[cols], elev_deg[rows], alt))
 
-    periodic = az_deg.size * daz >= 359.0
-    return corners, centres, periodic
+    return corners, centres, azimuth_gap(az_deg) <= 3.0 * daz
+
+
+def azimuth_gap(az_deg: np.ndarray) -> float:
+    """Largest gap (deg) between azimuth-sorted rays, around the circle."""
+    a = np.sort(np.mod(np.asarray(az_deg, dtype=np.float64), 360.0))
+    if a.size < 2:
+        return 360.0
+    return float(np.max(np.diff(np.append(a, a[0] + 360.0))))
 
 
 def read_nexrad(path: str | Path, level: int, site: str | None = None) -> ReflectivityGrid:
@@ -156,6 +163,9 @@ def read_nexrad(path: str | Path, level: int, site: str | None = None) -> Reflec
     el = np.asarray(radar.elevation["data"][sl], dtype=np.float64)
     rng = np.asarray(radar.range["data"], dtype=np.float64)
     corners, centres, periodic = polar_maps(az, el, rng, pos)
+    if not periodic:     # WSR-88D sweeps are full circles: fewer rays means a cut-off file
+        raise CorruptFileError(p, f"truncated: the lowest sweep has {az.size} rays and a "
+                               f"{azimuth_gap(az):.0f} deg gap (a NEXRAD sweep is a full circle)")
     name = str(radar.metadata.get("instrument_name") or "").strip() or site or _wmo_site(p) or "?"
     src = f"NEXRAD Level {'II' if level == 2 else 'III'} {name} {Path(p).name} sweep {sweep} " \
           f"({float(radar.fixed_angle['data'][sweep]):.1f} deg)"

@@ -27,10 +27,10 @@ def _removal_costs(ring: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     ux, uy = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
     wx, wy = d[:, 0] - c[:, 0], d[:, 1] - c[:, 1]
     den = _cross(ux, uy, wx, wy)
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):   # parallel neighbours: t = inf
         t = _cross(c[:, 0] - b[:, 0], c[:, 1] - b[:, 1], wx, wy) / den
-    px, py = b[:, 0] + t * ux, b[:, 1] + t * uy
-    area = 0.5 * _cross(px - b[:, 0], py - b[:, 1], c[:, 0] - b[:, 0], c[:, 1] - b[:, 1])
+        px, py = b[:, 0] + t * ux, b[:, 1] + t * uy
+        area = 0.5 * _cross(px - b[:, 0], py - b[:, 1], c[:, 0] - b[:, 0], c[:, 1] - b[:, 1])
     ok = (den > 0.0) & (t >= 0.0) & np.isfinite(area)
     cost = np.where(ok, np.abs(area), np.inf)
     return cost, np.stack([px, py], axis=1)

@@ -1,0 +1,110 @@
+"""GeoJSON: cells round-trip (CCW, closed, [lon, lat]), sets group into the
+scenario's forecasts, bad documents name the field, route output."""
+
+from __future__ import annotations
+
+import json
+from datetime import datetime, timezone
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import given
+from hypothesis import strategies as st
+
+from spec.ingest.cells_from_grid import RadarCell
+from spec.ingest.errors import GeoJSONError
+from spec.ingest.geojson import (cells_collection, ccw_ring, iso_utc, parse_time, read_features, route_geojson,
+                                 weather_sets)
+
+T0 = datetime(2018, 8, 24, 18, 45, tzinfo=timezone.utc)
+
+convex_rings = st.lists(st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)), min_size=3, max_size=30).map(
+    lambda p: shapely.convex_hull(shapely.multipoints(np.array(p)))).filter(
+    lambda h: isinstance(h, shapely.Polygon)).map(lambda h: np.asarray(h.exterior.coords)[:-1])
+
+
+def signed_area(ring: list[list[float]]) -> float:
+    x, y = np.array(ring)[:, 0], np.array(ring)[:, 1]
+    return 0.5 * float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
+
+
+@given(st.lists(convex_rings, min_size=1, max_size=5), st.booleans(), st.floats(-170, 170), st.floats(-80, 80))
+def test_cells_round_trip_ccw_and_closed(rings: list[np.ndarray], flip: bool, lon0: float, lat0: float) -> None:
+    cells = [RadarCell(r[::-1, 0] + lon0 if flip else r[:, 0] + lon0, r[::-1, 1] + lat0 if flip else r[:, 1] + lat0,
+                       45.0, 10.0) for r in rings]
+    doc = json.loads(json.dumps(cells_collection(cells, T0, 40.0, "test")))
+    for f in doc["features"]:
+        ring = f["geometry"]["coordinates"][0]
+        assert ring[0] == ring[-1] and signed_area(ring) > 0.0
+        assert set(f["properties"]) == {"id", "time", "threshold_dbz", "max_dbz", "area_km2", "source"}
+    back = read_features(doc)
+    for c, b in zip(cells, back):
+        assert shapely.Polygon(np.column_stack([c.lon, c.lat])).equals(shapely.Polygon(np.column_stack([b.lon, b.lat])))
+        assert len(b.lon) == len(c.lon)             # no closing vertex
+    sets = weather_sets(back)
+    assert len(sets) == 1 and len(sets[0]) == len(cells)
+
+
+def test_ccw_ring_drops_a_given_closing_vertex() -> None:
+    ring = ccw_ring([0.0, 0.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0])      # clockwise, closed
+    assert ring == [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]
+
+
+def feature(set_: int | None, lon0: float = 0.0) -> dict:
+    props = {"id": 1} if set_ is None else {"id": 1, "set": set_}
+    ring = [[lon0, 0.0], [lon0 + 1.0, 0.0], [lon0, 1.0], [lon0, 0.0]]
+    return {"type": "Feature", "properties": props, "geometry": {"type": "Polygon", "coordinates": [ring]}}
+
+
+def test_sets_group_in_order() -> None:
+    doc = {"type": "FeatureCollection", "features": [feature(2, 5.0), feature(1), feature(2, 7.0), feature(3)]}
+    sets = weather_sets(read_features(doc))
+    assert [len(s) for s in sets] == [1, 2, 1]
+    assert sets[1][0]["lon"] == [5.0, 6.0, 5.0]
+    assert sets[0][0] == {"lon": [0.0, 1.0, 0.0], "lat": [0.0, 0.0, 1.0]}
+
+
+@pytest.mark.parametrize("doc, field", [
+    ({"type": "Feature"}, "geojson.type"),
+    ({"type": "FeatureCollection", "features": {}}, "geojson.features"),
+    ({"type": "FeatureCollection", "features": [feature(0)]}, r"features\[0\].properties.set"),
+    ({"type": "FeatureCollection", "features": [feature(1), feature(3)]}, "sets \\[2\\] are empty"),
+    ({"type": "FeatureCollection", "features": []}, "holds no cell"),
+])
+def test_bad_collections_name_the_field(doc: dict, field: str) -> None:
+    with pytest.raises(GeoJSONError, match=field):
+        weather_sets(read_features(doc))
+
+
+@pytest.mark.parametrize("change, field", [
+    (lambda g: g.update(type="Point"), r"features\[0\].geometry: must be a Polygon"),
+    (lambda g: g["coordinates"][0].__setitem__(-1, [0.5, 0.0]), "is not closed"),
+    (lambda g: g["coordinates"].append(g["coordinates"][0]), "exactly one ring"),
+    (lambda g: g["coordinates"][0].__setitem__(1, [200.0, 0.0]), r"coordinates\[0\]\[1\]"),
+    (lambda g: g["coordinates"][0].__setitem__(1, ["a", 0.0]), r"coordinates\[0\]\[1\]"),
+])
+def test_bad_geometries_name_the_position(change, field: str) -> None:
+    f = feature(1)
+    change(f["geometry"])
+    with pytest.raises(GeoJSONError, match=field):
+        read_features({"type": "FeatureCollection", "features": [f]})
+
+
+def test_times_are_iso_utc() -> None:
+    assert iso_utc(T0) == "2018-08-24T18:45:00Z"
+    assert parse_time("2018-08-24T20:45:00+02:00", "t") == T0
+    with pytest.raises(GeoJSONError, match="t: 'yesterday'"):
+        parse_time("yesterday", "t")
+
+
+def test_route_geojson_has_route_turn_points_and_cells() -> None:
+    scn = {"source": [9.2, 47.5], "target": [12.0, 50.0],
+           "forecasts": [[{"lon": [10.0, 10.5, 10.0], "lat": [48.0, 48.0, 48.5]}]]}
+    res = {"status": "ok", "cost": 1.0, "through_weather": False, "grid": {"n": 3},
+           "path": [[9.2, 47.5], [10.6, 48.8], [12.0, 50.0]], "waypoints": [[9.2, 47.5], [12.0, 50.0]]}
+    fc = route_geojson(res, scn)
+    kinds = [f["properties"]["kind"] for f in fc["features"]]
+    assert kinds == ["route", "turn_point", "turn_point", "cell"]
+    assert fc["features"][0]["geometry"] == {"type": "LineString", "coordinates": res["path"]}
+    assert fc["features"][0]["properties"]["through_weather"] is False
