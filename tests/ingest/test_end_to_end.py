@@ -1,0 +1,60 @@
+"""Radar file -> cells -> plan: whenever the planner reports through_weather
+false, the route's turn-point polyline meets no >= 40 dBZ cell."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+
+import pywrap
+from spec.errors import WxaError
+from spec.ingest import CellOptions, cells_from_grid, read_grid
+from spec.ingest.crop import leg_bbox
+from spec.ingest.geojson import cells_collection, read_features, weather_sets
+from tests.ingest.common import FIXTURES
+
+ODIM = FIXTURES / "opera_20180824184500_crop.h5"
+LEGS = ([21.0, 50.5], [23.0, 51.8]), ([20.6, 51.0], [23.4, 51.2]), ([22.0, 50.1], [22.3, 52.2])
+
+
+class NeedsCoreConvexity(Exception):
+    """The planner rejected a lon/lat-convex cell as non-convex in its metric frame."""
+
+
+def scenario(leg: tuple[list[float], list[float]], max_vertices: int) -> dict:
+    doc = {"source": leg[0], "target": leg[1], "speed_kt": 180}
+    g = read_grid(ODIM)
+    cells = cells_from_grid(g, CellOptions(bbox=leg_bbox(doc), max_vertices=max_vertices))
+    doc["forecasts"] = weather_sets(read_features(cells_collection(cells, g.time, 40.0, g.source)))
+    return doc
+
+
+def check_route_avoids_cells(doc: dict, engine: str) -> dict:
+    try:
+        res = pywrap.plan(doc, engine=engine)
+    except WxaError as exc:
+        if exc.code == "cell_nonconvex":
+            raise NeedsCoreConvexity(str(exc)) from exc
+        raise
+    assert res["status"] == "ok"
+    route = shapely.LineString(res["waypoints"])
+    cells = [shapely.Polygon(np.column_stack([c["lon"], c["lat"]])) for c in doc["forecasts"][0]]
+    crossed = [i for i, c in enumerate(cells) if route.intersects(c)]
+    assert res["through_weather"] or not crossed, f"route crosses cells {crossed} but through_weather is false"
+    return res
+
+
+@pytest.mark.xfail(strict=True, raises=NeedsCoreConvexity,
+                   reason="needs the input-frame convexity change (issue 11 core part)")
+@pytest.mark.parametrize("engine", ["c", "python"])
+def test_route_across_real_cells_avoids_them(engine: str) -> None:
+    for leg in LEGS:
+        check_route_avoids_cells(scenario(leg, CellOptions().max_vertices), engine)
+
+
+@pytest.mark.parametrize("engine", ["c", "python"])
+def test_route_across_real_quadrilateral_cells_avoids_them(engine: str) -> None:
+    """The same with cells reduced (outward) to 4 vertices, which stay convex when projected."""
+    results = [check_route_avoids_cells(scenario(leg, 4), engine) for leg in LEGS]
+    assert any(len(r["waypoints"]) > 2 for r in results)          # some leg had to deviate
