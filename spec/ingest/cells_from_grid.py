@@ -13,7 +13,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
-from scipy import ndimage
 
 from spec.ingest.errors import BadArgumentError, NoCellsError, OutsideBboxError
 from spec.ingest.grid import ReflectivityGrid
@@ -60,6 +59,8 @@ class RadarCell:
 
 def label_regions(mask: np.ndarray, periodic_rows: bool = False) -> tuple[np.ndarray, int]:
     """8-connected regions of a boolean mask (labels 1..n); rows wrap when periodic."""
+    from scipy import ndimage          # imported here: slow to import, and only needed to make cells
+
     labels, n = ndimage.label(mask, structure=np.ones((3, 3), dtype=bool))
     if not periodic_rows or n < 2 or mask.shape[0] < 2:
         return labels, int(n)
@@ -87,6 +88,8 @@ def label_regions(mask: np.ndarray, periodic_rows: bool = False) -> tuple[np.nda
 
 def region_hulls(grid: ReflectivityGrid, labels: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Convex hull (lon/lat) of every region's pixel corners, and the region's max dBZ."""
+    from scipy import ndimage
+
     rows, cols = np.nonzero(labels)
     lab = labels[rows, cols] - 1
     order = np.argsort(lab, kind="stable")
