@@ -88,8 +88,6 @@ def label_regions(mask: np.ndarray, periodic_rows: bool = False) -> tuple[np.nda
 
 def region_hulls(grid: ReflectivityGrid, labels: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Convex hull (lon/lat) of every region's pixel corners, and the region's max dBZ."""
-    from scipy import ndimage
-
     rows, cols = np.nonzero(labels)
     lab = labels[rows, cols] - 1
     order = np.argsort(lab, kind="stable")
@@ -100,8 +98,9 @@ def region_hulls(grid: ReflectivityGrid, labels: np.ndarray, n: int) -> tuple[np
         raise BadArgumentError("georeferencing", "maps a pixel above the threshold to a non-finite lon/lat")
     mp = shapely.multipoints(pts, indices=np.repeat(lab, lon.shape[1]))
     hulls = shapely.orient_polygons(shapely.convex_hull(mp), exterior_cw=False)
-    max_dbz = ndimage.maximum(np.nan_to_num(grid.dbz, nan=-np.inf), labels, np.arange(1, n + 1))
-    return np.asarray(hulls), np.asarray(max_dbz, dtype=np.float64)
+    max_dbz = np.full(n, -np.inf)
+    np.maximum.at(max_dbz, lab, grid.dbz[rows, cols])
+    return np.asarray(hulls), max_dbz
 
 
 def geodesic_area_km2(polygons: np.ndarray) -> np.ndarray:

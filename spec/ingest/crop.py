@@ -21,6 +21,7 @@ from spec.problem import grid_side
 
 Bbox = tuple[float, float, float, float]
 MARGIN_M = 20000.0
+PAD_M = 1.0            # on top of the margin, so that rounding never leaves a grid node outside
 _SAMPLES = 64
 
 
@@ -56,9 +57,9 @@ def leg_bbox(doc: dict[str, Any], margin_m: float = MARGIN_M, spec: PlannerSpec 
     n = grid_side(leg.length, d_corr, spec) if leg.length > 0.0 else None
     if n is None:
         raise BadArgumentError("leg", "source and target give no grid (coincide, or the leg is too long)")
-    half = 0.5 * float(n - 1) * (leg.length / float(n - 1)) + margin_m
+    half = 0.5 * float(n - 1) * (leg.length / float(n - 1)) + margin_m + PAD_M
     xs = np.linspace(-half, half, _SAMPLES)
-    ys = np.linspace(-margin_m, leg.length + margin_m, _SAMPLES)
+    ys = np.linspace(-margin_m - PAD_M, leg.length + margin_m + PAD_M, _SAMPLES)
     edge = [(x, ys[0]) for x in xs] + [(x, ys[-1]) for x in xs] + [(xs[0], y) for y in ys] + [(xs[-1], y) for y in ys]
     pts = np.array([aeqd.inverse(*leg.from_leg(x, y)) for x, y in edge])
     return (float(pts[:, 0].min()), float(pts[:, 1].min()), float(pts[:, 0].max()), float(pts[:, 1].max()))
