@@ -1,17 +1,23 @@
 """Radar file -> cells -> plan: whenever the planner reports through_weather
-false, the route's turn-point polyline meets no >= 40 dBZ cell."""
+false, the route's turn-point polyline meets no >= 40 dBZ cell.
+
+The check is made where the aircraft flies straight lines: in the planner's
+metric frame (spec.frame.Aeqd at the leg's midpoint), against the convex hull
+of each cell's projected vertices (DESIGN.md §2a). In lon/lat a 50 km route
+segment and its great-circle image differ by tens of metres."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 import shapely
 
 import pywrap
 from spec.errors import WxaError
+from spec.frame import Aeqd
 from spec.ingest import CellOptions, cells_from_grid, read_grid
 from spec.ingest.crop import leg_bbox
 from spec.ingest.geojson import cells_collection, read_features, weather_sets
+from spec.params import DEFAULT_SPEC
 from tests.ingest.common import FIXTURES
 
 ODIM = FIXTURES / "opera_20180824184500_crop.h5"
@@ -38,8 +44,10 @@ def check_route_avoids_cells(doc: dict, engine: str) -> dict:
             raise NeedsCoreConvexity(str(exc)) from exc
         raise
     assert res["status"] == "ok"
-    route = shapely.LineString(res["waypoints"])
-    cells = [shapely.Polygon(np.column_stack([c["lon"], c["lat"]])) for c in doc["forecasts"][0]]
+    aeqd = Aeqd.at_midpoint(tuple(doc["source"]), tuple(doc["target"]), DEFAULT_SPEC.earth_radius_m)
+    route = shapely.LineString([aeqd.forward(*p) for p in res["waypoints"]])
+    cells = [shapely.convex_hull(shapely.multipoints([aeqd.forward(*p) for p in zip(c["lon"], c["lat"])]))
+             for c in doc["forecasts"][0]]
     crossed = [i for i, c in enumerate(cells) if route.intersects(c)]
     assert res["through_weather"] or not crossed, f"route crosses cells {crossed} but through_weather is false"
     return res
