@@ -19,7 +19,8 @@ from spec.ingest.geojson import (cells_collection, ccw_ring, iso_utc, parse_time
 
 T0 = datetime(2018, 8, 24, 18, 45, tzinfo=timezone.utc)
 
-convex_rings = st.lists(st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)), min_size=3, max_size=30).map(
+coords = st.integers(-1000, 1000).map(lambda i: i / 1000.0)      # a lattice: offsets keep vertices distinct
+convex_rings = st.lists(st.tuples(coords, coords), min_size=3, max_size=30).map(
     lambda p: shapely.convex_hull(shapely.multipoints(np.array(p)))).filter(
     lambda h: isinstance(h, shapely.Polygon)).map(lambda h: np.asarray(h.exterior.coords)[:-1])
 

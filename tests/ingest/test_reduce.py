@@ -24,7 +24,9 @@ def hull_ring(pts: np.ndarray) -> np.ndarray:
     return np.asarray(shapely.orient_polygons(hull, exterior_cw=False).exterior.coords)[:-1]
 
 
-rings = st.lists(st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)), min_size=8, max_size=60).map(
+# points on a 1e-3 lattice: distinct vertices stay distinct after scaling and offsetting
+coords = st.integers(-1000, 1000).map(lambda i: i / 1000.0)
+rings = st.lists(st.tuples(coords, coords), min_size=8, max_size=60).map(
     lambda p: hull_ring(np.array(p))).filter(lambda r: r.shape[0] >= 5)
 lonlat_offset = st.tuples(st.floats(-170.0, 170.0), st.floats(-80.0, 80.0), st.floats(1e-3, 2.0))
 
