@@ -16,6 +16,7 @@ import sys
 import time
 from typing import Any
 
+from pywrap.cli.weather import add_plan_options, apply_weather, write_route
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings, ticking
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
@@ -60,13 +61,14 @@ def _print_waypoints(res: dict[str, Any], frame: str) -> None:
 
 def _plan(a: argparse.Namespace) -> int:
     try:
-        scenario = _read(a.scenario)
+        scenario = apply_weather(_read(a.scenario), a.weather)
         t0 = time.perf_counter()
         res = _run(a, scenario)
         elapsed = time.perf_counter() - t0
     except WxaError as exc:
         return print_error(exc.code, str(exc))
     print_warnings(res["warnings"], a.quiet)
+    write_route(a, res, scenario)
     if a.timings:
         res["timings"] = {"plan_s": elapsed}
     if a.waypoints:
@@ -92,4 +94,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--waypoints", action="store_true", help="print the turn points instead of JSON")
     p.add_argument("--timings", action="store_true", help="add the wall-clock planning time (timings.plan_s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no warning lines on stderr")
+    add_plan_options(p)
     p.set_defaults(func=_plan)
