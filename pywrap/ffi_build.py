@@ -36,15 +36,37 @@ def flags_mk(name: str, path: Path = ROOT / "c_core" / "flags.mk") -> list[str]:
     return values[name].split()
 
 
+def cdef_and_preamble(gen: Path) -> tuple[str, str]:
+    """The cdef and the C preamble of a generated core. A spec with another C prefix than wxa_
+    (spec file key `prefix`) is bound under the wxa_ names: the cdef is read back to wxa_, and the
+    preamble aliases every wxa_ name to the prefixed one (types by typedef, the rest by #define),
+    so pywrap's engine is prefix-independent."""
+    cdef = (gen / "wxa_cdef.h").read_text()
+    m = re.search(r"^#define ([A-Z][A-Z0-9]*_)SPEC_NAME ", (gen / "wxa_config.h").read_text(), re.M)
+    upper = m.group(1) if m else "WXA_"
+    lower = upper.lower()
+    preamble = '#include "wxa_planner.h"\n'
+    if upper == "WXA_":
+        return cdef, preamble
+    aliases = []
+    for name in sorted(set(re.findall(rf"\b{lower}(\w+)", cdef))):
+        aliases.append(f"typedef {lower}{name} wxa_{name};" if name.endswith("_t") else f"#define wxa_{name} {lower}{name}")
+    for name in sorted(set(re.findall(rf"\b{upper}(\w+)", cdef))):
+        aliases.append(f"#define WXA_{name} {upper}{name}")
+    cdef = re.sub(rf"\b{lower}", "wxa_", re.sub(rf"\b{upper}", "WXA_", cdef))
+    return cdef, preamble + "\n".join(aliases) + "\n"
+
+
 def install_ffi(spec: str) -> cffi.FFI:
     """The FFI that setup.py builds for `spec`: the generated C compiled as a source (relative paths)."""
     gen = ROOT / "c_core" / "generated" / spec
     rel = Path(os.path.relpath(gen, Path.cwd()))
     ffi = cffi.FFI()
-    ffi.cdef((gen / "wxa_cdef.h").read_text())
+    cdef, preamble = cdef_and_preamble(gen)
+    ffi.cdef(cdef)
     ffi.set_source(
         f"pywrap._wxa_{spec}",
-        '#include "wxa_planner.h"\n',
+        preamble,
         sources=[str(rel / "wxa_planner.c")],
         include_dirs=[str(rel)],
         extra_compile_args=flags_mk("CFLAGS_BASE"),
@@ -57,10 +79,11 @@ def build(spec: str, lib: Path, variant: str | None, cflags: list[str], ldflags:
     gen = ROOT / "c_core" / "generated" / spec
     name = f"_wxa_{spec}" + (f"_{variant}" if variant else "")
     ffi = cffi.FFI()
-    ffi.cdef((gen / "wxa_cdef.h").read_text())
+    cdef, preamble = cdef_and_preamble(gen)
+    ffi.cdef(cdef)
     ffi.set_source(
         f"pywrap.{name}",
-        '#include "wxa_planner.h"\n',
+        preamble,
         include_dirs=[str(gen)],
         extra_objects=[str(lib.resolve())],
         extra_compile_args=["-std=c99", "-O2", "-ffp-contract=off"] + cflags,

@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+ecc2ad4f — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+06a3ee3c — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -258,7 +258,7 @@ static_assert(sizeof(wxa_problem_t) == WXA_SIZEOF_PROBLEM, "wxa_problem_t size d
 static_assert(sizeof(wxa_workspace_t) == WXA_SIZEOF_WORKSPACE, "wxa_workspace_t size differs from the budget");
 static_assert(sizeof(wxa_result_t) == WXA_SIZEOF_RESULT, "wxa_result_t size differs from the budget");
 static_assert(sizeof(wxa_weather_t) == WXA_SIZEOF_WEATHER, "wxa_weather_t size differs from the budget");
-#elif defined(__STDC_VERSION__) && (__STDC_VERSION__ >= 201112L)
+#elif defined(__STDC_VERSION__) && (__STDC_VERSION__ >= 201112L) && !defined(__FRAMAC__)
 _Static_assert(sizeof(wxa_problem_t) == WXA_SIZEOF_PROBLEM, "wxa_problem_t size differs from the budget");
 _Static_assert(sizeof(wxa_workspace_t) == WXA_SIZEOF_WORKSPACE, "wxa_workspace_t size differs from the budget");
 _Static_assert(sizeof(wxa_result_t) == WXA_SIZEOF_RESULT, "wxa_result_t size differs from the budget");
