@@ -178,6 +178,15 @@ test-abi: generate
 	$(CC) $(CORE_FLAGS) -Wall -Wextra -Werror $(SAN) -g -Ic_core/generated/small c_core/tests/test_abi.c $(BUILD)/abi/default.o \
 	  -o $(BUILD)/abi/test_abi -lm && $(BUILD)/abi/test_abi
 
+# Two specs in one program: the default core (prefix wxa_) and the small sizes generated with prefix wxs_
+# (c_core/tests/two_specs_small_wxs.toml), linked together under ASan + UBSan; both plan.
+test-two-specs: generate
+	mkdir -p $(BUILD)/two
+	$(VPY) -m codegen.generate --spec-file c_core/tests/two_specs_small_wxs.toml --out $(BUILD)/two/wxs
+	$(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated -I$(BUILD)/two c_core/tests/test_two_specs.c \
+	  c_core/generated/default/wxa_planner.c $(BUILD)/two/wxs/wxa_planner.c -o $(BUILD)/two/test_two_specs -lm
+	$(BUILD)/two/test_two_specs
+
 # The headers as C++11 and C++17 (CXX_WARN), linked against each spec's libwxa.a.
 CXX ?= g++
 test-cxx: libs
