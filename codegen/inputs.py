@@ -56,6 +56,14 @@ def range_kind(lo_open: bool, hi_open: bool) -> str:
     return ("o" if lo_open else "c") + ("o" if hi_open else "c")
 
 
+def heap_depth(states: int) -> int:
+    """Levels of a 4-ary heap holding `states` entries, + 1: the sift loops' bound."""
+    levels, room = 0, 0
+    while room < states:
+        room, levels = room * 4 + 1, levels + 1
+    return levels + 1
+
+
 def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
     """The template context of one spec (the banner is added by generate.py)."""
     kinds = {k: range_kind(r.lo_open, r.hi_open) for k, r in PARAM_RANGES.items()}
@@ -68,7 +76,7 @@ def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
         "range_kinds": sorted(set(kinds.values())),
         "status_names": STATUS_NAMES,
         "status_text": STATUS_TEXT,
-        "heap_depth": math.ceil(math.log2(spec.max_states + 1)) + 1,
+        "heap_depth": heap_depth(spec.max_states),
         "local_limit": LOCAL_COORD_LIMIT_M,
         "sqrt2": SQRT2,
         "twist": TWIST,

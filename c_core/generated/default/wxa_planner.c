@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+effb3b6b — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -765,39 +765,71 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
     return tw;
 }
 
+/* Per-plan tables (workspace): every entry is computed by the same operations,
+ * in the same order, as the expression it replaces, so costs stay bit-identical:
+ * row_base[r] = 1 + zeta_c * |x_r| / d_corr, twist_term[h][dr+1] = zeta_t * twist,
+ * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2. */
+/* Implements: WXA-REQ-013, WXA-REQ-019, WXA-REQ-020
+ * mirrors: spec.core.astar.edge_cost, spec.core.astar.heuristic */
+static void search_tables(const search_t *s, wxa_workspace_t *ws)
+{
+    uint32_t i;
+    uint32_t h;
+    int32_t dr;
+    for (i = 0u; i < cap(s->n, WXA_MAX_GRID_SIDE); i++) {
+        const double x = node_x(s, i);
+        const double dx = x - node_x(s, s->mid);
+        const double dy = node_y(s, i) - node_y(s, s->n - 1u);
+        ws->row_base[i] = 1.0 + (s->params->zeta_c * (fabs(x) / s->params->d_corr_m));
+        ws->hx2[i] = dx * dx;
+        ws->hy2[i] = dy * dy;
+    }
+    for (h = 0u; h < 4u; h++) {
+        for (dr = -1; dr <= 1; dr++) {
+            ws->twist_term[(h * 3u) + (uint32_t)(dr + 1)] = s->params->zeta_t * twist_cost(s, h, dr);
+        }
+    }
+    ws->move_len[0] = WXA_SQRT2 * s->d;
+    ws->move_len[1] = s->d;
+    ws->move_len[2] = WXA_SQRT2 * s->d;
+}
+
 /* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019
  * mirrors: spec.core.astar.move_cost, spec.core.astar.edge_cost */
-static double move_cost(const search_t *s, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
+static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
 {
-    const int32_t brow_s = (int32_t)row + dr;
-    const double bx = node_x(s, (uint32_t)brow_s);
-    const double by = node_y(s, col + 1u);
-    const double obst = ((weather != 0u) || (in_radar_shadow(s, bx, by) != 0u)) ? s->params->w_obstacle : 1.0;
-    const double corr = fabs(bx) / s->params->d_corr_m;
-    const double twist = twist_cost(s, heading, dr);
-    const double len = (dr != 0) ? (WXA_SQRT2 * s->d) : s->d;
-    return (obst * ((1.0 + (s->params->zeta_c * corr)) + (s->params->zeta_t * twist))) * len;
+    const uint32_t brow = (uint32_t)((int32_t)row + dr);
+    const uint32_t head = (uint32_t)(dr + 1);
+    double obst = 1.0;
+    if (weather != 0u) {
+        obst = s->params->w_obstacle;
+    } else if ((s->radar != 0u) && (in_radar_shadow(s, node_x(s, brow), node_y(s, col + 1u)) != 0u)) {
+        obst = s->params->w_obstacle;
+    } else {
+        /* clear move */
+    }
+    return (obst * (ws->row_base[brow] + ws->twist_term[(heading * 3u) + head])) * ws->move_len[head];
 }
 
 /* Implements: WXA-REQ-020
  * mirrors: spec.core.astar.heuristic */
-static double heuristic(const search_t *s, uint32_t col, uint32_t row)
+static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
 {
-    const double dx = node_x(s, row) - node_x(s, s->mid);
-    const double dy = node_y(s, col) - node_y(s, s->n - 1u);
-    return sqrt((dx * dx) + (dy * dy));
+    return sqrt(ws->hx2[row] + ws->hy2[col]);
 }
 
+/* OPEN: a 4-ary min-heap of (f, state id) kept in two parallel arrays
+ * (heap_f[i], heap[i]), heap_pos[state] its slot; it yields the smallest
+ * (f, state id) (WXA-REQ-021), a strict total order, so the pops are those of
+ * any exact priority queue (the reference's heapq with lazy deletion). */
 /* Implements: WXA-REQ-021 */
-static uint32_t heap_less(const wxa_workspace_t *ws, uint32_t a, uint32_t b)
+static uint32_t key_less(double fa, uint32_t a, double fb, uint32_t b)
 {
-    const double fa = ws->f[a];
-    const double fb = ws->f[b];
     return ((fa < fb) || ((fa == fb) && (a < b))) ? 1u : 0u;
 }
 
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos)
+static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t id)
 {
     uint32_t p = pos;
     uint32_t step;
@@ -806,48 +838,54 @@ static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos)
         if (p == 0u) {
             moving = 0u;
         } else {
-            const uint32_t up = (p - 1u) / 2u;
-            if (heap_less(ws, ws->heap[p], ws->heap[up]) != 0u) {
-                const uint32_t t = ws->heap[p];
+            const uint32_t up = (p - 1u) / 4u;
+            if (key_less(f, id, ws->heap_f[up], ws->heap[up]) != 0u) {
+                ws->heap_f[p] = ws->heap_f[up];
                 ws->heap[p] = ws->heap[up];
-                ws->heap[up] = t;
                 ws->heap_pos[ws->heap[p]] = p;
-                ws->heap_pos[ws->heap[up]] = up;
                 p = up;
             } else {
                 moving = 0u;
             }
         }
     }
+    ws->heap_f[p] = f;
+    ws->heap[p] = id;
+    ws->heap_pos[id] = p;
 }
 
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_down(wxa_workspace_t *ws, uint32_t size)
+static void heap_sift_down(wxa_workspace_t *ws, uint32_t size, double f, uint32_t id)
 {
     uint32_t p = 0u;
     uint32_t step;
     uint32_t moving = 1u;
     for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
-        const uint32_t l = (2u * p) + 1u;
-        const uint32_t r = l + 1u;
-        uint32_t best = p;
-        if ((l < size) && (heap_less(ws, ws->heap[l], ws->heap[best]) != 0u)) {
-            best = l;
-        }
-        if ((r < size) && (heap_less(ws, ws->heap[r], ws->heap[best]) != 0u)) {
-            best = r;
-        }
-        if (best == p) {
+        const uint32_t first = (4u * p) + 1u;
+        if (first >= size) {
             moving = 0u;
         } else {
-            const uint32_t t = ws->heap[p];
-            ws->heap[p] = ws->heap[best];
-            ws->heap[best] = t;
-            ws->heap_pos[ws->heap[p]] = p;
-            ws->heap_pos[ws->heap[best]] = best;
-            p = best;
+            const uint32_t last = ((first + 3u) < size) ? (first + 3u) : (size - 1u);
+            uint32_t best = first;
+            uint32_t c;
+            for (c = first + 1u; c <= last; c++) {
+                if (key_less(ws->heap_f[c], ws->heap[c], ws->heap_f[best], ws->heap[best]) != 0u) {
+                    best = c;
+                }
+            }
+            if (key_less(ws->heap_f[best], ws->heap[best], f, id) != 0u) {
+                ws->heap_f[p] = ws->heap_f[best];
+                ws->heap[p] = ws->heap[best];
+                ws->heap_pos[ws->heap[p]] = p;
+                p = best;
+            } else {
+                moving = 0u;
+            }
         }
     }
+    ws->heap_f[p] = f;
+    ws->heap[p] = id;
+    ws->heap_pos[id] = p;
 }
 
 /* Implements: WXA-REQ-012
@@ -869,17 +907,13 @@ static uint32_t move_allowed(const search_t *s, uint32_t col, uint32_t row, int3
 }
 
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
-static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, uint32_t u, int32_t dr)
+static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, uint32_t u, uint32_t col, uint32_t row, int32_t dr)
 {
     const uint32_t n = s->n;
-    const uint32_t node = u / 4u;
+    const uint32_t node = (col * n) + row;
     const uint32_t heading = u % 4u;
-    const uint32_t col = node / n;
-    const uint32_t row = node % n;
-    const int32_t brow_s = (int32_t)row + dr;
-    const int32_t head_s = dr + 1;
-    const uint32_t brow = (uint32_t)brow_s;
-    const uint32_t head = (uint32_t)head_s;
+    const uint32_t brow = (uint32_t)((int32_t)row + dr);
+    const uint32_t head = (uint32_t)(dr + 1);
     const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + head;
     const uint32_t mv = (node * 3u) + head;
     if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
@@ -887,19 +921,18 @@ static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, u
         if (ws->weather[mv] == MOVE_UNKNOWN) {
             ws->weather[mv] = (weather_on_move(s, ws, col, row, dr) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
         }
-        cost = ws->g[u] + move_cost(s, col, row, heading, dr, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
+        cost = ws->g[u] + move_cost(s, ws, col, row, heading, dr, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
         if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
+            const double f = cost + heuristic(ws, col + 1u, brow);
             ws->g[v] = cost;
-            ws->f[v] = cost + heuristic(s, col + 1u, brow);
             ws->parent[v] = (uint8_t)heading;
-            ws->flags[v] = (uint8_t)(ws->flags[v] | FLAG_SEEN);
             if ((ws->flags[v] & FLAG_OPEN) == 0u) {
-                ws->flags[v] = (uint8_t)(ws->flags[v] | FLAG_OPEN);
-                ws->heap[*heap_size] = v;
-                ws->heap_pos[v] = *heap_size;
+                ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
                 *heap_size = *heap_size + 1u;
+                heap_sift_up(ws, *heap_size - 1u, f, v);
+            } else {
+                heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
             }
-            heap_sift_up(ws, ws->heap_pos[v]);
         }
     }
 }
@@ -925,10 +958,11 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
         ws->weather[i] = MOVE_UNKNOWN;
     }
     index_cells(s, ws);
+    search_tables(s, ws);
     ws->g[start] = 0.0;
-    ws->f[start] = heuristic(s, s->col0, s->row0);
     ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);
     ws->parent[start] = (uint8_t)HEADING_START;
+    ws->heap_f[0] = heuristic(ws, s->col0, s->row0);
     ws->heap[0] = start;
     ws->heap_pos[start] = 0u;
     *expanded = 0u;
@@ -937,21 +971,24 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
             searching = 0u;     /* unreachable: the target cone guarantees a path */
         } else {
             const uint32_t u = ws->heap[0];
+            const uint32_t node = u / 4u;
             heap_size = heap_size - 1u;
-            ws->heap[0] = ws->heap[heap_size];
-            ws->heap_pos[ws->heap[0]] = 0u;
-            heap_sift_down(ws, heap_size);
+            if (heap_size > 0u) {
+                heap_sift_down(ws, heap_size, ws->heap_f[heap_size], ws->heap[heap_size]);
+            }
             ws->flags[u] = (uint8_t)((ws->flags[u] & (uint8_t)(~FLAG_OPEN)) | FLAG_CLOSED);
-            if ((u / 4u) == target) {
+            if (node == target) {
                 *goal = u;
                 st = WXA_OK;
                 searching = 0u;
             } else {
+                const uint32_t col = node / n;
+                const uint32_t row = node % n;
                 int32_t dr;
                 *expanded = *expanded + 1u;
                 for (dr = -1; dr <= 1; dr++) {
-                    if (move_allowed(s, (u / 4u) / n, (u / 4u) % n, dr) != 0u) {
-                        relax(s, ws, &heap_size, u, dr);
+                    if (move_allowed(s, col, row, dr) != 0u) {
+                        relax(s, ws, &heap_size, u, col, row, dr);
                     }
                 }
             }

@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+effb3b6b — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -142,14 +142,19 @@ typedef struct {
     uint32_t n_cells[WXA_MAX_FORECASTS];
     wxa_pcell_t cells[WXA_MAX_FORECASTS][WXA_MAX_CELLS];
     double g[WXA_MAX_STATES];         /* cost from active */
-    double f[WXA_MAX_STATES];         /* g + heuristic */
-    uint32_t heap[WXA_MAX_STATES];    /* OPEN: binary heap of state ids */
-    uint32_t heap_pos[WXA_MAX_STATES]; /* position of a state in heap */
+    double heap_f[WXA_MAX_STATES];    /* OPEN: 4-ary heap, f = g + heuristic of each slot */
+    uint32_t heap[WXA_MAX_STATES];    /* OPEN: state id of each slot */
+    uint32_t heap_pos[WXA_MAX_STATES]; /* slot of a state in OPEN */
     uint8_t flags[WXA_MAX_STATES];    /* bit 0: g valid, bit 1: in OPEN, bit 2: closed */
     uint8_t parent[WXA_MAX_STATES];   /* heading of the predecessor state */
     uint8_t weather[WXA_MAX_MOVES];   /* move cache: 0 unknown, 1 clear, 2 weather */
     uint16_t n_cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE];  /* cells whose y-range meets column band c..c+1 */
     uint16_t cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE][WXA_MAX_CELLS];
+    double row_base[WXA_MAX_GRID_SIDE];  /* 1 + zeta_c * corr of a move ending in row r */
+    double hx2[WXA_MAX_GRID_SIDE];       /* m^2, heuristic: (x_r - x_target)^2 */
+    double hy2[WXA_MAX_GRID_SIDE];       /* m^2, heuristic: (y_c - y_target)^2 */
+    double twist_term[12];               /* zeta_t * twist by (incoming heading, row change + 1) */
+    double move_len[3];                  /* m, move length by row change + 1 */
 } wxa_workspace_t;
 
 /** Parameters of wxa_forecast() (thesis Alg. 7). */

@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+dac2e676 — do not edit */
+/* generated from spec 1a87302987812c98 by codegen 1.0.0+effb3b6b — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -16,7 +16,7 @@
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */
 #define WXA_MAX_STATES 900u  /* nodes x 4 headings */
 #define WXA_MAX_MOVES 675u  /* nodes x 3 forward moves */
-#define WXA_HEAP_DEPTH 11u  /* ceil(log2(WXA_MAX_STATES + 1)) + 1: sift loop bound */
+#define WXA_HEAP_DEPTH 7u  /* levels of a 4-ary heap of WXA_MAX_STATES, + 1: sift loop bound */
 #define WXA_MAX_CELLS 8u  /* cells per weather set */
 #define WXA_MAX_VERTICES 12u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
