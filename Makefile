@@ -2,7 +2,7 @@
 PY ?= python3
 VENV := .venv
 VPY := $(VENV)/bin/python
-SPECS := default small
+SPECS := default small large
 BUILD := build
 CC := gcc
 CLANG ?= clang-19

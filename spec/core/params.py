@@ -172,4 +172,5 @@ class Params:
 
 DEFAULT_SPEC = PlannerSpec()
 SMALL_SPEC = PlannerSpec(name="small", max_grid_side=15, max_cells=8, max_vertices=12, max_intent=4)
-SPECS: dict[str, PlannerSpec] = {s.name: s for s in (DEFAULT_SPEC, SMALL_SPEC)}
+LARGE_SPEC = PlannerSpec(name="large", max_grid_side=255, max_intent=8)   # 255 = SIZE_LIMITS' largest grid side
+SPECS: dict[str, PlannerSpec] = {s.name: s for s in (DEFAULT_SPEC, SMALL_SPEC, LARGE_SPEC)}

@@ -1,0 +1,1378 @@
+/* generated from spec 835fc0f5defbd6ae by codegen 1.0.0+effb3b6b — do not edit */
+/**
+ * @file wxa_planner.c
+ * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
+ *        §2-§7 and its errata). Mirrors spec/ operation by operation: build
+ *        with -ffp-contract=off and without fast-math.
+ */
+#include "wxa_planner.h"
+
+#include <math.h>
+#include <stddef.h>
+
+#define HEADING_START 3u          /* heading of the start state */
+#define FLAG_SEEN 1u              /* g[] holds a value */
+#define FLAG_OPEN 2u              /* in the heap */
+#define FLAG_CLOSED 4u            /* expanded */
+#define MOVE_UNKNOWN 0u
+#define MOVE_CLEAR 1u
+#define MOVE_WEATHER 2u
+
+/** Projection and leg frame of one plan. */
+typedef struct {
+    uint32_t geo;                 /* 1: AEQD in use */
+    double lon0;                  /* rad, projection centre */
+    double sin_lat0;
+    double cos_lat0;
+    double radius;                /* m */
+    double sx;                    /* m, source in the local frame */
+    double sy;
+    double ux;                    /* unit vector along track */
+    double uy;
+    double length;                /* m, L */
+} frames_t;
+
+/** Scalars of one search. */
+typedef struct {
+    uint32_t n;                   /* grid side */
+    uint32_t mid;                 /* (n - 1) / 2 */
+    double d;                     /* m, spacing */
+    uint32_t col0;                /* active node */
+    uint32_t row0;
+    uint32_t has_vh;              /* 1: previous given */
+    double vhx;                   /* m, active - previous */
+    double vhy;
+    uint32_t radar;               /* 1: radar rule in force */
+    double qx;                    /* m, previous + (1 + eps) vh */
+    double qy;
+    const wxa_params_t *params;
+} search_t;
+
+/* Every loop runs to a count capped by a spec constant (Power of Ten rule 2):
+ * counts are validated against the same constants, so the cap never bites
+ * on valid input, but no input can make a loop exceed its array. */
+/* Implements: WXA-REQ-025 */
+static uint32_t cap(uint32_t n, uint32_t bound)
+{
+    return (n < bound) ? n : bound;
+}
+
+/* ---- Validation of parameters and inputs, in the order of WXA-REQ-026 (mirrors spec/core/problem.py) ---- */
+
+/* Implements: WXA-REQ-002, WXA-REQ-003
+ * mirrors: spec.core.params.Range.contains */
+static wxa_status_t check_range_cc(double v, double lo, double hi)
+{
+    wxa_status_t st = WXA_OK;
+    if (isfinite(v) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((v < lo) || (v > hi)) {
+        st = WXA_E_PARAM_RANGE;     /* range [lo, hi] */
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003
+ * mirrors: spec.core.params.Range.contains */
+static wxa_status_t check_range_oc(double v, double lo, double hi)
+{
+    wxa_status_t st = WXA_OK;
+    if (isfinite(v) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((v <= lo) || (v > hi)) {
+        st = WXA_E_PARAM_RANGE;     /* range (lo, hi] */
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026
+ * mirrors: spec.core.params.Params.validated */
+static wxa_status_t validate_params(const wxa_params_t *p)
+{
+    wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+    if (st == WXA_OK) {
+        st = check_range_cc(p->zeta_c, WXA_ZETA_C_MIN, WXA_ZETA_C_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->zeta_t, WXA_ZETA_T_MIN, WXA_ZETA_T_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->w_obstacle, WXA_W_OBSTACLE_MIN, WXA_W_OBSTACLE_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_oc(p->epsilon, WXA_EPSILON_MIN, WXA_EPSILON_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->a_wmin_m2, WXA_A_WMIN_M2_MIN, WXA_A_WMIN_M2_MAX);
+    }
+    if (st == WXA_OK) {
+        st = check_range_cc(p->speed_mps, WXA_SPEED_MPS_MIN, WXA_SPEED_MPS_MAX);
+    }
+    if (st == WXA_OK) {
+        if ((p->n_intent < 1u) || (p->n_intent > WXA_MAX_INTENT)) {
+            st = WXA_E_PARAM_RANGE;
+        } else if (p->obstacle_test > WXA_OBST_NODE) {
+            st = WXA_E_PARAM_RANGE;
+        } else if (p->radar_rule > WXA_RADAR_ON) {
+            st = WXA_E_PARAM_RANGE;
+        } else {
+            st = WXA_OK;
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-007
+ * mirrors: spec.core.problem._check_point */
+static wxa_status_t check_point(wxa_point_t p, uint32_t geo)
+{
+    wxa_status_t st = WXA_OK;
+    const double xlim = (geo != 0u) ? 180.0 : WXA_LOCAL_COORD_LIMIT_M;
+    const double ylim = (geo != 0u) ? 90.0 : WXA_LOCAL_COORD_LIMIT_M;
+    if (isfinite(p.x) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((p.x < -xlim) || (p.x > xlim)) {
+        st = WXA_E_COORDINATE_RANGE;
+    } else if (isfinite(p.y) == 0) {
+        st = WXA_E_NONFINITE;
+    } else if ((p.y < -ylim) || (p.y > ylim)) {
+        st = WXA_E_COORDINATE_RANGE;
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-007, WXA-REQ-026
+ * mirrors: spec.core.problem.validate_inputs */
+static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
+{
+    wxa_status_t st = validate_params(&pb->params);
+    const uint32_t geo = (pb->frame == WXA_FRAME_GEO) ? 1u : 0u;
+    uint32_t k;
+    uint32_t c;
+    uint32_t i;
+    if ((st == WXA_OK) && ((pb->n_forecasts < 1u) || (pb->n_forecasts > WXA_MAX_FORECASTS))) {
+        st = WXA_E_FORECAST_COUNT;
+    }
+    if ((st == WXA_OK) && (pb->frame > WXA_FRAME_LOCAL)) {
+        st = WXA_E_PARAM_RANGE;
+    }
+    if (st == WXA_OK) {
+        st = check_point(pb->source, geo);
+    }
+    if (st == WXA_OK) {
+        st = check_point(pb->target, geo);
+    }
+    if ((st == WXA_OK) && (pb->has_active != 0u)) {
+        st = check_point(pb->active, geo);
+    }
+    if ((st == WXA_OK) && (pb->has_previous != 0u)) {
+        st = check_point(pb->previous, geo);
+    }
+    for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
+        const wxa_weather_t *ws = &pb->forecasts[k];
+        if (ws->n_cells > WXA_MAX_CELLS) {
+            st = WXA_E_TOO_MANY_CELLS;
+            res->err_forecast = k;
+        }
+        for (c = 0u; (c < cap(ws->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+            const wxa_cell_t *cp = &ws->cells[c];
+            if (cp->n_vertices > WXA_MAX_VERTICES) {
+                st = WXA_E_TOO_MANY_VERTICES;
+            }
+            for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
+                wxa_point_t v;
+                v.x = cp->x[i];
+                v.y = cp->y[i];
+                st = check_point(v, geo);
+            }
+            if (st != WXA_OK) {
+                res->err_forecast = k;
+                res->err_cell = c;
+            }
+        }
+    }
+    return st;
+}
+
+/* ---- Projection and leg frame (mirrors spec/core/frame.py) ---- */
+
+/* Implements: WXA-REQ-008
+ * mirrors: spec.core.frame.Aeqd.forward */
+static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, double *x, double *y)
+{
+    const double phi = lat_deg * WXA_DEG2RAD;
+    const double dlam = (lon_deg * WXA_DEG2RAD) - fr->lon0;
+    const double sp = sin(phi);
+    const double cp = cos(phi);
+    const double cos_dlam = cos(dlam);
+    const double e = cp * sin(dlam);
+    const double n = (fr->cos_lat0 * sp) - ((fr->sin_lat0 * cp) * cos_dlam);
+    const double cosc = (fr->sin_lat0 * sp) + ((fr->cos_lat0 * cp) * cos_dlam);
+    const double s = sqrt((e * e) + (n * n));
+    if (s == 0.0) {
+        *x = 0.0;                 /* only the centre: for |lat| <= 90 no other point gives s == 0 exactly */
+        *y = 0.0;
+    } else {
+        const double k = (atan2(s, cosc) / s) * fr->radius;
+        *x = k * e;
+        *y = k * n;
+    }
+}
+
+/* Implements: WXA-REQ-008
+ * mirrors: spec.core.frame.Aeqd.inverse */
+static void aeqd_inverse(const frames_t *fr, double x, double y, wxa_point_t *out)
+{
+    const double rho = sqrt((x * x) + (y * y));
+    if (rho == 0.0) {
+        out->x = fr->lon0 * WXA_RAD2DEG;
+        out->y = atan2(fr->sin_lat0, fr->cos_lat0) * WXA_RAD2DEG;
+    } else {
+        const double c = rho / fr->radius;
+        const double sc = sin(c);
+        const double cc = cos(c);
+        double arg = (cc * fr->sin_lat0) + (((y * sc) * fr->cos_lat0) / rho);
+        double lon;
+        if (arg > 1.0) {
+            arg = 1.0;
+        }
+        if (arg < -1.0) {
+            arg = -1.0;
+        }
+        lon = (fr->lon0 + atan2(x * sc, ((rho * fr->cos_lat0) * cc) - ((y * fr->sin_lat0) * sc))) * WXA_RAD2DEG;
+        if (lon > 180.0) {
+            lon = lon - 360.0;
+        } else if (lon < -180.0) {
+            lon = lon + 360.0;
+        } else {
+            /* in range */
+        }
+        out->x = lon;
+        out->y = asin(arg) * WXA_RAD2DEG;
+    }
+}
+
+/* Implements: WXA-REQ-008, WXA-REQ-009 */
+static void to_local(const frames_t *fr, double px, double py, double *x, double *y)
+{
+    if (fr->geo != 0u) {
+        aeqd_forward(fr, px, py, x, y);
+    } else {
+        *x = px;
+        *y = py;
+    }
+}
+
+/* Implements: WXA-REQ-009
+ * mirrors: spec.core.frame.LegFrame.to_leg */
+static void to_leg(const frames_t *fr, double px, double py, double *x, double *y)
+{
+    double lx;
+    double ly;
+    double rx;
+    double ry;
+    to_local(fr, px, py, &lx, &ly);
+    rx = lx - fr->sx;
+    ry = ly - fr->sy;
+    *x = (rx * fr->uy) - (ry * fr->ux);
+    *y = (rx * fr->ux) + (ry * fr->uy);
+}
+
+/* Implements: WXA-REQ-008, WXA-REQ-009, WXA-REQ-022
+ * mirrors: spec.core.frame.LegFrame.from_leg, spec.core.problem.Problem.to_scenario_frame */
+static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
+{
+    const double px = (fr->sx + (x * fr->uy)) + (y * fr->ux);
+    const double py = (fr->sy - (x * fr->ux)) + (y * fr->uy);
+    if (fr->geo != 0u) {
+        aeqd_inverse(fr, px, py, out);
+    } else {
+        out->x = px;
+        out->y = py;
+    }
+}
+
+/* Implements: WXA-REQ-008, WXA-REQ-009
+ * mirrors: spec.core.problem.frames_init, spec.core.frame.Aeqd.at_midpoint, spec.core.frame.LegFrame.between */
+static void frames_init(const wxa_problem_t *pb, frames_t *fr)
+{
+    double sx;
+    double sy;
+    double tx;
+    double ty;
+    double dx;
+    double dy;
+    fr->geo = (pb->frame == WXA_FRAME_GEO) ? 1u : 0u;
+    fr->radius = WXA_EARTH_RADIUS_M;
+    fr->lon0 = 0.0;
+    fr->sin_lat0 = 0.0;
+    fr->cos_lat0 = 1.0;
+    if (fr->geo != 0u) {
+        const double lam1 = pb->source.x * WXA_DEG2RAD;
+        const double phi1 = pb->source.y * WXA_DEG2RAD;
+        const double lam2 = pb->target.x * WXA_DEG2RAD;
+        const double phi2 = pb->target.y * WXA_DEG2RAD;
+        const double mx = (cos(phi1) * cos(lam1)) + (cos(phi2) * cos(lam2));
+        const double my = (cos(phi1) * sin(lam1)) + (cos(phi2) * sin(lam2));
+        const double mz = sin(phi1) + sin(phi2);
+        const double lat0 = atan2(mz, sqrt((mx * mx) + (my * my)));
+        fr->lon0 = atan2(my, mx);
+        fr->sin_lat0 = sin(lat0);
+        fr->cos_lat0 = cos(lat0);
+    }
+    fr->sx = 0.0;
+    fr->sy = 0.0;
+    fr->ux = 0.0;
+    fr->uy = 1.0;
+    to_local(fr, pb->source.x, pb->source.y, &sx, &sy);
+    to_local(fr, pb->target.x, pb->target.y, &tx, &ty);
+    fr->sx = sx;
+    fr->sy = sy;
+    dx = tx - sx;
+    dy = ty - sy;
+    fr->length = sqrt((dx * dx) + (dy * dy));
+    if (fr->length != 0.0) {
+        fr->ux = dx / fr->length;
+        fr->uy = dy / fr->length;
+    }
+}
+
+/* ---- Grid side, node coordinates, active node, previous waypoint (mirrors spec/core/problem.py) ---- */
+
+/* Implements: WXA-REQ-010
+ * mirrors: spec.core.problem.grid_side */
+static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
+{
+    wxa_status_t st = WXA_OK;
+    const double q = ceil(length / d_corr);
+    const uint32_t q_max = WXA_MAX_GRID_SIDE - 1u;
+    if (q > (double)q_max) {
+        st = WXA_E_LEG_TOO_LONG;
+    } else {
+        uint32_t m = (uint32_t)q + 1u;
+        if (m < 3u) {
+            m = 3u;
+        }
+        if ((m % 2u) == 0u) {
+            m = m + 1u;                 /* m even <= max - 1 (max is odd): stays <= max */
+        }
+        *n = m;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-012, WXA-REQ-014
+ * mirrors: spec.core.problem.Problem.node_xy */
+static double node_x(const search_t *s, uint32_t row)
+{
+    const int32_t off = (int32_t)row - (int32_t)s->mid;
+    return (double)off * s->d;
+}
+
+/* Implements: WXA-REQ-012
+ * mirrors: spec.core.problem.Problem.node_xy */
+static double node_y(const search_t *s, uint32_t col)
+{
+    return (double)col * s->d;
+}
+
+/* Implements: WXA-REQ-011
+ * mirrors: spec.core.problem.match_active */
+static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
+{
+    wxa_status_t st = WXA_OK;
+    s->col0 = 0u;
+    s->row0 = s->mid;
+    if (pb->has_active != 0u) {
+        double ax;
+        double ay;
+        double fc;
+        double frw;
+        const double hi = (double)s->n - 0.5;
+        to_leg(fr, pb->active.x, pb->active.y, &ax, &ay);
+        fc = ay / s->d;
+        frw = (ax / s->d) + (double)s->mid;
+        if (!((fc >= -0.5) && (fc < hi) && (frw >= -0.5) && (frw < hi))) {
+            st = WXA_E_ACTIVE_OFF_GRID;
+        } else {
+            const double col_f = floor(fc + 0.5);     /* in [0, n]: range checked above */
+            const double row_f = floor(frw + 0.5);
+            const uint32_t col = (uint32_t)col_f;    /* <= n - 1: fc + 0.5 < n, and the sum cannot round up to n */
+            const uint32_t row = (uint32_t)row_f;
+            double ex;
+            double ey;
+            int32_t dr;
+            ex = ax - node_x(s, row);
+            ey = ay - node_y(s, col);
+            dr = (int32_t)row - (int32_t)s->mid;
+            if (dr < 0) {
+                dr = -dr;
+            }
+            if (((ex * ex) + (ey * ey)) > (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
+                st = WXA_E_ACTIVE_OFF_GRID;
+            } else if (dr > ((int32_t)s->n - 1 - (int32_t)col)) {
+                st = WXA_E_ACTIVE_UNREACHABLE;
+            } else {
+                s->col0 = col;
+                s->row0 = row;
+            }
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024
+ * mirrors: spec.core.problem.prepare_previous */
+static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr, search_t *s)
+{
+    wxa_status_t st = WXA_OK;
+    const uint32_t rule = pb->params.radar_rule;
+    if (rule == WXA_RADAR_ON) {
+        s->radar = 1u;
+    } else if ((rule == WXA_RADAR_AUTO) && (pb->has_previous != 0u)) {
+        s->radar = 1u;
+    } else {
+        s->radar = 0u;
+    }
+    s->has_vh = 0u;
+    s->vhx = 0.0;
+    s->vhy = 0.0;
+    s->qx = 0.0;
+    s->qy = 0.0;
+    if ((s->radar != 0u) && (pb->has_previous == 0u)) {
+        st = WXA_E_PREVIOUS_INVALID;
+    } else if (pb->has_previous != 0u) {
+        double px;
+        double py;
+        to_leg(fr, pb->previous.x, pb->previous.y, &px, &py);
+        s->vhx = node_x(s, s->row0) - px;
+        s->vhy = node_y(s, s->col0) - py;
+        if (((s->vhx * s->vhx) + (s->vhy * s->vhy)) <= (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
+            st = WXA_E_PREVIOUS_INVALID;    /* no usable heading; also keeps |vh|^2 from underflowing */
+        } else {
+            const double sc = 1.0 + pb->params.epsilon;
+            s->has_vh = 1u;
+            s->qx = px + (sc * s->vhx);
+            s->qy = py + (sc * s->vhy);
+        }
+    } else {
+        /* no previous waypoint: first move has no twist */
+    }
+    return st;
+}
+
+/* ---- Cells: shapes, obstacle tests, per-column index (mirrors spec/core/cells.py; prepare_cells: spec/core/problem.py, weather_on_move: spec/core/astar.py) ---- */
+
+/* Implements: WXA-REQ-006
+ * mirrors: spec.core.cells._dx_sign_changes */
+static uint32_t dx_sign_changes(const double *xs, uint32_t n)
+{
+    uint32_t changes = 0u;
+    uint32_t have = 0u;
+    uint32_t first = 0u;
+    uint32_t prev = 0u;
+    uint32_t i;
+    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
+        const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+        const double dx = xs[j] - xs[i];
+        if (dx != 0.0) {
+            const uint32_t sgn = (dx > 0.0) ? 1u : 0u;
+            if (have == 0u) {
+                first = sgn;
+                have = 1u;
+            } else if (sgn != prev) {
+                changes++;
+            } else {
+                /* same sign */
+            }
+            prev = sgn;
+        }
+    }
+    if (prev != first) {
+        changes++;                /* closes the cycle; with no non-zero step both stay 0 */
+    }
+    return changes;
+}
+
+/* Implements: WXA-REQ-005, WXA-REQ-006
+ * mirrors: spec.core.cells.make_cell */
+static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, wxa_pcell_t *out)
+{
+    wxa_status_t st = WXA_OK;
+    uint32_t left = 0u;
+    uint32_t right = 0u;
+    uint32_t i;
+    if (n < 3u) {
+        st = WXA_E_CELL_DEGENERATE;
+    }
+    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
+        const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+        const uint32_t k = ((j + 1u) < n) ? (j + 1u) : 0u;
+        const double ex = xs[j] - xs[i];
+        const double ey = ys[j] - ys[i];
+        const double fx = xs[k] - xs[j];
+        const double fy = ys[k] - ys[j];
+        const double cross = (ex * fy) - (ey * fx);
+        if ((ex == 0.0) && (ey == 0.0)) {
+            st = WXA_E_CELL_DEGENERATE;
+        } else if (cross > 0.0) {
+            left = 1u;
+        } else if (cross < 0.0) {
+            right = 1u;
+        } else if (((ex * fx) + (ey * fy)) < 0.0) {
+            st = WXA_E_CELL_DEGENERATE;
+        } else {
+            /* collinear, same direction: harmless */
+        }
+    }
+    if (st == WXA_OK) {
+        /* no turn at all is impossible here: a closed ring without a turn doubles back (a spike, above) */
+        if ((left != 0u) && (right != 0u)) {
+            st = WXA_E_CELL_NONCONVEX;
+        } else if (dx_sign_changes(xs, n) != 2u) {
+            st = WXA_E_CELL_NONCONVEX;
+        } else {
+            st = WXA_OK;
+        }
+    }
+    if (st == WXA_OK) {
+        double twice = 0.0;
+        out->n_vertices = n;
+        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
+            const uint32_t src = (right != 0u) ? ((n - 1u) - i) : i;
+            out->x[i] = xs[src];
+            out->y[i] = ys[src];
+        }
+        out->xmin = out->x[0];
+        out->xmax = out->x[0];
+        out->ymin = out->y[0];
+        out->ymax = out->y[0];
+        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
+            const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+            twice = twice + ((out->x[i] * out->y[j]) - (out->x[j] * out->y[i]));
+            if (out->x[i] < out->xmin) {
+                out->xmin = out->x[i];
+            }
+            if (out->x[i] > out->xmax) {
+                out->xmax = out->x[i];
+            }
+            if (out->y[i] < out->ymin) {
+                out->ymin = out->y[i];
+            }
+            if (out->y[i] > out->ymax) {
+                out->ymax = out->y[i];
+            }
+        }
+        out->area_m2 = 0.5 * twice;
+        if (!(out->area_m2 > 0.0)) {
+            st = WXA_E_CELL_DEGENERATE;
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-005, WXA-REQ-006, WXA-REQ-026
+ * mirrors: spec.core.problem.prepare_cells */
+static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, wxa_workspace_t *ws, wxa_result_t *res)
+{
+    wxa_status_t st = WXA_OK;
+    double xs[WXA_MAX_VERTICES];
+    double ys[WXA_MAX_VERTICES];
+    uint32_t k;
+    uint32_t c;
+    uint32_t i;
+    ws->n_forecasts = pb->n_forecasts;
+    for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
+        const wxa_weather_t *w = &pb->forecasts[k];
+        ws->n_cells[k] = w->n_cells;
+        for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+            const wxa_cell_t *cp = &w->cells[c];
+            uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);     /* validated; capped at the point of use */
+            if ((nv >= 2u) && (cp->x[0] == cp->x[nv - 1u]) && (cp->y[0] == cp->y[nv - 1u])) {
+                nv = nv - 1u;
+            }
+            for (i = 0u; (i < cap(nv, WXA_MAX_VERTICES)); i++) {
+                to_leg(fr, cp->x[i], cp->y[i], &xs[i], &ys[i]);
+            }
+            st = make_cell(xs, ys, nv, &ws->cells[k][c]);
+            if (st != WXA_OK) {
+                res->err_forecast = k;
+                res->err_cell = c;
+            }
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.orient */
+static double orient(double ax, double ay, double bx, double by, double cx, double cy)
+{
+    return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
+}
+
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.point_in_cell */
+static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
+{
+    uint32_t inside = 1u;
+    uint32_t i;
+    if ((px < c->xmin) || (px > c->xmax) || (py > c->ymax)) {
+        inside = 0u;              /* py >= ymin: index_cells lists only such cells */
+    }
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (inside != 0u); i++) {
+        const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
+        if (orient(c->x[i], c->y[i], c->x[j], c->y[j], px, py) < 0.0) {
+            inside = 0u;
+        }
+    }
+    return inside;
+}
+
+/* Implements: WXA-REQ-015
+ * mirrors: spec.core.cells.segment_touches_cell */
+static uint32_t segment_touches_cell(double ax, double ay, double bx, double by, const wxa_pcell_t *c)
+{
+    uint32_t touch = 1u;
+    uint32_t left = 0u;
+    uint32_t right = 0u;
+    uint32_t i;
+    const double xlo = (ax < bx) ? ax : bx;
+    const double xhi = (ax < bx) ? bx : ax;
+    if ((xhi < c->xmin) || (xlo > c->xmax)) {
+        touch = 0u;               /* the y-extent test is done exactly by index_cells */
+    }
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
+        const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
+        if ((orient(c->x[i], c->y[i], c->x[j], c->y[j], ax, ay) < 0.0) &&
+            (orient(c->x[i], c->y[i], c->x[j], c->y[j], bx, by) < 0.0)) {
+            touch = 0u;
+        }
+    }
+    for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
+        const double o = orient(ax, ay, bx, by, c->x[i], c->y[i]);
+        if (o >= 0.0) {
+            left = 1u;
+        }
+        if (o <= 0.0) {
+            right = 1u;
+        }
+    }
+    if ((left == 0u) || (right == 0u)) {
+        touch = 0u;
+    }
+    return touch;
+}
+
+/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018
+ * mirrors: spec.core.astar.weather_on_move, spec.core.astar.weather_between, spec.core.astar.weather_set */
+static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, int32_t dr)
+{
+    uint32_t hit = 0u;
+    uint32_t k = (col + 1u) - s->col0;
+    const int32_t brow_s = (int32_t)row + dr;
+    const uint32_t brow = (uint32_t)brow_s;
+    const double ax = node_x(s, row);
+    const double ay = node_y(s, col);
+    const double bx = node_x(s, brow);
+    const double by = node_y(s, col + 1u);
+    uint32_t c;
+    if (k > ws->n_forecasts) {
+        k = ws->n_forecasts;
+    }
+    k = k - 1u;
+    for (c = 0u; (c < cap(ws->n_cand[k][col], WXA_MAX_CELLS)) && (hit == 0u); c++) {
+        const wxa_pcell_t *cp = &ws->cells[k][ws->cand[k][col][c]];   /* area filter applied by index_cells */
+        if (s->params->obstacle_test == WXA_OBST_NODE) {
+            hit = point_in_cell(bx, by, cp);
+        } else {
+            hit = segment_touches_cell(ax, ay, bx, by, cp);
+        }
+    }
+    return hit;
+}
+
+/* Index only: for the moves from column c to c+1, list the cells of each set
+ * whose y-range meets [y(c), y(c+1)] and whose area passes the filter. Both
+ * obstacle tests reject every other cp by their bounding-box test already,
+ * so the index changes no result, only the work. */
+/* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
+static void index_cells(const search_t *s, wxa_workspace_t *ws)
+{
+    uint32_t k;
+    uint32_t col;
+    uint32_t c;
+    for (k = 0u; (k < cap(ws->n_forecasts, WXA_MAX_FORECASTS)); k++) {
+        for (col = 0u; (col + 1u) < cap(s->n, WXA_MAX_GRID_SIDE); col++) {
+            const double y0 = node_y(s, col);
+            const double y1 = node_y(s, col + 1u);
+            uint16_t m = 0u;
+            for (c = 0u; (c < cap(ws->n_cells[k], WXA_MAX_CELLS)); c++) {
+                const wxa_pcell_t *cp = &ws->cells[k][c];
+                if ((!(cp->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cp->ymin)) && (!(y0 > cp->ymax))) {
+                    ws->cand[k][col][m] = (uint16_t)c;
+                    m++;
+                }
+            }
+            ws->n_cand[k][col] = m;
+        }
+    }
+}
+
+/* ---- Costs, heuristic, OPEN heap, A* (mirrors spec/core/astar.py) ---- */
+
+/* Implements: WXA-REQ-017
+ * mirrors: spec.core.astar.in_radar_shadow */
+static uint32_t in_radar_shadow(const search_t *s, double x, double y)
+{
+    uint32_t shadow = 0u;
+    if (s->radar != 0u) {         /* radar on implies a previous waypoint (prepare_previous) */
+        shadow = ((((x - s->qx) * s->vhx) + ((y - s->qy) * s->vhy)) < 0.0) ? 1u : 0u;
+    }
+    return shadow;
+}
+
+/* Implements: WXA-REQ-013
+ * mirrors: spec.core.astar.first_move_twist, spec.core.astar.twist */
+static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
+{
+    double tw = 0.0;
+    if (heading == HEADING_START) {
+        if (s->has_vh != 0u) {
+            const double mlen = (dr != 0) ? WXA_SQRT2 : 1.0;
+            double c = ((s->vhx * (double)dr) + s->vhy) / (sqrt((s->vhx * s->vhx) + (s->vhy * s->vhy)) * mlen);
+            if (c > 1.0) {
+                c = 1.0;
+            }
+            if (c < -1.0) {
+                c = -1.0;
+            }
+            tw = sqrt((1.0 - c) * 0.5);
+        }
+    } else {
+        int32_t k = dr - ((int32_t)heading - 1);
+        if (k < 0) {
+            k = -k;
+        }
+        tw = (k == 0) ? 0.0 : ((k == 1) ? WXA_TWIST_45 : WXA_TWIST_90);
+    }
+    return tw;
+}
+
+/* Per-plan tables (workspace): every entry is computed by the same operations,
+ * in the same order, as the expression it replaces, so costs stay bit-identical:
+ * row_base[r] = 1 + zeta_c * |x_r| / d_corr, twist_term[h][dr+1] = zeta_t * twist,
+ * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2. */
+/* Implements: WXA-REQ-013, WXA-REQ-019, WXA-REQ-020
+ * mirrors: spec.core.astar.edge_cost, spec.core.astar.heuristic */
+static void search_tables(const search_t *s, wxa_workspace_t *ws)
+{
+    uint32_t i;
+    uint32_t h;
+    int32_t dr;
+    for (i = 0u; i < cap(s->n, WXA_MAX_GRID_SIDE); i++) {
+        const double x = node_x(s, i);
+        const double dx = x - node_x(s, s->mid);
+        const double dy = node_y(s, i) - node_y(s, s->n - 1u);
+        ws->row_base[i] = 1.0 + (s->params->zeta_c * (fabs(x) / s->params->d_corr_m));
+        ws->hx2[i] = dx * dx;
+        ws->hy2[i] = dy * dy;
+    }
+    for (h = 0u; h < 4u; h++) {
+        for (dr = -1; dr <= 1; dr++) {
+            ws->twist_term[(h * 3u) + (uint32_t)(dr + 1)] = s->params->zeta_t * twist_cost(s, h, dr);
+        }
+    }
+    ws->move_len[0] = WXA_SQRT2 * s->d;
+    ws->move_len[1] = s->d;
+    ws->move_len[2] = WXA_SQRT2 * s->d;
+}
+
+/* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019
+ * mirrors: spec.core.astar.move_cost, spec.core.astar.edge_cost */
+static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
+{
+    const uint32_t brow = (uint32_t)((int32_t)row + dr);
+    const uint32_t head = (uint32_t)(dr + 1);
+    double obst = 1.0;
+    if (weather != 0u) {
+        obst = s->params->w_obstacle;
+    } else if ((s->radar != 0u) && (in_radar_shadow(s, node_x(s, brow), node_y(s, col + 1u)) != 0u)) {
+        obst = s->params->w_obstacle;
+    } else {
+        /* clear move */
+    }
+    return (obst * (ws->row_base[brow] + ws->twist_term[(heading * 3u) + head])) * ws->move_len[head];
+}
+
+/* Implements: WXA-REQ-020
+ * mirrors: spec.core.astar.heuristic */
+static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
+{
+    return sqrt(ws->hx2[row] + ws->hy2[col]);
+}
+
+/* OPEN: a 4-ary min-heap of (f, state id) kept in two parallel arrays
+ * (heap_f[i], heap[i]), heap_pos[state] its slot; it yields the smallest
+ * (f, state id) (WXA-REQ-021), a strict total order, so the pops are those of
+ * any exact priority queue (the reference's heapq with lazy deletion). */
+/* Implements: WXA-REQ-021 */
+static uint32_t key_less(double fa, uint32_t a, double fb, uint32_t b)
+{
+    return ((fa < fb) || ((fa == fb) && (a < b))) ? 1u : 0u;
+}
+
+/* Implements: WXA-REQ-021, WXA-REQ-025 */
+static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t id)
+{
+    uint32_t p = pos;
+    uint32_t step;
+    uint32_t moving = 1u;
+    for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
+        if (p == 0u) {
+            moving = 0u;
+        } else {
+            const uint32_t up = (p - 1u) / 4u;
+            if (key_less(f, id, ws->heap_f[up], ws->heap[up]) != 0u) {
+                ws->heap_f[p] = ws->heap_f[up];
+                ws->heap[p] = ws->heap[up];
+                ws->heap_pos[ws->heap[p]] = p;
+                p = up;
+            } else {
+                moving = 0u;
+            }
+        }
+    }
+    ws->heap_f[p] = f;
+    ws->heap[p] = id;
+    ws->heap_pos[id] = p;
+}
+
+/* Implements: WXA-REQ-021, WXA-REQ-025 */
+static void heap_sift_down(wxa_workspace_t *ws, uint32_t size, double f, uint32_t id)
+{
+    uint32_t p = 0u;
+    uint32_t step;
+    uint32_t moving = 1u;
+    for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
+        const uint32_t first = (4u * p) + 1u;
+        if (first >= size) {
+            moving = 0u;
+        } else {
+            const uint32_t last = ((first + 3u) < size) ? (first + 3u) : (size - 1u);
+            uint32_t best = first;
+            uint32_t c;
+            for (c = first + 1u; c <= last; c++) {
+                if (key_less(ws->heap_f[c], ws->heap[c], ws->heap_f[best], ws->heap[best]) != 0u) {
+                    best = c;
+                }
+            }
+            if (key_less(ws->heap_f[best], ws->heap[best], f, id) != 0u) {
+                ws->heap_f[p] = ws->heap_f[best];
+                ws->heap[p] = ws->heap[best];
+                ws->heap_pos[ws->heap[p]] = p;
+                p = best;
+            } else {
+                moving = 0u;
+            }
+        }
+    }
+    ws->heap_f[p] = f;
+    ws->heap[p] = id;
+    ws->heap_pos[id] = p;
+}
+
+/* Implements: WXA-REQ-012
+ * mirrors: spec.core.astar.successors, spec.core.problem.in_target_cone */
+static uint32_t move_allowed(const search_t *s, uint32_t col, uint32_t row, int32_t dr)
+{
+    uint32_t ok = 0u;
+    const int32_t r = (int32_t)row + dr;
+    const int32_t c = (int32_t)col + 1;
+    const int32_t n1 = (int32_t)s->n - 1;
+    if ((r >= 0) && (r <= n1)) {      /* c > n1 fails the cone test below */
+        int32_t off = r - (int32_t)s->mid;
+        if (off < 0) {
+            off = -off;
+        }
+        ok = (off <= (n1 - c)) ? 1u : 0u;
+    }
+    return ok;
+}
+
+/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
+static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, uint32_t u, uint32_t col, uint32_t row, int32_t dr)
+{
+    const uint32_t n = s->n;
+    const uint32_t node = (col * n) + row;
+    const uint32_t heading = u % 4u;
+    const uint32_t brow = (uint32_t)((int32_t)row + dr);
+    const uint32_t head = (uint32_t)(dr + 1);
+    const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + head;
+    const uint32_t mv = (node * 3u) + head;
+    if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
+        double cost;
+        if (ws->weather[mv] == MOVE_UNKNOWN) {
+            ws->weather[mv] = (weather_on_move(s, ws, col, row, dr) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
+        }
+        cost = ws->g[u] + move_cost(s, ws, col, row, heading, dr, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
+        if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
+            const double f = cost + heuristic(ws, col + 1u, brow);
+            ws->g[v] = cost;
+            ws->parent[v] = (uint8_t)heading;
+            if ((ws->flags[v] & FLAG_OPEN) == 0u) {
+                ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
+                *heap_size = *heap_size + 1u;
+                heap_sift_up(ws, *heap_size - 1u, f, v);
+            } else {
+                heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
+            }
+        }
+    }
+}
+
+/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
+ * mirrors: spec.core.astar.astar */
+static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
+{
+    wxa_status_t st = WXA_E_INTERNAL;
+    const uint32_t n = s->n;
+    const uint32_t nstates = n * n * 4u;
+    const uint32_t target = (((n - 1u) * n) + s->mid);
+    const uint32_t start = (((s->col0 * n) + s->row0) * 4u) + HEADING_START;
+    uint32_t heap_size = 1u;
+    uint32_t iter;
+    uint32_t i;
+    uint32_t searching = 1u;
+    const uint32_t nmoves = n * n * 3u;
+    for (i = 0u; i < cap(nstates, WXA_MAX_STATES); i++) {
+        ws->flags[i] = 0u;
+    }
+    for (i = 0u; i < cap(nmoves, WXA_MAX_MOVES); i++) {
+        ws->weather[i] = MOVE_UNKNOWN;
+    }
+    index_cells(s, ws);
+    search_tables(s, ws);
+    ws->g[start] = 0.0;
+    ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);
+    ws->parent[start] = (uint8_t)HEADING_START;
+    ws->heap_f[0] = heuristic(ws, s->col0, s->row0);
+    ws->heap[0] = start;
+    ws->heap_pos[start] = 0u;
+    *expanded = 0u;
+    for (iter = 0u; (iter < WXA_MAX_STATES) && (searching != 0u); iter++) {
+        if (heap_size == 0u) {
+            searching = 0u;     /* unreachable: the target cone guarantees a path */
+        } else {
+            const uint32_t u = ws->heap[0];
+            const uint32_t node = u / 4u;
+            heap_size = heap_size - 1u;
+            if (heap_size > 0u) {
+                heap_sift_down(ws, heap_size, ws->heap_f[heap_size], ws->heap[heap_size]);
+            }
+            ws->flags[u] = (uint8_t)((ws->flags[u] & (uint8_t)(~FLAG_OPEN)) | FLAG_CLOSED);
+            if (node == target) {
+                *goal = u;
+                st = WXA_OK;
+                searching = 0u;
+            } else {
+                const uint32_t col = node / n;
+                const uint32_t row = node % n;
+                int32_t dr;
+                *expanded = *expanded + 1u;
+                for (dr = -1; dr <= 1; dr++) {
+                    if (move_allowed(s, col, row, dr) != 0u) {
+                        relax(s, ws, &heap_size, u, col, row, dr);
+                    }
+                }
+            }
+        }
+    }
+    return st;
+}
+
+/* ---- Result record (mirrors spec/core/result.py) ---- */
+
+/* Implements: WXA-REQ-022
+ * mirrors: spec.core.result.plan_problem, spec.core.result.turn_points */
+static void build_result(const search_t *s, const frames_t *fr, const wxa_workspace_t *ws, uint32_t goal, wxa_result_t *res)
+{
+    const uint32_t n = s->n;
+    const uint32_t len = cap(n - s->col0, WXA_MAX_GRID_SIDE);   /* n <= max: the cap makes idx < max evident */
+    uint32_t st = goal;
+    uint32_t i;
+    res->cost = ws->g[goal];
+    res->n_path = len;
+    res->through_weather = 0u;
+    for (i = 0u; (i < cap(len, WXA_MAX_GRID_SIDE)); i++) {
+        const uint32_t idx = (len - 1u) - i;
+        const uint32_t node = st / 4u;
+        const uint32_t heading = st % 4u;
+        const uint32_t col = node / n;
+        const uint32_t row = node % n;
+        res->path_nodes[idx].col = (uint16_t)col;
+        res->path_nodes[idx].row = (uint16_t)row;
+        from_leg(fr, node_x(s, row), node_y(s, col), &res->path[idx]);
+        if (heading != HEADING_START) {
+            const int32_t prow_s = (int32_t)row - ((int32_t)heading - 1);
+            const uint32_t prow = (uint32_t)prow_s;
+            const uint32_t pnode = ((col - 1u) * n) + prow;
+            if ((ws->weather[(pnode * 3u) + heading] == MOVE_WEATHER) ||
+                (in_radar_shadow(s, node_x(s, row), node_y(s, col)) != 0u)) {
+                res->through_weather = 1u;
+            }
+            st = (pnode * 4u) + (uint32_t)ws->parent[st];
+        }
+    }
+    res->n_planned = (s->params->n_intent < (len - 1u)) ? s->params->n_intent : (len - 1u);
+    for (i = 0u; (i < cap(res->n_planned, WXA_MAX_INTENT)); i++) {
+        res->planned[i] = res->path[i + 1u];
+    }
+    res->n_waypoints = 0u;
+    for (i = 0u; (i < cap(len, WXA_MAX_GRID_SIDE)); i++) {
+        uint32_t turn = ((i == 0u) || (i == (len - 1u))) ? 1u : 0u;
+        if (turn == 0u) {
+            const int32_t din = (int32_t)res->path_nodes[i].row - (int32_t)res->path_nodes[i - 1u].row;
+            const int32_t dout = (int32_t)res->path_nodes[i + 1u].row - (int32_t)res->path_nodes[i].row;
+            turn = (din != dout) ? 1u : 0u;
+        }
+        if (turn != 0u) {
+            res->waypoint_index[res->n_waypoints] = i;
+            res->waypoints[res->n_waypoints] = res->path[i];
+            res->n_waypoints = res->n_waypoints + 1u;
+        }
+    }
+}
+
+/* Implements: WXA-REQ-001, WXA-REQ-022 */
+static void clear_result(wxa_result_t *res)
+{
+    res->status = WXA_OK;
+    res->err_forecast = 0u;
+    res->err_cell = 0u;
+    res->n = 0u;
+    res->spacing_m = 0.0;
+    res->dt_s = 0.0;
+    res->cost = 0.0;
+    res->through_weather = 0u;
+    res->expanded = 0u;
+    res->n_path = 0u;
+    res->n_planned = 0u;
+    res->n_waypoints = 0u;
+}
+
+/* ---- Public entry points: defaults, problem init, plan (mirrors spec/core/result.py) ---- */
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-003
+ * mirrors: spec.core.params.PlannerSpec.defaults */
+wxa_status_t wxa_params_default(wxa_params_t *params)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if (params != NULL) {
+        params->d_corr_m = WXA_DEFAULT_D_CORR_M;
+        params->zeta_c = WXA_DEFAULT_ZETA_C;
+        params->zeta_t = WXA_DEFAULT_ZETA_T;
+        params->w_obstacle = WXA_DEFAULT_W_OBSTACLE;
+        params->epsilon = WXA_DEFAULT_EPSILON;
+        params->a_wmin_m2 = WXA_DEFAULT_A_WMIN_M2;
+        params->speed_mps = WXA_DEFAULT_SPEED_MPS;
+        params->n_intent = WXA_DEFAULT_N_INTENT;
+        params->obstacle_test = WXA_DEFAULT_OBSTACLE_TEST;
+        params->radar_rule = WXA_RADAR_AUTO;
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001 */
+wxa_status_t wxa_problem_init(wxa_problem_t *problem)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if (problem != NULL) {
+        uint32_t k;
+        problem->frame = WXA_FRAME_GEO;
+        problem->source.x = 0.0;
+        problem->source.y = 0.0;
+        problem->target.x = 0.0;
+        problem->target.y = 0.0;
+        problem->has_active = 0u;
+        problem->active.x = 0.0;
+        problem->active.y = 0.0;
+        problem->has_previous = 0u;
+        problem->previous.x = 0.0;
+        problem->previous.y = 0.0;
+        problem->n_forecasts = 0u;
+        for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
+            problem->forecasts[k].n_cells = 0u;
+        }
+        st = wxa_params_default(&problem->params);
+    }
+    return st;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026
+ * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
+wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if ((problem != NULL) && (workspace != NULL) && (result != NULL)) {
+        frames_t fr;
+        search_t s;
+        uint32_t goal = 0u;
+        uint32_t expanded = 0u;
+        clear_result(result);
+        s.params = &problem->params;
+        s.n = 0u;
+        s.mid = 0u;
+        s.d = 0.0;
+        st = validate_inputs(problem, result);
+        if (st == WXA_OK) {
+            frames_init(problem, &fr);
+            if (fr.length == 0.0) {
+                st = WXA_E_DEGENERATE_LEG;
+            } else {
+                st = grid_side(fr.length, problem->params.d_corr_m, &s.n);
+            }
+        }
+        if (st == WXA_OK) {
+            const uint32_t spans = s.n - 1u;
+            s.mid = spans / 2u;
+            s.d = fr.length / (double)spans;
+            st = match_active(problem, &fr, &s);
+        }
+        if (st == WXA_OK) {
+            st = prepare_previous(problem, &fr, &s);
+        }
+        if (st == WXA_OK) {
+            st = prepare_cells(problem, &fr, workspace, result);
+        }
+        if (st == WXA_OK) {
+            st = astar(&s, workspace, &goal, &expanded);
+        }
+        if (st == WXA_OK) {
+            result->n = s.n;
+            result->spacing_m = s.d;
+            result->dt_s = ((WXA_SQRT2 * s.d) + s.d) / (2.0 * problem->params.speed_mps);
+            result->expanded = expanded;
+            build_result(&s, &fr, workspace, goal, result);
+        }
+        result->status = st;
+    }
+    return st;
+}
+
+/* ---- Forecast from two scans, thesis Alg. 7 (mirrors spec/core/forecast.py) ---- */
+
+/* Implements: WXA-REQ-027
+ * mirrors: spec.core.forecast.centroid */
+static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
+{
+    const uint32_t k = cap(cp->n_vertices, WXA_MAX_VERTICES);
+    const double x0 = cp->x[0];
+    const double y0 = cp->y[0];
+    double a2 = 0.0;
+    double sx = 0.0;
+    double sy = 0.0;
+    uint32_t i;
+    for (i = 0u; i < k; i++) {
+        const uint32_t j = ((i + 1u) < k) ? (i + 1u) : 0u;
+        const double xi = cp->x[i] - x0;
+        const double yi = cp->y[i] - y0;
+        const double xj = cp->x[j] - x0;
+        const double yj = cp->y[j] - y0;
+        const double c = (xi * yj) - (xj * yi);
+        a2 = a2 + c;
+        sx = sx + ((xi + xj) * c);
+        sy = sy + ((yi + yj) * c);
+    }
+    if (a2 != 0.0) {
+        *cx = x0 + (sx / (3.0 * a2));
+        *cy = y0 + (sy / (3.0 * a2));
+    } else {
+        double mx = 0.0;
+        double my = 0.0;
+        for (i = 0u; i < k; i++) {
+            mx = mx + (cp->x[i] - x0);
+            my = my + (cp->y[i] - y0);
+        }
+        *cx = x0 + (mx / (double)k);
+        *cy = y0 + (my / (double)k);
+    }
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030
+ * mirrors: spec.core.forecast._check */
+static wxa_status_t check_scan(const wxa_weather_t *w)
+{
+    wxa_status_t st = WXA_OK;
+    uint32_t c;
+    uint32_t i;
+    if (w->n_cells > WXA_MAX_CELLS) {
+        st = WXA_E_TOO_MANY_CELLS;
+    }
+    for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
+        const wxa_cell_t *cp = &w->cells[c];
+        if (cp->n_vertices > WXA_MAX_VERTICES) {
+            st = WXA_E_TOO_MANY_VERTICES;
+        } else if (cp->n_vertices < 3u) {
+            st = WXA_E_CELL_DEGENERATE;
+        } else {
+            for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
+                if ((isfinite(cp->x[i]) == 0) || (isfinite(cp->y[i]) == 0)) {
+                    st = WXA_E_NONFINITE;
+                }
+            }
+        }
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030
+ * mirrors: spec.core.forecast._check */
+static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp)
+{
+    wxa_status_t st = WXA_OK;
+    if ((isfinite(fp->t_s) == 0) || (isfinite(fp->dt_s) == 0) || (isfinite(fp->lead_s) == 0) || (isnan(fp->gate_mps) != 0)) {
+        st = WXA_E_NONFINITE;
+    } else if ((fp->t_s <= 0.0) || (fp->dt_s <= 0.0) || ((fp->lead_s + fp->dt_s) < 0.0) || (fp->gate_mps <= 0.0)) {
+        st = WXA_E_PARAM_RANGE;
+    } else if ((fp->n < 1u) || (fp->n > WXA_MAX_FORECASTS)) {
+        st = WXA_E_PARAM_RANGE;
+    } else {
+        st = WXA_OK;
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-028
+ * mirrors: spec.core.forecast.match, spec.core.forecast.velocities */
+static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, double t_s, double g2, double *vx, double *vy)
+{
+    double c2x;
+    double c2y;
+    double best_x = 0.0;
+    double best_y = 0.0;
+    double best_d2 = 0.0;
+    uint32_t found = 0u;
+    uint32_t j;
+    centroid(cp, &c2x, &c2y);
+    for (j = 0u; j < cap(scan1->n_cells, WXA_MAX_CELLS); j++) {
+        double c1x;
+        double c1y;
+        double dx;
+        double dy;
+        double d2;
+        centroid(&scan1->cells[j], &c1x, &c1y);
+        dx = c2x - c1x;
+        dy = c2y - c1y;
+        d2 = (dx * dx) + (dy * dy);
+        if ((d2 <= g2) && ((found == 0u) || (d2 < best_d2))) {
+            found = 1u;
+            best_d2 = d2;
+            best_x = c1x;
+            best_y = c1y;
+        }
+    }
+    if (found != 0u) {
+        *vx = (c2x - best_x) / t_s;
+        *vy = (c2y - best_y) / t_s;
+    } else {
+        *vx = 0.0;
+        *vy = 0.0;
+    }
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030
+ * mirrors: spec.core.forecast.forecast */
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)
+{
+    wxa_status_t st = WXA_E_NULL_POINTER;
+    if ((scan1 != NULL) && (scan2 != NULL) && (params != NULL) && (out != NULL)) {
+        st = check_forecast_params(params);
+        if (st == WXA_OK) {
+            st = check_scan(scan1);
+        }
+        if (st == WXA_OK) {
+            st = check_scan(scan2);
+        }
+        if (st == WXA_OK) {
+            const double g = params->gate_mps * params->t_s;
+            const double g2 = g * g;
+            const uint32_t nc = cap(scan2->n_cells, WXA_MAX_CELLS);
+            uint32_t c;
+            uint32_t k;
+            uint32_t i;
+            for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
+                out[k].n_cells = nc;
+            }
+            for (c = 0u; c < nc; c++) {
+                const wxa_cell_t *cp = &scan2->cells[c];
+                const uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);
+                double vx;
+                double vy;
+                cell_velocity(scan1, cp, params->t_s, g2, &vx, &vy);
+                for (k = 0u; k < cap(params->n, WXA_MAX_FORECASTS); k++) {
+                    const uint32_t nt = k + 1u;
+                    const double h = params->lead_s + ((double)nt * params->dt_s);
+                    wxa_cell_t *dst = &out[k].cells[c];
+                    dst->n_vertices = nv;
+                    for (i = 0u; i < nv; i++) {
+                        dst->x[i] = cp->x[i] + (h * vx);
+                        dst->y[i] = cp->y[i] + (h * vy);
+                    }
+                }
+            }
+        }
+    }
+    return st;
+}
+
+/* ---- Public entry points: status names, spec digest (mirrors spec/core/errors.py, spec/core/params.py) ---- */
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001
+ * mirrors: spec.core.errors.STATUS_NAMES */
+const char *wxa_status_name(wxa_status_t status)
+{
+    static const char *const names[WXA_STATUS_COUNT] = {
+        "ok",
+        "null_pointer",
+        "nonfinite",
+        "param_range",
+        "coordinate_range",
+        "forecast_count",
+        "too_many_cells",
+        "too_many_vertices",
+        "cell_degenerate",
+        "cell_nonconvex",
+        "degenerate_leg",
+        "leg_too_long",
+        "active_off_grid",
+        "active_unreachable",
+        "previous_invalid",
+        "internal"
+    };
+    const char *out = "unknown";
+    if ((status >= 0) && (status < WXA_STATUS_COUNT)) {
+        out = names[status];
+    }
+    return out;
+}
+
+/* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
+/* Implements: WXA-REQ-001
+ * mirrors: spec.core.params.PlannerSpec.digest */
+const char *wxa_spec_digest(void)
+{
+    return WXA_SPEC_DIGEST;
+}
