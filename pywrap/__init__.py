@@ -7,7 +7,7 @@
 Bad input raises spec.WxaError (a ValueError) whose `.code` is the status name
 and whose message names the field."""
 
-from pywrap.api import ENGINES, c_engine, forecast, plan, simulate
+from pywrap.api import ENGINES, c_engine, forecast, plan, plan_many, simulate
 from spec.core.errors import WxaError
 
-__all__ = ["plan", "forecast", "simulate", "c_engine", "ENGINES", "WxaError"]
+__all__ = ["plan", "plan_many", "forecast", "simulate", "c_engine", "ENGINES", "WxaError"]

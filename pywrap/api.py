@@ -38,16 +38,39 @@ def c_engine(spec: str = "default", variant: str | None = None) -> Any:
     return cache[key]
 
 
+def _default_engine(spec: str) -> Any:
+    """c_engine(spec) with the variant of WXA_C_VARIANT, looked up once per thread and spec."""
+    import os
+
+    fast = getattr(_local, "fast", None)
+    if fast is None:
+        fast = _local.fast = {}
+    key = (spec, os.environ.get("WXA_C_VARIANT") or None)
+    eng = fast.get(key)
+    if eng is None:
+        eng = fast[key] = c_engine(spec, key[1])
+    return eng
+
+
 def plan(scenario: dict[str, Any], engine: str = "c", spec: str = "default") -> dict[str, Any]:
     """Plan one scenario (the Scenario JSON as a dict) with the chosen engine."""
     if engine not in ENGINES:
         raise ValueError(f"engine: {engine!r} not one of {ENGINES}")
     if spec not in SPECS:
         raise ValueError(f"spec: {spec!r} not one of {sorted(SPECS)}")
+    if engine == "c":
+        return _default_engine(spec).plan_doc(scenario)
     scn = parse_scenario(scenario, SPECS[spec])
-    if engine == "python":
-        return plan_problem(prepare(scn, SPECS[spec]))
-    return c_engine(spec).plan(scn)
+    return plan_problem(prepare(scn, SPECS[spec]))
+
+
+def plan_many(scenarios: Any, engine: str = "c", spec: str = "default") -> list[dict[str, Any]]:
+    """plan() over a sequence of scenarios; on engine "c" one engine and its buffers serve them all."""
+    if engine != "c":
+        return [plan(s, engine, spec) for s in scenarios]
+    if spec not in SPECS:
+        raise ValueError(f"spec: {spec!r} not one of {sorted(SPECS)}")
+    return _default_engine(spec).plan_many(scenarios)
 
 
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,

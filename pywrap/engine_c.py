@@ -18,6 +18,22 @@ from spec.core.result import format_result
 from spec.core.scenario import Scenario
 
 _OBST = {"segment": 0, "node": 1}
+_NUM_TYPES = frozenset((int, float))
+_DOC_KEYS = frozenset(("source", "target", "forecasts", "active", "previous", "speed_kt", "params", "frame"))
+_CELL_KEYS = {"geo": ("lon", "lat"), "local_m": ("x", "y")}
+
+
+class _Slow(Exception):
+    """The fast path met something it does not decide itself: take the reference path."""
+
+
+def _nums(v: Any) -> bool:
+    """A list whose items are all exactly int or float (bools and strings excluded); C-level scan."""
+    return isinstance(v, list) and set(map(type, v)) <= _NUM_TYPES
+
+
+def _pair(v: Any) -> bool:
+    return isinstance(v, (list, tuple)) and len(v) == 2 and type(v[0]) in _NUM_TYPES and type(v[1]) in _NUM_TYPES
 # Per spec: number of successful plans and the largest `expanded` seen (evidence: observed work bound).
 STATS: dict[str, dict[str, int]] = {}
 _U32_MAX = 0xFFFFFFFF
@@ -53,6 +69,31 @@ class CEngine:
         self.max_f = int(self.mod.lib.WXA_MAX_FORECASTS)
         self.max_c = int(self.mod.lib.WXA_MAX_CELLS)
         self.max_v = int(self.mod.lib.WXA_MAX_VERTICES)
+        self._layout()
+
+    def _layout(self) -> None:
+        """float64 / uint32 / uint16 views of the problem and result structs and the offsets the
+        fast path writes and reads (every double of these structs is 8-byte aligned)."""
+        ffi = self.mod.ffi
+        self._pd = ffi.cast("double *", self.problem)       # cffi pointer slices: C-level list stores
+        self._pu = ffi.cast("uint32_t *", self.problem)
+        self._rd = np.frombuffer(ffi.buffer(self.result), dtype=np.float64)
+        self._ru16 = np.frombuffer(ffi.buffer(self.result), dtype=np.uint16)
+        self._ru32 = np.frombuffer(ffi.buffer(self.result), dtype=np.uint32)
+        off = ffi.offsetof
+        fc, ws = off("wxa_problem_t", "forecasts"), ffi.sizeof("wxa_weather_t")
+        cl, cs = off("wxa_weather_t", "cells"), ffi.sizeof("wxa_cell_t")
+        self._o_ncells = [(fc + k * ws) // 4 for k in range(self.max_f)]
+        self._o_cell = [[(fc + k * ws + cl + c * cs) for c in range(self.max_c)] for k in range(self.max_f)]
+        self._o_cx, self._o_cy = off("wxa_cell_t", "x"), off("wxa_cell_t", "y")
+        self._o_path = off("wxa_result_t", "path") // 8
+        self._o_nodes = off("wxa_result_t", "path_nodes") // 2
+        self._o_turns = off("wxa_result_t", "waypoint_index") // 4
+        self._o = {f: off("wxa_problem_t", f) for f in ("frame", "source", "target", "has_active", "active",
+                                                         "has_previous", "previous", "n_forecasts", "params")}
+        self._o_pn = self._o["params"] + off("wxa_params_t", "n_intent")
+        self._frame_geo, self._frame_local = int(self.mod.lib.WXA_FRAME_GEO), int(self.mod.lib.WXA_FRAME_LOCAL)
+        self._params_memo: dict[Any, Any] = {}
 
     def _ring(self, dst: Any, ring: np.ndarray) -> None:
         n = int(ring.shape[0])
@@ -133,6 +174,116 @@ class CEngine:
     def run(self) -> int:
         """Call wxa_plan on the filled problem; return the status code."""
         return int(self.mod.lib.wxa_plan(self.problem, self.workspace, self.result))
+
+    def _fast_params(self, doc: dict[str, Any]) -> Any:
+        """The params struct words of parse_scenario for this doc's speed_kt/params, memoised by type and
+        repr (the same code decides; its errors propagate)."""
+        over = doc.get("params", {})
+        if not isinstance(over, dict):
+            raise _Slow
+        sk = doc.get("speed_kt")
+        key = ("speed_kt" in doc, type(sk).__name__, repr(sk),
+               tuple(sorted((repr(k), type(v).__name__, repr(v)) for k, v in over.items())))
+        hit = self._params_memo.get(key)
+        if hit is None:
+            from spec.core.scenario import parse_scenario
+
+            probe: dict[str, Any] = {"source": [0.0, 0.0], "target": [0.0, 1.0], "forecasts": [], "params": over}
+            if "speed_kt" in doc:
+                probe["speed_kt"] = sk
+            p = parse_scenario(probe, self.spec).params
+            lib = self.mod.lib
+            radar = lib.WXA_RADAR_AUTO if p.radar_rule is None else (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)
+            hit = ([p.d_corr_m, p.zeta_c, p.zeta_t, p.w_obstacle, p.epsilon, p.a_wmin_m2, p.speed_mps],
+                   [_u32(p.n_intent), _OBST.get(p.obstacle_test, _U32_MAX), int(radar)])
+            if len(self._params_memo) > 256:
+                self._params_memo.clear()
+            self._params_memo[key] = hit
+        return hit
+
+    def fill_doc(self, doc: Any) -> None:
+        """Scenario dict -> problem struct in one pass, equal to fill(parse_scenario(doc)) for every doc
+        it accepts (bulk numpy stores into the struct); anything else raises _Slow."""
+        if not isinstance(doc, dict) or not _DOC_KEYS.issuperset(doc):
+            raise _Slow
+        frame = doc.get("frame", "geo")
+        keys = _CELL_KEYS.get(frame) if isinstance(frame, str) else None
+        fc = doc.get("forecasts")
+        if keys is None or not isinstance(fc, list) or not _pair(doc.get("source")) or not _pair(doc.get("target")):
+            raise _Slow
+        active, previous = doc.get("active"), doc.get("previous")
+        if ("active" in doc and not _pair(active)) or ("previous" in doc and not _pair(previous)):
+            raise _Slow
+        kx, ky = keys
+        for ws in fc:
+            if not isinstance(ws, list):
+                raise _Slow
+            for cell in ws:
+                if not isinstance(cell, dict) or len(cell) != 2 or not _nums(cell.get(kx)) or not _nums(cell.get(ky)) \
+                        or len(cell[kx]) != len(cell[ky]):
+                    raise _Slow
+        reals, words = self._fast_params(doc)
+        pd, pu, o = self._pd, self._pu, self._o
+        pu[o["frame"] // 4] = self._frame_geo if frame == "geo" else self._frame_local
+        pd[o["source"] // 8:o["source"] // 8 + 2] = doc["source"]
+        pd[o["target"] // 8:o["target"] // 8 + 2] = doc["target"]
+        pu[o["has_active"] // 4] = 0 if active is None else 1
+        pd[o["active"] // 8:o["active"] // 8 + 2] = (0.0, 0.0) if active is None else active
+        pu[o["has_previous"] // 4] = 0 if previous is None else 1
+        pd[o["previous"] // 8:o["previous"] // 8 + 2] = (0.0, 0.0) if previous is None else previous
+        pu[o["n_forecasts"] // 4] = _u32(len(fc))
+        for k in range(self.max_f):
+            pu[self._o_ncells[k]] = 0
+        max_c, max_v, ox, oy = self.max_c, self.max_v, self._o_cx, self._o_cy
+        for k, ws in enumerate(fc[: self.max_f]):
+            pu[self._o_ncells[k]] = _u32(len(ws))
+            base = self._o_cell[k]
+            for c, cell in enumerate(ws[:max_c]):
+                xs, ys = cell[kx], cell[ky]
+                n = len(xs)
+                m = n if n < max_v else max_v
+                oc = base[c]
+                pu[oc // 4] = _u32(n)
+                pd[(oc + ox) // 8:(oc + ox) // 8 + m] = xs[:m]
+                pd[(oc + oy) // 8:(oc + oy) // 8 + m] = ys[:m]
+        pd[o["params"] // 8:o["params"] // 8 + 7] = reals
+        pu[self._o_pn // 4:self._o_pn // 4 + 3] = words
+
+    def plan_doc(self, doc: Any) -> dict[str, Any]:
+        """pywrap.plan(doc, engine="c") in one pass (fill_doc, wxa_plan, bulk result read); a doc the
+        fast path does not decide, or a failed plan, goes the reference way (parse, fill, errors)."""
+        try:
+            self.fill_doc(doc)
+        except (_Slow, OverflowError, ValueError, TypeError):
+            return self._plan_slow(doc)
+        if self.run() != 0:
+            return self._plan_slow(doc)
+        return self._result()
+
+    def _plan_slow(self, doc: Any) -> dict[str, Any]:
+        from spec.core.scenario import parse_scenario
+
+        return self.plan(parse_scenario(doc, self.spec))
+
+    def _result(self) -> dict[str, Any]:
+        """The result dict read from the result struct with bulk numpy copies."""
+        r = self.result
+        st_spec = STATS.setdefault(self.spec.name, {"calls": 0, "max_expanded": 0})
+        st_spec["calls"] += 1
+        expanded = int(r.expanded)
+        if expanded > st_spec["max_expanded"]:
+            st_spec["max_expanded"] = expanded
+        n_path = int(r.n_path)
+        path = self._rd[self._o_path:self._o_path + 2 * n_path].reshape(n_path, 2).tolist()
+        nodes = self._ru16[self._o_nodes:self._o_nodes + 2 * n_path].reshape(n_path, 2).tolist()
+        turns = self._ru32[self._o_turns:self._o_turns + int(r.n_waypoints)].tolist()
+        return format_result(path, nodes, int(r.n_planned), turns, float(r.cost), bool(r.through_weather),
+                             expanded, int(r.n), float(r.spacing_m), float(r.dt_s))
+
+    def plan_many(self, docs: Any) -> list[dict[str, Any]]:
+        """plan_doc over a sequence, one engine, buffers reused."""
+        plan_doc = self.plan_doc
+        return [plan_doc(d) for d in docs]
 
     def plan(self, scn: Scenario) -> dict[str, Any]:
         self.fill(scn)
