@@ -1,4 +1,4 @@
-/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+effb3b6b — do not edit */
+/* generated from spec 472ca923f4b1ce45 by codegen 1.0.0+e9dc00c6 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.

@@ -1,4 +1,4 @@
-/* generated from spec 835fc0f5defbd6ae by codegen 1.0.0+effb3b6b — do not edit */
+/* generated from spec 835fc0f5defbd6ae by codegen 1.0.0+e9dc00c6 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -865,12 +865,20 @@ static void heap_sift_down(wxa_workspace_t *ws, uint32_t size, double f, uint32_
         if (first >= size) {
             moving = 0u;
         } else {
-            const uint32_t last = ((first + 3u) < size) ? (first + 3u) : (size - 1u);
             uint32_t best = first;
-            uint32_t c;
-            for (c = first + 1u; c <= last; c++) {
-                if (key_less(ws->heap_f[c], ws->heap[c], ws->heap_f[best], ws->heap[best]) != 0u) {
-                    best = c;
+            if ((first + 3u) < size) {
+                /* four children: a two-round tournament (the minimum is unique: ids differ) */
+                const uint32_t a = (key_less(ws->heap_f[first + 1u], ws->heap[first + 1u],
+                                             ws->heap_f[first], ws->heap[first]) != 0u) ? (first + 1u) : first;
+                const uint32_t b = (key_less(ws->heap_f[first + 3u], ws->heap[first + 3u],
+                                             ws->heap_f[first + 2u], ws->heap[first + 2u]) != 0u) ? (first + 3u) : (first + 2u);
+                best = (key_less(ws->heap_f[b], ws->heap[b], ws->heap_f[a], ws->heap[a]) != 0u) ? b : a;
+            } else {
+                uint32_t c;
+                for (c = first + 1u; c < size; c++) {
+                    if (key_less(ws->heap_f[c], ws->heap[c], ws->heap_f[best], ws->heap[best]) != 0u) {
+                        best = c;
+                    }
                 }
             }
             if (key_less(ws->heap_f[best], ws->heap[best], f, id) != 0u) {

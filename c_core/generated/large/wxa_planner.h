@@ -1,4 +1,4 @@
-/* generated from spec 835fc0f5defbd6ae by codegen 1.0.0+effb3b6b — do not edit */
+/* generated from spec 835fc0f5defbd6ae by codegen 1.0.0+e9dc00c6 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.

@@ -1,4 +1,4 @@
-/* generated from spec 1a87302987812c98 by codegen 1.0.0+effb3b6b — do not edit */
+/* generated from spec 1a87302987812c98 by codegen 1.0.0+e9dc00c6 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
