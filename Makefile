@@ -13,7 +13,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -141,7 +141,22 @@ fuzz: $(BUILD)/fuzz/fuzz_plan
 test-deep: all
 	HYPOTHESIS_PROFILE=deep $(VPY) -m pytest -q -p no:cacheprovider -m "deep or not deep"
 
-bench: all
+# Bench-only peers (pyastar2d, tcod: requirements-bench.txt); larcfm reRouteWx joins when build/larcfm/bench exists.
+BENCH_STAMP := $(VENV)/.bench-stamp
+$(BENCH_STAMP): requirements-bench.txt $(STAMP)
+	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-bench.txt
+	touch $@
+# larcfm (NASA ACCoRD, as in github:nasa/icarous Modules/ACCoRD) for the reRouteWx peer: bench only, never linked
+# into the product; LARCFM = a checkout of Modules/ACCoRD (inc/, src/).
+LARCFM ?= $(BUILD)/larcfm/Modules/ACCoRD
+$(BUILD)/larcfm/liblarcfm.a:
+	mkdir -p $(BUILD)/larcfm/obj
+	ls $(LARCFM)/src/*.cpp | xargs -P 2 -I{} sh -c 'o=$(BUILD)/larcfm/obj/$$(basename {} .cpp).o; [ -f $$o ] || g++ -O2 -std=c++11 -w -I$(LARCFM)/inc -c {} -o $$o'
+	ar rcs $@ $(BUILD)/larcfm/obj/*.o
+$(BUILD)/larcfm/bench: tests/studies/peers/larcfm_bench.cpp $(BUILD)/larcfm/liblarcfm.a
+	g++ -O2 -std=c++11 -I$(LARCFM)/inc $< $(BUILD)/larcfm/liblarcfm.a -o $@
+bench-larcfm: $(BUILD)/larcfm/bench
+bench: all $(BENCH_STAMP)
 	$(VPY) -m tests.studies.bench
 
 clean:

@@ -1,15 +1,27 @@
-"""`make bench`: median time per plan, C core vs Python reference, one process.
+"""`make bench`: one run, wall-clock medians side by side (noisy on a shared machine; decisions
+were made on callgrind instruction counts).
 
-Default scenario: the thesis's §4.11 leg [9.2, 47.5] -> [12.0, 50.0] at 180 kt,
-10 octagonal cells (8 vertices) near the leg, 3 forecasts (cells drift 50 km/h)."""
+ 1. Peer table: the C core (spec large) against pyastar2d and tcod A* (solve only, the N x N weight
+    grid made beforehand) on the same grid, N = 21, 65, 129, 255, two layouts (five cells, 30 cells);
+    the Python reference where it is quick enough; larcfm reRouteWx when build/larcfm/bench exists.
+ 2. The §4.11 scenario (examples/thesis_4_11.json): Python reference / C core, one process.
+ 3. pywrap.plan(engine="c") end to end / C core; pywrap.plan_many throughput.
+ 4. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
+
+Peers come from requirements-bench.txt (bench only). Default scenario of bench_scenario(): the
+§4.11 leg, 10 octagonal cells near the leg, 3 forecasts (cells drift 50 km/h)."""
 
 from __future__ import annotations
 
+import json
 import math
 import statistics
+import subprocess
 import sys
+import time
 import timeit
-from typing import Any
+from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 
@@ -17,6 +29,10 @@ import pywrap
 from spec.core.frame import Aeqd
 from spec.core.params import SPECS
 from spec.core.scenario import parse_scenario
+from tests.studies.peers import layouts, worst
+
+ROOT = Path(__file__).resolve().parents[2]
+SIZES = (21, 65, 129, 255)
 
 
 def bench_scenario(seed: int = 7, n_cells: int = 10, n_vertices: int = 8) -> dict[str, Any]:
@@ -43,31 +59,132 @@ def bench_scenario(seed: int = 7, n_cells: int = 10, n_vertices: int = 8) -> dic
     return {"source": list(src), "target": list(dst), "speed_kt": 180, "forecasts": sets}
 
 
-def median_time(fn, number: int, repeat: int) -> float:
+def median_time(fn: Callable[[], Any], budget_s: float = 0.4, repeat: int = 7) -> float:
+    """Median over `repeat` batches of one call's time; the batch size fills budget_s / repeat."""
+    t0 = time.perf_counter()
+    fn()
+    one = max(time.perf_counter() - t0, 1e-7)
+    number = max(1, int(budget_s / repeat / one))
     return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
+def peers() -> dict[str, Callable[[np.ndarray, int], Callable[[], Any]]]:
+    out: dict[str, Callable[[np.ndarray, int], Callable[[], Any]]] = {}
+    try:
+        import pyastar2d
+
+        def pya(w: np.ndarray, n: int) -> Callable[[], Any]:
+            mid = (n - 1) // 2
+            return lambda: pyastar2d.astar_path(w, (0, mid), (n - 1, mid), allow_diagonal=True)
+        out["pyastar2d"] = pya
+    except ImportError:
+        pass
+    try:
+        import tcod.path
+
+        def tc(w: np.ndarray, n: int) -> Callable[[], Any]:
+            mid = (n - 1) // 2
+            astar = tcod.path.AStar(w.astype(np.int32), diagonal=1.41)
+            return lambda: astar.get_path(0, mid, n - 1, mid)
+        out["tcod"] = tc
+    except ImportError:
+        pass
+    return out
+
+
+def larcfm(cells: list, n: int) -> tuple[float, bool] | None:
+    """build/larcfm/bench (tests/studies/peers/larcfm_bench.cpp): (s per reroute, route intrudes a cell)."""
+    exe = ROOT / "build" / "larcfm" / "bench"
+    if not exe.is_file():
+        return None
+    lines = [f"{layouts.LEG_M / (n - 1)!r} {layouts.LEG_M!r} {len(cells)}"]
+    for c in cells:
+        pts = layouts.to_metres(c)
+        lines.append(f"{len(pts)} " + " ".join(f"{x!r} {y!r}" for x, y in pts))
+    out = subprocess.run([str(exe)], input="\n".join(lines) + "\n", capture_output=True, text=True, timeout=600)
+    if out.returncode != 0:
+        return None
+    r = json.loads(out.stdout)
+    return float(r["s_per_reroute"]), bool(r["intrudes"])
+
+
+def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
+    eng = pywrap.c_engine("large")
+    rows, fits = [], {}
+    ps = peers()
+    have_larc = (ROOT / "build" / "larcfm" / "bench").is_file()
+    head = "| layout | N | C core | " + " | ".join(ps) + (" | larcfm reRouteWx |" if have_larc else " |") + \
+        " Python ref | states expanded | ns/state |"
+    rows += [head, "|" + " --- |" * (head.count("|") - 1)]
+    for name, cells in layouts.LAYOUTS.items():
+        fits[name] = []
+        for n in SIZES:
+            doc = layouts.scenario(cells, n)
+            eng.fill(parse_scenario(doc, SPECS["large"]))
+            assert eng.run() == 0 and int(eng.result.n) == n
+            e = int(eng.result.expanded)
+            t_c = median_time(eng.run)
+            w = layouts.weight_grid(cells, n)
+            t_peers = [median_time(mk(w, n)) for mk in ps.values()]
+            t_py = median_time(lambda: pywrap.plan(doc, engine="python", spec="large"), budget_s=1.0, repeat=3) \
+                if n <= 65 else None
+            cols = [f"{t * 1e6:.1f} µs" for t in t_peers]
+            if have_larc:
+                lr = larcfm(cells, n) if n <= 129 else None
+                cols.append("–" if lr is None else f"{lr[0] * 1e6:.0f} µs{' (intrudes)' if lr[1] else ''}")
+            rows.append(f"| {name} | {n} | {t_c * 1e6:.1f} µs | " + " | ".join(cols) +
+                        f" | {'–' if t_py is None else f'{t_py * 1e3:.2f} ms'} | {e:,} | {t_c * 1e9 / e:.0f} |")
+            fits[name].append((e, t_c))
+    return rows, fits
+
+
+def exponent(points: list[tuple[int, float]]) -> float:
+    x = np.log([p[0] for p in points])
+    y = np.log([p[1] for p in points])
+    return float(np.polyfit(x, y, 1)[0])
+
+
 def main() -> int:
-    doc = bench_scenario()
-    spec = SPECS["default"]
+    print("machine: shared, loaded (2 cores, several concurrent jobs): medians are noisy")
+    rows, fits = peer_table()
+    print("\n".join(rows))
+    for name, pts in fits.items():
+        print(f"fitted exponent of C time in expanded states, layout {name}: {exponent(pts):.3f}")
+
+    doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
     eng = pywrap.c_engine("default")
-    eng.fill(parse_scenario(doc, spec))
+    eng.fill(parse_scenario(doc, SPECS["default"]))
     assert eng.run() == 0
-    c_res = pywrap.plan(doc, engine="c")
-    py_res = pywrap.plan(doc, engine="python")
-    same = c_res == py_res
-    t_c_raw = median_time(eng.run, number=2000, repeat=15)
-    t_c_api = median_time(lambda: pywrap.plan(doc, engine="c"), number=200, repeat=15)
-    t_py = median_time(lambda: pywrap.plan(doc, engine="python"), number=10, repeat=15)
-    g = c_res["grid"]
-    print(f"scenario: §4.11 leg, {len(doc['forecasts'][0])} cells x 8 vertices x 3 forecasts, "
-          f"grid {g['n']}x{g['n']} (d = {g['spacing_m'] / 1e3:.2f} km), {c_res['expanded']} states expanded, "
-          f"through weather: {c_res['through_weather']}; C == Python: {same}")
-    print(f"C core, wxa_plan() call      : median {t_c_raw * 1e6:9.2f} us/plan")
-    print(f"C engine via pywrap.plan()   : median {t_c_api * 1e6:9.2f} us/plan (JSON dict -> struct -> dict)")
-    print(f"Python reference engine      : median {t_py * 1e6:9.2f} us/plan")
-    print(f"ratio Python / C core        : {t_py / t_c_raw:9.1f}x")
-    print(f"ratio Python / C via pywrap  : {t_py / t_c_api:9.1f}x")
+    same = pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
+    t_core = median_time(eng.run)
+    t_py = median_time(lambda: pywrap.plan(doc, engine="python"), budget_s=1.0)
+    t_api = median_time(lambda: pywrap.plan(doc, engine="c"))
+    batch = [doc] * 2000
+    t_many = median_time(lambda: pywrap.plan_many(batch), budget_s=2.0, repeat=5) / len(batch)
+    print(f"§4.11 (examples/thesis_4_11.json), {eng.result.expanded} expanded, C == Python: {same}")
+    print(f"  C core wxa_plan()        : {t_core * 1e6:8.2f} µs")
+    print(f"  Python reference         : {t_py * 1e6:8.1f} µs   ratio {t_py / t_core:6.1f}x")
+    print(f"  pywrap.plan(engine='c')  : {t_api * 1e6:8.2f} µs   end to end / core {t_api / t_core:5.2f}x")
+    print(f"  pywrap.plan_many (2000)  : {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
+    bdoc = bench_scenario()
+    eng.fill(parse_scenario(bdoc, SPECS["default"]))
+    assert eng.run() == 0
+    tb_core, tb_api = median_time(eng.run), median_time(lambda: pywrap.plan(bdoc, engine="c"))
+    print(f"bench_scenario (30 cells x 8 vertices): core {tb_core * 1e6:.1f} µs, plan {tb_api * 1e6:.1f} µs "
+          f"({tb_api / tb_core:.2f}x)")
+
+    ns_state = max(t / e for pts in fits.values() for e, t in pts)
+    for spec_name in ("small", "default", "large"):
+        e, wdoc = worst.search(spec_name, n_random=30 if spec_name == "large" else 60,
+                               n_hyp=20 if spec_name == "large" else 60)
+        n = SPECS[spec_name].max_grid_side
+        eng_s = pywrap.c_engine(spec_name)
+        eng_s.fill(parse_scenario(wdoc, SPECS[spec_name]))
+        eng_s.run()
+        t_w = median_time(eng_s.run)
+        b = worst.bound(n)
+        print(f"worst case, spec {spec_name}: {e:,} expanded found (grid {int(eng_s.result.n)}), {t_w * 1e6:.0f} µs; "
+              f"bound 3n²+1 = {b:,} expansions ≈ {b * ns_state * 1e3:.1f} ms at {ns_state * 1e9:.0f} ns/state")
     return 0 if same else 1
 
 
