@@ -59,6 +59,20 @@ def c_engine(spec: str = "default", variant: str | None = None) -> Any:
     return cache[key]
 
 
+def _default_engine(spec: str) -> Any:
+    """c_engine(spec) with the variant of WXA_C_VARIANT, looked up once per thread and spec."""
+    import os
+
+    fast = getattr(_local, "fast", None)
+    if fast is None:
+        fast = _local.fast = {}
+    key = (spec, os.environ.get("WXA_C_VARIANT") or None)
+    eng = fast.get(key)
+    if eng is None:
+        eng = fast[key] = c_engine(spec, key[1])
+    return eng
+
+
 def provenance(spec: str = "default", engine: str = "c", algorithm: str = "astar") -> dict[str, str]:
     """What produced an output: package, version, spec name and digest, engine, algorithm (git-free)."""
     return {"package": PACKAGE, "version": __version__, "spec": spec, "spec_digest": SPECS[spec].digest(),
@@ -107,15 +121,14 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
     _check_choice("spec", spec, SPECS)
     registry.planner(algorithm)                          # ValueError naming the algorithm
     doc, _ = load_document(scenario)
-    scn = parse_scenario(doc, SPECS[spec])
-    if algorithm != "astar":
+    if algorithm == "astar" and engine == "c":
+        res = _default_engine(spec).plan_doc(doc)           # dict -> C structs in one pass
+    elif algorithm != "astar":
         res = registry.plan(doc, algorithm, SPECS[spec])
-    elif engine == "python":
-        res = plan_problem(prepare(scn, SPECS[spec]))
     else:
-        res = c_engine(spec).plan(scn)
+        res = plan_problem(prepare(parse_scenario(doc, SPECS[spec]), SPECS[spec]))
     if warnings:
-        res["warnings"] = warnings_of(scn, spec)
+        res["warnings"] = warnings_of(parse_scenario(doc, SPECS[spec]), spec)
     if with_provenance:
         res["provenance"] = provenance(spec, engine, algorithm)
     return res
@@ -200,6 +213,16 @@ def warnings_of(scn: Scenario, spec: str = "default") -> list[dict[str, str]]:
     if p.params.a_wmin_m2 > 0.0:
         out += _area_warnings(p)
     return out + _identical_sets(scn)
+
+
+def plan_many(scenarios: Any, engine: str = "c", spec: str = "default") -> list[dict[str, Any]]:
+    """A* over a sequence of scenario dicts, results without `warnings`; on engine "c" one engine
+    and its buffers serve them all (the throughput path)."""
+    if engine != "c":
+        return [plan(s, engine, spec, warnings=False) for s in scenarios]
+    if spec not in SPECS:
+        raise ValueError(f"spec: {spec!r} not one of {sorted(SPECS)}")
+    return _default_engine(spec).plan_many(scenarios)
 
 
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
