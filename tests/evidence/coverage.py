@@ -1,7 +1,10 @@
 """Structural coverage of the generated core from the test suite: statement and
 branch with gcc --coverage/gcovr, MC/DC with clang-19 -fcoverage-mcdc/llvm-cov.
 
-The whole pytest suite runs twice (once per instrumented build, in parallel),
+The suites that drive the C core (COVERAGE_TESTS: tests/core, tests/sim without the
+JSBSim flights and the Dask campaigns, which fly and schedule but plan through the
+same calls, and the real-weather end-to-end test) run twice (once per instrumented
+build, in parallel),
 then the C tests and the FMS example run on each build. Uncovered items must be
 justified in c_core/coverage/justifications.json; totals must meet floor.json."""
 
@@ -20,11 +23,13 @@ JUST = ROOT / "c_core" / "coverage" / "justifications.json"
 GCOVR = str(ROOT / ".venv" / "bin" / "gcovr")
 LLVM_PROFDATA, LLVM_COV = "llvm-profdata-19", "llvm-cov-19"
 BUILD = ROOT / "build"
+COVERAGE_TESTS = ("tests/core tests/sim tests/ingest/test_end_to_end.py "
+                  "--ignore=tests/sim/test_flight.py --ignore=tests/sim/test_campaign.py")
 
 
 def _pytest(variant: str, env_extra: dict[str, str], log: Path) -> subprocess.Popen:
     env = dict(os.environ, WXA_C_VARIANT=variant, **env_extra)
-    targets = os.environ.get("WXA_COVERAGE_TESTS", "tests").split()     # override only to iterate faster
+    targets = os.environ.get("WXA_COVERAGE_TESTS", COVERAGE_TESTS).split()     # override only to iterate faster
     return subprocess.Popen([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", *targets], cwd=ROOT, env=env,
                             stdout=log.open("w"), stderr=subprocess.STDOUT)
 
@@ -153,7 +158,7 @@ def run(ctx: Context) -> Check:
     passed = runs_ok and not below and unjustified == 0
     figures = {"statement_pct": round(pct["statement"], 2), "branch_pct": round(pct["branch"], 2), "mcdc_pct": round(pct["mcdc"], 2),
                "uncovered_items": len(items), "unjustified": unjustified}
-    body = [f"Suite: `pytest tests` (ci profile) through the instrumented cffi builds, the C tests and the FMS example; "
+    body = [f"Suite: `pytest {COVERAGE_TESTS}` (ci profile) through the instrumented cffi builds, the C tests and the FMS example; "
             f"runs: {', '.join(f'{k}={v}' for k, v in rc.items())}.", "",
             md_table(["metric", "covered", "total", "percent", "floor"],
                      [["statement (gcov)", *totals["statement"], f"{pct['statement']:.2f}", floor["statement"]],
