@@ -142,15 +142,16 @@ def _set_view(ax, res: SimResult, t_key: float, k: int, zoom: bool, g: np.ndarra
     ax.grid(True, lw=0.3, alpha=0.5)
 
 
-def plot_run(res: SimResult, out: str | Path, title: str | None = None) -> Path:
-    """Write the run's picture (PNG) and return its path."""
+def plot_run(res: SimResult, out: str | Path, title: str | None = None, dpi: int = 110,
+             size: tuple[float, float] | None = None) -> Path:
+    """Write the run's picture (PNG, PDF or SVG by the extension) and return its path."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t_key, plan = key_moment(res)
-    fig, axes = plt.subplots(1, 2, figsize=(14, 6.6))
+    fig, axes = plt.subplots(1, 2, figsize=size or (14, 6.6))
     _draw(axes[0], res, t_key, plan, zoom=False)
     _draw(axes[1], res, t_key, plan, zoom=True)
     s = res.summary
@@ -166,6 +167,6 @@ def plot_run(res: SimResult, out: str | Path, title: str | None = None) -> Path:
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=dpi)
     plt.close(fig)
     return out
