@@ -13,7 +13,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-planners evidence fuzz clean
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -154,3 +154,13 @@ print-%:
 # Planner time complexity (thesis §4.8, §4.9): A*, RRT-A*, NLP end to end; NLP time vs N_ext.
 bench-planners: all
 	$(VENV)/bin/wxavoid bench-planners
+
+# The thesis's §4 as a scenario suite (scenarios/, spec/report): figures only (fast profile; DPI=, SIZE=WxH,
+# FORMAT=png|pdf|svg), or the one-page report with every figure, our numbers next to the thesis's and Table 3
+# (full campaign sizes: minutes of CPU).
+DPI ?= 110
+FORMAT ?= png
+figures: all
+	$(VENV)/bin/wxavoid figures --out $(BUILD)/figures --dpi $(DPI) --format $(FORMAT) $(if $(SIZE),--size $(SIZE))
+report: all
+	$(VENV)/bin/wxavoid report --out $(BUILD)/report --dpi $(DPI) --profile $(or $(PROFILE),full)

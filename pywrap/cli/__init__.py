@@ -9,7 +9,7 @@ import importlib
 import sys
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
-SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners", "pywrap.cli.simulate")
+SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners", "pywrap.cli.simulate", "pywrap.cli.figures")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -41,7 +41,12 @@ def python_planners(nlp_solver: str = "trust-constr") -> dict[str, PlanFn]:
     from spec.planners.registry import ALGORITHMS, plan
 
     out: dict[str, PlanFn] = {name: (lambda doc, name=name: plan(doc, name)) for name in ALGORITHMS}
-    out["nlp"] = lambda doc: nlp_plan(problem_of(doc, DEFAULT_SPEC), opts=NlpOptions(solver=nlp_solver))
+    def nlp(doc: dict[str, Any]) -> dict[str, Any]:
+        res = nlp_plan(problem_of(doc, DEFAULT_SPEC), opts=NlpOptions(solver=nlp_solver))
+        res["planned"] = res["path"][1:2]          # one waypoint per call, as the registry's entry (Table 3)
+        return res
+
+    out["nlp"] = nlp
     return out
 
 
