@@ -41,25 +41,34 @@ BFGS. Choices the thesis leaves open, stated here:
   checking that it satisfies eqs. 15-17 to SNAP_TOL (else the exact point, the
   unique feasible one, is used and counted in `NlpStats.snap_misses`);
 - the unstandardized loop is capped at 4 n steps (then the target is joined
-  directly, counted in `NlpStats.capped`)."""
+  directly, counted in `NlpStats.capped`);
+- the Gaussian "mountains" are soft (DF is about e^-1 at a cell's edge), so an
+  extended path whose moves meet weather (judged as A* judges a move) has its
+  value multiplied by W, as A*'s edge cost is; and an initial guess exactly on
+  a mountain's axis (a cell centred on the track) is moved SYM_BREAK to the
+  left, since its lateral gradient is zero there. Without both, a cell centred
+  on the track was flown through when zeta_c > 0 (the known bug);
+- `progress(steps_done, steps_max)` (optional) is called after every planning
+  step, so a caller can show progress on solves that take seconds."""
 
 from __future__ import annotations
 
 import math
 import warnings
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 from scipy.optimize import NonlinearConstraint, minimize
 
 from spec.core.cells import Cell
-from spec.planners.pathcost import grid_result, polyline_result
+from spec.planners.pathcost import grid_result, polyline_hits, polyline_result
 from spec.core.problem import Problem, in_target_cone
 
 SQRT2 = math.sqrt(2.0)
 DPL_SMOOTH = 1.0e-3      # units of d
 SNAP_TOL = 1.0e-4        # units of d: solver first node vs its grid node
+SYM_BREAK = 1.0e-3       # units of d: a guess on a mountain's axis is moved this far off it
 SOLVERS = ("trust-constr", "slsqp")
 TURNS = (0.0, math.pi / 4.0, -math.pi / 4.0)       # paths A, B, C: first move vs theta_x (CCW)
 ROW_STEP = (0, -1, 1)                               # the same moves as row changes (+45 deg = left)
@@ -275,6 +284,29 @@ def forecast_index(steps_done: int, i: int, n_forecasts: int) -> int:
     return min(max(steps_done + i, 1), n_forecasts)
 
 
+def _meets_weather(p: Problem, nodes: Sequence[np.ndarray], steps_done: int, n_forecasts: int) -> bool:
+    """Does a move of the extended path meet weather (the forecast of its end node, obstacle test of
+    the problem) or the radar shadow? The Gaussian "mountains" are soft: inside a cell, near its
+    edge, DF is only about e^-1, so eq. 20 alone can prefer crossing a cell to a detour when zeta_c
+    is large. The path value carries W for that, as A*'s edge cost does (DESIGN §5)."""
+    for i in range(1, len(nodes)):
+        a, b = nodes[i - 1] * p.d, nodes[i] * p.d
+        if polyline_hits(p, forecast_index(steps_done, i, n_forecasts), float(a[0]), float(a[1]),
+                         float(b[0]), float(b[1])):
+            return True
+    return False
+
+
+def _unpin(guess: np.ndarray, mountains: Mountains) -> np.ndarray:
+    """A guess on a mountain's axis of symmetry (a cell centred exactly on the track, seen along
+    the track) has a zero lateral gradient: the solver would stay on the ridge and fly through the
+    cell. Move such a guess SYM_BREAK (units of d) to the left (+x) so that it slides off."""
+    for mu in mountains.mu:
+        if abs(float(guess[0] - mu[0])) < SYM_BREAK:
+            return guess + np.array([SYM_BREAK, 0.0])
+    return guess
+
+
 def plan_step(p: Problem, pos: np.ndarray, inc: np.ndarray | None, steps_done: int,
               mountains: Sequence[Mountains], opts: NlpOptions, stats: NlpStats) -> Step:
     """Alg. 18 from `pos` (units of d): three extended paths, the best by eq. 20."""
@@ -307,7 +339,8 @@ def plan_step(p: Problem, pos: np.ndarray, inc: np.ndarray | None, steps_done: i
             elif math.hypot(*(prev - target)) <= SQRT2 + 1e-9:
                 x = target.copy()
             else:
-                x = solve_node(objective(i), prev, prev + v, target, None, opts, stats)
+                obj_i = objective(i)
+                x = solve_node(obj_i, prev, _unpin(prev + v, obj_i.mountains), target, None, opts, stats)
             nodes.append(x)
             if raw is None:
                 raw = x
@@ -318,6 +351,8 @@ def plan_step(p: Problem, pos: np.ndarray, inc: np.ndarray | None, steps_done: i
             value += 0.5 * (objective(i)(nodes[i])[0] + objective(i + 1)(nodes[i + 1])[0]) \
                 * math.hypot(*(nodes[i + 1] - nodes[i]))
         weight = w if _turn_angle(inc, nodes[1] - nodes[0]) >= math.pi / 2.0 - 1e-9 else 1.0
+        if _meets_weather(p, nodes, steps_done, n_f):
+            weight *= w
         paths.append(ExtendedPath(turn, tuple((float(a), float(b)) for a, b in nodes), value * weight,
                                   (float(raw[0]), float(raw[1]))))
     best = min(range(len(paths)), key=lambda k: (paths[k].value, k))
@@ -336,8 +371,9 @@ class NlpPlan:
     stats: NlpStats
 
 
-def search(p: Problem, opts: NlpOptions = NlpOptions()) -> NlpPlan:
-    """Receding-horizon NLP from the active node to the target."""
+def search(p: Problem, opts: NlpOptions = NlpOptions(),
+           progress: Callable[[int, int], None] | None = None) -> NlpPlan:
+    """Receding-horizon NLP from the active node to the target; `progress(done, max)` after each step."""
     opts = opts.validated()
     stats = NlpStats()
     mountains = mountains_of(p)
@@ -354,6 +390,8 @@ def search(p: Problem, opts: NlpOptions = NlpOptions()) -> NlpPlan:
             break
         step = plan_step(p, pos, inc, len(steps), mountains, opts, stats)
         steps.append(step)
+        if progress is not None:
+            progress(len(steps), cap)
         nxt = np.array(step.paths[step.best].nodes[1])
         inc = nxt - pos
         pos = nxt
@@ -365,9 +403,10 @@ def search(p: Problem, opts: NlpOptions = NlpOptions()) -> NlpPlan:
     return NlpPlan(metres, nodes, tuple(steps), stats)
 
 
-def plan_problem(p: Problem, *, opts: NlpOptions = NlpOptions()) -> dict[str, Any]:
+def plan_problem(p: Problem, *, opts: NlpOptions = NlpOptions(),
+                 progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
     """The planner-registry entry (standardized, N_ext = 5 unless told)."""
-    plan = search(p, opts)
+    plan = search(p, opts, progress)
     if plan.nodes is not None:
         return grid_result(p, plan.nodes, plan.stats.solves)
     return polyline_result(p, plan.points, plan.stats.solves)

@@ -220,3 +220,38 @@ def test_needle_cells_regression(cell, target):
            "params": {"zeta_c": 0.0, "zeta_t": 0.0, "w_obstacle": 1.0e6, "n_intent": 1, "obstacle_test": "segment"}}
     p = _problem(doc)
     _check_standardized(p, nlp.search(p, FAST))
+
+
+# ---------------------------------------------------------------- a cell centred on the track (known bug)
+
+def _on_track(n: int, r: float, zeta_c: float) -> dict:
+    d = 18520.0
+    k = 16
+    cell = {"x": [r * d * math.cos(2 * math.pi * i / k) for i in range(k)],
+            "y": [(n - 1) * d / 2 + r * d * math.sin(2 * math.pi * i / k) for i in range(k)]}
+    return {"frame": "local_m", "source": [0, 0], "target": [0, (n - 1) * d], "forecasts": [[cell]],
+            "params": {"zeta_c": zeta_c}}
+
+
+@pytest.mark.parametrize("n, r, zeta_c", [(9, 1.6, 1.0), (11, 1.6, 1.0), (9, 1.2, 0.5), (11, 0.8, 1.5)])
+@pytest.mark.parametrize("standardized", [True, False])
+def test_a_cell_centred_on_the_track_is_avoided_when_zeta_c_is_positive(n: int, r: float, zeta_c: float,
+                                                                        standardized: bool) -> None:
+    from spec.core.params import DEFAULT_SPEC
+    from spec.core.problem import problem_of
+    from spec.planners.nlp import NlpOptions, plan_problem
+
+    p = problem_of(_on_track(n, r, zeta_c), DEFAULT_SPEC)
+    res = plan_problem(p, opts=NlpOptions(standardized=standardized, solver="slsqp"))
+    assert not res["through_weather"]
+
+
+def test_progress_is_called_after_every_step() -> None:
+    from spec.core.params import DEFAULT_SPEC
+    from spec.core.problem import problem_of
+    from spec.planners.nlp import NlpOptions, plan_problem
+
+    calls = []
+    p = problem_of(_on_track(9, 1.2, 0.5), DEFAULT_SPEC)
+    plan_problem(p, opts=NlpOptions(solver="slsqp"), progress=lambda done, total: calls.append((done, total)))
+    assert calls and calls[-1][0] == len(calls) and all(t == 8 for _, t in calls)
