@@ -1,5 +1,15 @@
 """RRT-A* (thesis §3.3, Alg. 14) with DESIGN.md §4-§7 and errata fixed.
 
+Determinism (§3.3.1 "deterministic sampling"): there is no random number
+anywhere, so there is no seed to set (SEED = None, stated for the record).
+The three samples of an expansion are the fixed offsets SAMPLE_OFFSETS in
+that order, OPEN breaks ties of f first-in first-out (an insertion counter),
+and NodeList.near returns indices in insertion order; the same problem
+therefore yields the same NodeList, the same expansions and the same path
+on every run and machine (positions are whole numbers of d, exact in floating
+point). `tests/planners/test_rrt_astar.py` checks that two runs agree node for
+node.
+
 No grid is kept. From the node u_i taken off OPEN (smallest f = g + h, ties
 first-in first-out), three nodes are sampled deterministically at 0, -d, +d
 lateral and +d along track (§3.3.1; the leg frame already holds the rotation
@@ -44,6 +54,7 @@ from spec.core.astar import edge_cost, twist, weather_between
 from spec.planners.pathcost import grid_path_cost, grid_result
 from spec.core.problem import Problem, in_target_cone
 
+SEED = None                      # no random numbers: the sampling is deterministic (see the docstring)
 DUP_TOL = 1.0e-6                 # duplicate-node tolerance, units of d
 SAMPLE_OFFSETS = (0.0, -1.0, 1.0)  # lateral offsets of the three samples (nodes 1, 2, 3 of §3.3.1)
 UNSET_STEPS = 2 ** 62              # a new node's time cost before its first parent ("infinity")

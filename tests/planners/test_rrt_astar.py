@@ -104,3 +104,20 @@ def test_registry_result_has_the_astar_shape(doc):
     assert res["grid"] == ref["grid"]
     assert res["path"][0] == ref["path"][0] and res["path"][-1] == ref["path"][-1]
     assert res["planned"] == res["path"][1:1 + doc["params"]["n_intent"]]
+
+
+def test_sampling_is_deterministic_with_no_seed() -> None:
+    """§3.3.1: fixed sample offsets, FIFO ties: two runs agree node for node (no seed exists)."""
+    import math
+
+    from spec.core.params import DEFAULT_SPEC
+    from spec.core.problem import problem_of
+    from spec.planners import rrt_astar
+
+    d = 18520.0
+    cell = {"x": [1.5 * d * math.cos(2 * math.pi * i / 12) for i in range(12)],
+            "y": [5 * d + 1.5 * d * math.sin(2 * math.pi * i / 12) for i in range(12)]}
+    p = problem_of({"frame": "local_m", "source": [0, 0], "target": [0, 10 * d], "forecasts": [[cell]]}, DEFAULT_SPEC)
+    a, b = rrt_astar.search(p), rrt_astar.search(p)
+    assert rrt_astar.SEED is None and rrt_astar.SAMPLE_OFFSETS == (0.0, -1.0, 1.0)
+    assert (a.nodes, a.cost, a.expanded, a.sampled) == (b.nodes, b.cost, b.expanded, b.sampled)
