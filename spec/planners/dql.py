@@ -22,7 +22,16 @@ reproducible on the same machine and BLAS.
 
 The agent (Alg. 23) takes the greedy action among the moves A* would offer
 (masked argmax), so it always reaches the target (Table 3: complete); how
-often the unmasked argmax would have left the grid is counted separately."""
+often the unmasked argmax would have left the grid is counted separately.
+
+Generalisation (beyond the thesis): with `obs="local"` the state is
+dql_env.LocalGridEnv's egocentric window (the next n_cols columns, `half` rows
+either side of the agent: weather / free / blocked, the corridor offset, the
+offset left to recover per column, the incoming move), so one policy plans
+any grid side; it is trained on sides drawn from `n_train`. The shipped
+`data/dql_policy_local.npz` is `train(LOCAL_CONFIG)` (reproducible: seeded,
+one BLAS thread); `plan_problem` uses the thesis's 7x7 policy on 7x7 grids
+and the local one elsewhere (§4.11's n = 21, up to n = 65)."""
 
 from __future__ import annotations
 
@@ -37,7 +46,7 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from spec.core.astar import astar
-from spec.planners.dql_env import ACTIONS, GridEnv
+from spec.planners.dql_env import ACTIONS, GridEnv, LocalGridEnv, local_size
 from spec.core.errors import WxaError
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
 from spec.planners.base import static_weather
@@ -46,7 +55,8 @@ from spec.core.problem import Problem
 from spec.core.problem import problem_of as core_problem_of
 
 EPS_END = 0.05
-DEFAULT_POLICY = Path(__file__).with_name("data") / "dql_policy_n7.npz"
+DEFAULT_POLICY = Path(__file__).with_name("data") / "dql_policy_n7.npz"          # §4.12: the thesis's 7x7 state
+LOCAL_POLICY = Path(__file__).with_name("data") / "dql_policy_local.npz"         # egocentric window: any n
 
 
 @dataclass(frozen=True)
@@ -66,6 +76,11 @@ class DqlConfig:
     zeta_c: float = 0.5
     q_scale: float = 100.0                # the network learns Q / q_scale (rewards reach +-200)
     target_sync: int = 0                  # > 0: a target network, refreshed every target_sync moves
+    obs: str = "global"                   # "global": the thesis's state (n_cols whole columns, one n);
+                                          # "local": LocalGridEnv's egocentric window (any n)
+    half: int = 3                         # local: rows either side of the agent
+    n_train: tuple[int, ...] = ()         # local: grid sides drawn per training iteration (default (n,))
+    max_cells: int = 1                    # cells per training scenario, drawn from 1..max_cells
 
     def validated(self) -> "DqlConfig":
         ints = {"n": (3, 65), "n_cols": (1, 65), "iterations": (1, 10**7), "batch": (1, 4096),
@@ -85,6 +100,10 @@ class DqlConfig:
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or not lo <= float(v) <= hi:
                 raise ValueError(f"{name}: {v!r} outside [{lo}, {hi}]")
+        if self.obs not in ("global", "local"):
+            raise ValueError(f"obs: {self.obs!r} not 'global' or 'local'")
+        if any(isinstance(m, bool) or not isinstance(m, int) or m < 3 or m % 2 == 0 or m > 65 for m in self.n_train):
+            raise ValueError(f"n_train: {self.n_train!r} must be odd integers in 3..65")
         if self.obstacle_test not in ("node", "segment"):
             raise ValueError(f"obstacle_test: {self.obstacle_test!r} not 'node' or 'segment'")
         return self
@@ -173,18 +192,20 @@ class QNetwork:
 # ---------------------------------------------------------------- scenarios
 
 def random_scenario(rng: np.random.Generator, n: int = 7, obstacle_test: str = "node",
-                    zeta_c: float = 0.5, d_corr_m: float = 18520.0) -> dict[str, Any]:
-    """§4.12: one circular cell of random size and position along the track,
-    on a leg of (n - 1) d_corr (so d = d_corr). Local frame, metres."""
+                    zeta_c: float = 0.5, d_corr_m: float = 18520.0, cells: int = 1) -> dict[str, Any]:
+    """§4.12: one circular cell (or `cells` of them) of random size and position along
+    the track, on a leg of (n - 1) d_corr (so d = d_corr). Local frame, metres."""
     length = float(n - 1) * d_corr_m
     d = d_corr_m
-    cx = float(rng.uniform(-1.0, 1.0)) * d
-    cy = float(rng.uniform(1.5, float(n - 1) - 1.5)) * d
-    r = float(rng.uniform(0.4, 1.4)) * d
     k = 16
     ang = [2.0 * math.pi * i / k for i in range(k)]
-    cell = {"x": [cx + r * math.cos(t) for t in ang], "y": [cy + r * math.sin(t) for t in ang]}
-    return {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, length], "forecasts": [[cell]],
+    out = []
+    for _ in range(cells):
+        cx = float(rng.uniform(-1.0, 1.0)) * d
+        cy = float(rng.uniform(1.5, float(n - 1) - 1.5)) * d
+        r = float(rng.uniform(0.4, 1.4)) * d
+        out.append({"x": [cx + r * math.cos(t) for t in ang], "y": [cy + r * math.sin(t) for t in ang]})
+    return {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, length], "forecasts": [out],
             "params": {"d_corr_m": d_corr_m, "zeta_c": zeta_c, "obstacle_test": obstacle_test}}
 
 
@@ -192,7 +213,29 @@ def problem_of(doc: dict[str, Any], spec: PlannerSpec = DEFAULT_SPEC) -> Problem
     return core_problem_of(doc, spec)
 
 
+def obs_size(cfg: DqlConfig) -> int:
+    return local_size(cfg.n_cols, cfg.half) if cfg.obs == "local" else cfg.n_cols * cfg.n
+
+
+def make_env(cfg: DqlConfig, p: Problem) -> GridEnv:
+    return LocalGridEnv(p, cfg.n_cols, cfg.half) if cfg.obs == "local" else GridEnv(p, cfg.n_cols)
+
+
+def training_scenario(rng: np.random.Generator, cfg: DqlConfig) -> dict[str, Any]:
+    """One training iteration's scenario: the thesis's (global), or a random side and cell count (local)."""
+    if cfg.obs != "local":
+        return random_scenario(rng, cfg.n, cfg.obstacle_test, cfg.zeta_c)
+    sides = cfg.n_train or (cfg.n,)
+    n = int(sides[int(rng.integers(len(sides)))])
+    cells = int(rng.integers(1, cfg.max_cells + 1))
+    return random_scenario(rng, n, cfg.obstacle_test, cfg.zeta_c, cells=max(1, cells * n // 7 if n > 7 else cells))
+
+
 # ---------------------------------------------------------------- training
+
+LOCAL_CONFIG = DqlConfig(obs="local", n=7, n_train=(7, 11, 15, 21), hidden=(128, 64), iterations=2500, seed=0,
+                        max_cells=2)
+
 
 @dataclass
 class TrainLog:
@@ -221,8 +264,9 @@ class Policy:
         with np.load(path) as z:
             meta = json.loads(str(z["meta"]))
             meta["hidden"] = tuple(meta["hidden"])
+            meta["n_train"] = tuple(meta.get("n_train", ()))
             cfg = DqlConfig(**meta)
-            sizes = (cfg.n_cols * cfg.n,) + cfg.hidden + (len(ACTIONS),)
+            sizes = (obs_size(cfg),) + cfg.hidden + (len(ACTIONS),)
             net = QNetwork(sizes)
             net.W = [z[f"W{i}"].astype(np.float32) for i in range(len(sizes) - 1)]
             net.b = [z[f"b{i}"].astype(np.float32) for i in range(len(sizes) - 1)]
@@ -237,7 +281,7 @@ def train(cfg: DqlConfig, progress: Callable[[int, TrainLog], None] | None = Non
 
 def _train(cfg: DqlConfig, progress: Callable[[int, TrainLog], None] | None) -> tuple[Policy, TrainLog]:
     rng = np.random.default_rng(cfg.seed)
-    n_in = cfg.n_cols * cfg.n
+    n_in = obs_size(cfg)
     net = QNetwork((n_in,) + cfg.hidden + (len(ACTIONS),), rng, cfg.lr)
     frozen = net.copy() if cfg.target_sync else net
     cap = cfg.memory
@@ -253,7 +297,7 @@ def _train(cfg: DqlConfig, progress: Callable[[int, TrainLog], None] | None) -> 
     loss = qmean = math.nan
     for it in range(cfg.iterations):
         eps = max(EPS_END, 1.0 - (1.0 - EPS_END) * it / (cfg.eps_decay * cfg.iterations))
-        env = GridEnv(problem_of(random_scenario(rng, cfg.n, cfg.obstacle_test, cfg.zeta_c)), cfg.n_cols)
+        env = make_env(cfg, problem_of(training_scenario(rng, cfg)))
         s, _ = env.reset()
         total = 0.0
         done = False
@@ -300,12 +344,12 @@ class Rollout:
 
 def rollout(policy: Policy, p: Problem) -> Rollout:
     """Alg. 23 with the masked argmax: the greedy path from the active node to the target."""
-    if p.n != policy.config.n:
+    if policy.config.obs != "local" and p.n != policy.config.n:
         raise WxaError("unsupported", "grid.n", f"the DQL policy was trained on a {policy.config.n}x{policy.config.n} grid; "
                        f"this leg gives n = {p.n} (n = {policy.config.n} needs a leg longer than "
                        f"{(policy.config.n - 3) * p.params.d_corr_m / 1000.0:.2f} km and at most "
                        f"{(policy.config.n - 1) * p.params.d_corr_m / 1000.0:.2f} km)")
-    env = GridEnv(p, policy.config.n_cols)
+    env = make_env(policy.config, p)
     s, _ = env.reset()
     nodes = [(env.col, env.row)]
     masked = 0
@@ -331,7 +375,9 @@ def plan_problem(p: Problem, *, policy: Policy | None = None) -> dict[str, Any]:
     """The planner-registry entry: the shipped policy's greedy path. The agent
     sees the first weather set only (Table 3: no moving weather); the path is
     costed against every forecast, as A* would cost it."""
-    pol = policy if policy is not None else load_policy()
+    if policy is None:        # the thesis's 7x7 policy on its grid, the egocentric one elsewhere
+        policy = load_policy() if p.n == load_policy().config.n else load_policy(str(LOCAL_POLICY))
+    pol = policy
     ro = rollout(pol, static_weather(p))
     return grid_result(p, ro.nodes, len(ro.nodes) - 1)
 
@@ -353,16 +399,18 @@ class Evaluation:
 
 
 def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
-             obstacle_test: str | None = None) -> Evaluation:
-    """Success rate on held-out random single-cell scenarios (a seed stream
-    separate from training's: `seed` is mixed with a tag the trainer never uses)."""
+             obstacle_test: str | None = None, n: int | None = None, cells: int = 1) -> Evaluation:
+    """Success rate on held-out random scenarios of grid side `n` (default the policy's)
+    with `cells` cells (a seed stream separate from training's: `seed` is mixed with a tag
+    the trainer never uses)."""
+    side = n if n is not None else policy.config.n
     rng = np.random.default_rng([seed, 0x5EED])
     test = obstacle_test or policy.config.obstacle_test
     eligible = success = masked = equal = 0
     ratios = []
     with threadpool_limits(1, user_api="blas"):
         for _ in range(n_scenarios):
-            p = problem_of(random_scenario(rng, policy.config.n, test, policy.config.zeta_c))
+            p = problem_of(random_scenario(rng, side, test, policy.config.zeta_c, cells=cells))
             ref = astar(p)
             ro = rollout(policy, p)
             res = grid_result(p, ro.nodes, 0)

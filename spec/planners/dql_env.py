@@ -112,3 +112,60 @@ class GridEnv:
         length = float(self.p.n - 1) * self.p.d
         r = -10.0 * (math.hypot(tx - x, ty - y) + self.p.params.zeta_c * abs(x)) / length
         return self.observation(), r, False, False, {"weather": False}
+
+
+BLOCKED = -1.0                # a window node off the square or outside the target cone
+
+
+class LocalGridEnv(GridEnv):
+    """The same episodes with an egocentric observation, so one policy plans any grid side n.
+
+    Observation (local_size(n_cols, half) values): for each of the next `n_cols` columns
+    (col + 1 .. col + n_cols) the rows row - half .. row + half: 1 weather (the node, or
+    the move into it from the agent's row in the first column, as A* judges the move),
+    0 free, -1 blocked (off the square or outside the target cone: no forward path to the
+    target from there); then the corridor offset (row - mid) d / d_corr, the offset to be
+    recovered per remaining column (row - mid) / (n - 1 - col), and the incoming move as a
+    one-hot of (0, -1, +1) rows (all 0 at the start)."""
+
+    def __init__(self, p: Problem, n_cols: int = 4, half: int = 3) -> None:
+        super().__init__(p, n_cols)
+        self.half = half
+        self.obs_size = local_size(n_cols, half)
+        self.last_dr: int | None = None
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
+        self.last_dr = None
+        return super().reset(seed=seed, options=options)
+
+    def step(self, action: int) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        if 0 <= int(action) < len(ACTIONS) and self.valid_actions()[int(action)]:
+            self.last_dr = ACTIONS[int(action)]
+        return super().step(action)
+
+    def observation(self) -> np.ndarray:
+        from spec.core.problem import in_target_cone
+
+        p, n, h = self.p, self.p.n, self.half
+        win = np.zeros((self.n_cols, 2 * h + 1))
+        for k in range(self.n_cols):
+            col = self.col + 1 + k
+            for j in range(2 * h + 1):
+                row = self.row - h + j
+                if col > n - 1 or not in_target_cone(n, float(row - p.mid), float(col), 1e-9):
+                    win[k, j] = BLOCKED
+                elif self.occ[col, row]:
+                    win[k, j] = WEATHER
+                elif k == 0 and abs(row - self.row) <= 1 and self.move_meets_weather(self.col, self.row, row - self.row):
+                    win[k, j] = WEATHER
+        left = max(n - 1 - self.col, 1)
+        extra = np.zeros(5)
+        extra[0] = (self.row - p.mid) * p.d / p.params.d_corr_m
+        extra[1] = (self.row - p.mid) / left
+        if self.last_dr is not None:
+            extra[2 + ACTIONS.index(self.last_dr)] = 1.0
+        return np.concatenate([win.reshape(-1), extra])
+
+
+def local_size(n_cols: int, half: int) -> int:
+    return n_cols * (2 * half + 1) + 5

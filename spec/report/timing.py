@@ -151,3 +151,29 @@ def case_4_12(ctx: Context) -> CaseResult:
                                  ctx.fig("4_12_dql_path"), "", ctx.dpi, ctx.size))
     r.check("the shipped policy's path reaches the target", shipped["path_nodes"][-1] == [6, 3])
     return r
+
+
+def case_dql_generalisation(ctx: Context) -> CaseResult:
+    """One egocentric policy on n = 7, 21 (§4.11's grid) and 65: success where A* avoids weather, cost gap."""
+    from spec.planners import dql
+
+    r = CaseResult("dql_generalisation", "4.12+", "DQL generalises: one local-window policy on any grid",
+                   "wxavoid report (full profile: 500 held-out scenarios per n)",
+                   thesis="not in the thesis: its state (whole columns) ties a policy to one grid (7x7)")
+    pol = dql.load_policy(str(dql.LOCAL_POLICY))
+    cfg = pol.config
+    runs = 500 if ctx.full else 20
+    rates = {}
+    for n in (7, 21, 65):
+        cells = max(1, n // 7)
+        ev = dql.evaluate(pol, runs, 20_000 + n, n=n, cells=cells)
+        rates[n] = ev.success_rate
+        r.rows.append({"n": n, "held-out scenarios": runs, "cells each": cells, "A* weather-free": ev.eligible,
+                       "DQL weather-free too": ev.success, "success rate": round(ev.success_rate, 3),
+                       "mean cost / A* (successes)": round(ev.cost_ratio, 3), "equal to A*'s cost": ev.astar_equal_cost,
+                       "masked moves": ev.masked_moves})
+    r.notes.append(f"policy {dql.LOCAL_POLICY.name}: window {cfg.n_cols} columns x {2 * cfg.half + 1} rows, "
+                   f"hidden {cfg.hidden}, trained on n in {cfg.n_train}, {cfg.iterations} iterations, seed {cfg.seed}")
+    for n, rate in rates.items():
+        r.check(f"n = {n}: the one policy plans and avoids weather in most scenarios A* can (>= 80 %)", rate >= 0.8)
+    return r

@@ -154,11 +154,34 @@ def test_planner_entry_always_reaches_the_target(seed):
     assert res["cost"] >= astar(p).cost * (1 - 1e-12)
 
 
-def test_other_grid_sizes_are_refused_by_name():
+def test_the_thesis_policy_refuses_other_grid_sizes_by_name():
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, 20 * D_CORR], "forecasts": [[]]}
     with pytest.raises(WxaError) as exc:
-        plan_with(doc, "dql", SPEC)
+        dql.rollout(dql.load_policy(), _problem(doc))
     assert exc.value.code == "unsupported" and exc.value.field == "grid.n"
+
+
+@pytest.mark.parametrize("n", [7, 21, 65])
+def test_the_local_policy_plans_any_grid_the_spec_allows(n):
+    """One egocentric policy (shipped) plans n = 7, 21 (§4.11) and 65; the registry uses it off 7x7."""
+    rng = np.random.default_rng(n)
+    for _ in range(3):
+        doc = dql.random_scenario(rng, n, cells=2)
+        p = _problem(doc)
+        res = dql.plan_problem(p, policy=dql.load_policy(str(dql.LOCAL_POLICY)))
+        nodes = [tuple(x) for x in res["path_nodes"]]
+        assert nodes[0] == (p.col0, p.row0) and nodes[-1] == (p.n - 1, p.mid) and len(nodes) == n
+    if n != 7:
+        assert plan_with(doc, "dql", SPEC)["path_nodes"] == res["path_nodes"]
+
+
+def test_local_training_is_reproducible_and_plans_other_sides():
+    cfg = dql.DqlConfig(obs="local", n_train=(7, 11), hidden=(16,), iterations=25, seed=4, max_cells=2)
+    (p1, l1), (p2, l2) = dql.train(cfg), dql.train(cfg)
+    assert l1.batch_error == l2.batch_error and l1.mean_reward == l2.mean_reward
+    assert all(np.array_equal(a, b) for a, b in zip(p1.net.W, p2.net.W))
+    doc = dql.random_scenario(np.random.default_rng(1), 15)
+    assert dql.rollout(p1, _problem(doc)).nodes[-1] == (14, 7)
 
 
 @pytest.mark.deep
@@ -173,3 +196,11 @@ def test_section_4_12_training_turns_the_reward_positive():
     assert sum(log.mean_reward[-10:]) > 0.0 > sum(log.mean_reward[:10])
     assert log.batch_error[-1] < log.batch_error[0]
     assert dql.evaluate(policy, 500).success_rate >= 0.95
+
+
+@pytest.mark.deep
+@pytest.mark.skipif(not DEEP, reason="retrains the shipped local policy (about a minute): HYPOTHESIS_PROFILE=deep")
+def test_the_shipped_local_policy_is_train_of_local_config():
+    policy, _ = dql.train(dql.LOCAL_CONFIG)
+    shipped = dql.Policy.load(dql.LOCAL_POLICY)
+    assert all(np.array_equal(a, b) for a, b in zip(policy.net.W, shipped.net.W))
