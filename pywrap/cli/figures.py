@@ -2,7 +2,7 @@
 
     wxavoid figures [--case 4.2 ...] [--out build/figures] [--format png|pdf|svg] [--dpi 110] [--size 12x8]
                     [--profile fast|full]
-    wxavoid report  [--out build/report] [--profile full|fast] [--dpi 110]
+    wxavoid report  [--out build/report] [--profile full|fast] [--dpi 110] [--nlp-solver slsqp|trust-constr]
 
 A* runs on the C engine, the other planners on their Python references, the
 closed loop on the C engine. Exit status 1 when a check of the thesis's
@@ -30,7 +30,7 @@ def _context(a: argparse.Namespace, out: Path) -> Any:
     import pywrap
     from spec.report import suite
 
-    solver = "trust-constr" if a.profile == "full" else "slsqp"
+    solver = a.nlp_solver
     planners = suite.python_planners(solver)
     planners["astar"] = lambda doc: pywrap.plan(doc, engine="c")
     return suite.Context(planners, lambda scn, algorithm="astar": pywrap.simulate(scn, engine="c", algorithm=algorithm),
@@ -78,7 +78,9 @@ def _common(p: argparse.ArgumentParser, out: str, profile: str) -> None:
     p.add_argument("--dpi", type=int, default=110)
     p.add_argument("--size", type=_size, default=None, metavar="WxH", help="figure size in inches")
     p.add_argument("--profile", choices=("fast", "full"), default=profile,
-                   help="fast: the tests' run counts and slsqp; full: the thesis's campaign sizes, trust-constr")
+                   help="fast: the tests' run counts; full: the thesis's campaign sizes")
+    p.add_argument("--nlp-solver", choices=("slsqp", "trust-constr"), default="slsqp",
+                   help="NLP solver (trust-constr: the interior-point analogue of the thesis's fmincon; minutes slower)")
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -59,7 +59,7 @@ class Context:
     dpi: int = 110
     size: tuple[float, float] | None = None
     ext: str = ".png"
-    nlp_solver: str = "slsqp"                   # "trust-constr" in the full profile (the thesis's interior point)
+    nlp_solver: str = "slsqp"                   # or "trust-constr" (the thesis's interior point; much slower)
 
     def fig(self, name: str) -> Path:
         return self.out / f"{name}{self.ext}"
