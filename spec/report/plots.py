@@ -50,7 +50,7 @@ def figure(n_panels: int, size: tuple[float, float] | None = None, cols: int | N
     plt = _mpl()
     cols = cols or min(n_panels, 3)
     rows = int(math.ceil(n_panels / cols))
-    w, h = size or (4.2 * cols, 4.6 * rows)
+    w, h = size or (4.2 * cols, 5.6 * rows)
     fig, axes = plt.subplots(rows, cols, figsize=(w, h), squeeze=False)
     for ax in axes.ravel()[n_panels:]:
         ax.set_visible(False)
@@ -138,7 +138,8 @@ def draw_panel(ax: Any, panel: Panel, spec: PlannerSpec = DEFAULT_SPEC, legend: 
     ax.set_title(panel.title + (f"\n{panel.note}" if panel.note else ""), fontsize=9)
     ax.grid(True, lw=0.3, alpha=0.5)
     if legend:
-        ax.legend(loc="best", fontsize=6.5, framealpha=0.85)
+        # below the axes: a legend inside could hide a cell
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, fontsize=6.5, framealpha=0.85)
 
 
 def plot_panels(panels: Sequence[Panel], out: str | Path, suptitle: str = "", dpi: int = 110,
