@@ -74,7 +74,14 @@ def write_report(results: Sequence[CaseResult], out: str | Path, profile: str, e
     for r in results:
         lines += [f"## §{r.section} {r.title}", "", f"**Thesis:** {r.thesis}", "",
                   f"**Reproduce:** `{r.command}`", ""]
-        lines += markdown_table(r.rows) + [""]
+        groups: list[list[dict[str, Any]]] = []
+        for row in r.rows:                          # one table per run of rows with the same columns
+            if groups and list(groups[-1][-1]) == list(row):
+                groups[-1].append(row)
+            else:
+                groups.append([row])
+        for g in groups:
+            lines += markdown_table(g) + [""]
         lines += [f"- {n}" for n in r.notes]
         lines += [f"- {'✓' if ok else '✗ FAILED'} {w}" for w, ok in r.checks] + [""]
         for f in r.figures:
