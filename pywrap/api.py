@@ -105,8 +105,18 @@ def _check_choice(fld: str, value: str, choices: Any) -> None:
         raise ValueError(f"{fld}: {value!r} not one of {tuple(sorted(choices))}")
 
 
+def _check_policy(policy: str | None, algorithm: str) -> None:
+    """A DQL policy file is for algorithm dql, and must exist."""
+    if policy is None:
+        return
+    if algorithm != "dql":
+        raise WxaError("bad_argument", "policy", f"applies to algorithm 'dql' only, not {algorithm!r}")
+    if not Path(policy).is_file():
+        raise WxaError("no_file", "policy", f"{policy} not found (make one with `wxavoid train-dql --out FILE`)")
+
+
 def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algorithm: str = "astar",
-         *, with_provenance: bool = False, warnings: bool = True) -> dict[str, Any]:
+         *, with_provenance: bool = False, warnings: bool = True, policy: str | None = None) -> dict[str, Any]:
     """Plan one scenario.
 
     `scenario`: the scenario JSON as a dict (points and coordinates may be lists,
@@ -115,16 +125,17 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
     spec.planners.registry are Python only. Returns the result dict with a
     `warnings` list (dicts with `code`, `field`, `message`; warnings=False leaves
     it out and saves the Python-side check, about 1 ms, when timing the C engine);
-    with_provenance adds the `provenance` block. Bad input raises WxaError (a
-    ValueError naming the field)."""
+    with_provenance adds the `provenance` block; `policy` a DQL policy file for
+    algorithm "dql". Bad input raises WxaError (a ValueError naming the field)."""
     _check_choice("engine", engine, ENGINES)
     _check_choice("spec", spec, SPECS)
     registry.planner(algorithm)                          # ValueError naming the algorithm
+    _check_policy(policy, algorithm)
     doc, _ = load_document(scenario)
     if algorithm == "astar" and engine == "c":
         res = _default_engine(spec).plan_doc(doc)           # dict -> C structs in one pass
     elif algorithm != "astar":
-        res = registry.plan(doc, algorithm, SPECS[spec])
+        res = registry.plan(doc, algorithm, SPECS[spec], policy=policy)
     else:
         res = plan_problem(prepare(parse_scenario(doc, SPECS[spec]), SPECS[spec]))
     if warnings:
@@ -251,20 +262,22 @@ def load_sim(scenario: SimScenario | ScenarioLike) -> tuple[SimScenario, list[di
 
 
 def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm: str = "astar",
-             progress: Callable[[float], None] | None = None) -> SimResult:
+             progress: Callable[[float], None] | None = None, policy: str | None = None) -> SimResult:
     """Fly a simulate scenario (a SimScenario, its JSON as a dict, or a path) in closed loop:
     A* (and the forecast) on `engine`, or another planner of spec.planners (Python
     references) by `algorithm`; `progress(fraction)` is called as the flight goes.
-    The result's `summary` holds the metrics and `warnings`; simulation_json() the JSON output."""
+    `policy`: a DQL policy file for algorithm "dql". The result's `summary` holds the
+    metrics and `warnings`; simulation_json() the JSON output."""
     registry.planner(algorithm)                          # ValueError naming the algorithm
     _check_choice("engine", engine, ENGINES)
+    _check_policy(policy, algorithm)
     scn, warns = load_sim(scenario)
     name = scn.config.spec
 
     def planner(doc: dict[str, Any]) -> dict[str, Any]:
         if algorithm == "astar":
             return _plan_astar(doc, engine, name)
-        return registry.plan(doc, algorithm, SPECS[name])
+        return registry.plan(doc, algorithm, SPECS[name], policy=policy)
 
     def forecaster(*args: Any, **kw: Any) -> list[list[Any]]:
         return forecast(*args, **{**kw, "engine": engine, "spec": name})

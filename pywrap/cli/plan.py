@@ -39,11 +39,13 @@ def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
     import pywrap
 
     if a.algorithm != "nlp":
-        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
+                           policy=a.policy)
     from spec.planners import nlp
 
     with bar("nlp: node solves", show=enabled(a.quiet), unit="solve") as b, ticking(nlp, "solve_node", b):
-        res = pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True)
+        res = pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
+                          policy=a.policy)
         finish(b)
     return res
 
@@ -85,6 +87,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="plan one scenario", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", help="scenario JSON file, or - for stdin")
+    p.add_argument("--policy", default=None, metavar="FILE.npz",
+                   help="DQL policy (wxavoid train-dql --out); default: the shipped one (algorithm dql only)")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="astar",
                    help="planner (default astar); all but astar run in Python (--engine applies to astar)")
     p.add_argument("--engine", choices=("c", "python"), default="c",

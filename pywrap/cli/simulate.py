@@ -73,7 +73,7 @@ def _fly(a: argparse.Namespace) -> Any:
         def progress(frac: float) -> None:
             b.update(100.0 * frac - b.n)
 
-        res = simulate(scn, engine=a.engine, progress=progress, algorithm=a.algorithm)
+        res = simulate(scn, engine=a.engine, progress=progress, algorithm=a.algorithm, policy=a.policy)
         finish(b)
     res.summary["warnings"] = warns
     return res
@@ -107,6 +107,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scenario", help="simulate scenario JSON file (examples/sim_*.json)")
     p.add_argument("--engine", choices=("c", "python"), default="c", help="engine of A* (and of the forecast)")
+    p.add_argument("--policy", default=None, metavar="FILE.npz",
+                   help="DQL policy (wxavoid train-dql --out); default: the shipped one (algorithm dql only)")
     p.add_argument("--algorithm", choices=ALGORITHMS, default="astar", help="planner (non-A* planners are Python only)")
     p.add_argument("--sensor", choices=SENSORS, default=None, help="weather source (default: the scenario's sim.sensor)")
     p.add_argument("--forecast", choices=("on", "off"), default=None,

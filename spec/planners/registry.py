@@ -53,10 +53,10 @@ def _nlp(p: Problem) -> dict[str, Any]:
     return res
 
 
-def _dql(p: Problem) -> dict[str, Any]:
-    from spec.planners.dql import plan_problem
+def _dql(p: Problem, policy: str | None = None) -> dict[str, Any]:
+    from spec.planners.dql import load_policy, plan_problem
 
-    return plan_problem(p)
+    return plan_problem(p, policy=None if policy is None else load_policy(policy))
 
 
 PLANNERS: dict[str, PlannerInfo] = {
@@ -74,7 +74,13 @@ def planner(name: str) -> PlannerInfo:
     return PLANNERS[name]
 
 
-def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC) -> dict[str, Any]:
-    """Plan one scenario dict; bad input raises WxaError, as spec.core.result.plan."""
+def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC,
+         policy: str | None = None) -> dict[str, Any]:
+    """Plan one scenario dict; bad input raises WxaError, as spec.core.result.plan.
+    `policy`: a DQL policy file (.npz) instead of the shipped one (algorithm dql only)."""
     info = planner(algorithm)
+    if policy is not None:
+        if algorithm != "dql":
+            raise ValueError(f"policy: applies to algorithm 'dql' only, not {algorithm!r}")
+        return _dql(problem_of(doc, spec), policy)
     return info.plan(problem_of(doc, spec))

@@ -16,12 +16,11 @@ from __future__ import annotations
 import copy
 import json
 import math
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
+from spec.core.params import DEFAULT_SPEC
 from spec.core.problem import problem_of
 from spec.planners.pathcost import grid_path_cost
 from spec.report.measure import path_metrics
