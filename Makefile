@@ -27,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-cxx test-abi install test-install spec-file test-py test-deep bench bench-planners evidence fuzz clean
+.PHONY: figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install spec-file
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -223,7 +223,22 @@ fuzz: $(BUILD)/fuzz/fuzz_plan
 test-deep: all
 	HYPOTHESIS_PROFILE=deep $(VPY) -m pytest -q -p no:cacheprovider -m "deep or not deep"
 
-bench: all
+# Bench-only peers (pyastar2d, tcod: requirements-bench.txt); larcfm reRouteWx joins when build/larcfm/bench exists.
+BENCH_STAMP := $(VENV)/.bench-stamp
+$(BENCH_STAMP): requirements-bench.txt $(STAMP)
+	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-bench.txt
+	touch $@
+# larcfm (NASA ACCoRD, as in github:nasa/icarous Modules/ACCoRD) for the reRouteWx peer: bench only, never linked
+# into the product; LARCFM = a checkout of Modules/ACCoRD (inc/, src/).
+LARCFM ?= $(BUILD)/larcfm/Modules/ACCoRD
+$(BUILD)/larcfm/liblarcfm.a:
+	mkdir -p $(BUILD)/larcfm/obj
+	ls $(LARCFM)/src/*.cpp | xargs -P 2 -I{} sh -c 'o=$(BUILD)/larcfm/obj/$$(basename {} .cpp).o; [ -f $$o ] || g++ -O2 -std=c++11 -w -I$(LARCFM)/inc -c {} -o $$o'
+	ar rcs $@ $(BUILD)/larcfm/obj/*.o
+$(BUILD)/larcfm/bench: tests/studies/peers/larcfm_bench.cpp $(BUILD)/larcfm/liblarcfm.a
+	g++ -O2 -std=c++11 -I$(LARCFM)/inc $< $(BUILD)/larcfm/liblarcfm.a -o $@
+bench-larcfm: $(BUILD)/larcfm/bench
+bench: all $(BENCH_STAMP)
 	$(VPY) -m tests.studies.bench
 
 clean:
@@ -236,3 +251,13 @@ print-%:
 # Planner time complexity (thesis §4.8, §4.9): A*, RRT-A*, NLP end to end; NLP time vs N_ext.
 bench-planners: all
 	$(VENV)/bin/wxavoid bench-planners
+
+# The thesis's §4 as a scenario suite (scenarios/, spec/report): figures only (fast profile; DPI=, SIZE=WxH,
+# FORMAT=png|pdf|svg), or the one-page report with every figure, our numbers next to the thesis's and Table 3
+# (full campaign sizes: minutes of CPU).
+DPI ?= 110
+FORMAT ?= png
+figures: all
+	$(VENV)/bin/wxavoid figures --out $(BUILD)/figures --dpi $(DPI) --format $(FORMAT) $(if $(SIZE),--size $(SIZE))
+report: all
+	$(VENV)/bin/wxavoid report --out $(BUILD)/report --dpi $(DPI) --profile $(or $(PROFILE),full)

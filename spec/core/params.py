@@ -230,3 +230,4 @@ def load_specs() -> dict[str, PlannerSpec]:
 SPECS: dict[str, PlannerSpec] = load_specs()
 DEFAULT_SPEC = SPECS["default"]
 SMALL_SPEC = SPECS["small"]
+LARGE_SPEC = SPECS["large"]

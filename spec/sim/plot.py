@@ -154,15 +154,16 @@ def _set_view(ax, res: SimResult, t_key: float, k: int, zoom: bool, g: np.ndarra
     ax.grid(True, lw=0.3, alpha=0.5)
 
 
-def plot_run(res: SimResult, out: str | Path, title: str | None = None) -> Path:
-    """Write the run's picture (PNG) and return its path."""
+def plot_run(res: SimResult, out: str | Path, title: str | None = None, dpi: int = 110,
+             size: tuple[float, float] | None = None) -> Path:
+    """Write the run's picture (PNG, PDF or SVG by the extension) and return its path."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t_key, plan = key_moment(res)
-    fig, axes = plt.subplots(1, 2, figsize=(14, 6.6))
+    fig, axes = plt.subplots(1, 2, figsize=size or (14, 6.6))
     _draw(axes[0], res, t_key, plan, zoom=False)
     _draw(axes[1], res, t_key, plan, zoom=True)
     s = res.summary
@@ -175,4 +176,4 @@ def plot_run(res: SimResult, out: str | Path, title: str | None = None) -> Path:
                  f"in weather {s['time_in_weather_s']:.0f} s ({s['cell_entries']} entries), "
                  f"max corridor violation {s['max_corridor_violation_m'] / 1000.0:.1f} km, "
                  f"path {s['path_ratio']:.3f} × direct, {s['heading_changes']} heading changes", fontsize=10)
-    return save_figure(fig, out, dpi=110)
+    return save_figure(fig, out, dpi=dpi)
