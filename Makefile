@@ -158,9 +158,10 @@ spec-file: generate libs wrap test-c test-cxx
 # C tests of each spec under ASan + UBSan.
 test-c: generate
 	@for s in $(SPECS); do \
-	  mkdir -p $(BUILD)/$$s && \
-	  $(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/$$s c_core/generated/$$s/wxa_planner.c \
-	    c_core/tests/test_wxa.c -o $(BUILD)/$$s/test_wxa_san -lm && \
+	  mkdir -p $(BUILD)/$$s && $(VPY) -m pywrap.ffi_build --spec $$s --alias-header $(BUILD)/$$s/wxa_alias.h && \
+	  $(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/$$s -c c_core/generated/$$s/wxa_planner.c -o $(BUILD)/$$s/core_san.o && \
+	  $(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/$$s -include $(BUILD)/$$s/wxa_alias.h c_core/tests/test_wxa.c \
+	    $(BUILD)/$$s/core_san.o -o $(BUILD)/$$s/test_wxa_san -lm && \
 	  echo "== C tests, spec $$s (ASan+UBSan)" && $(BUILD)/$$s/test_wxa_san || exit 1; \
 	done
 
@@ -189,13 +190,13 @@ test-two-specs: generate
 
 # The headers as C++11 and C++17 (CXX_WARN), linked against each spec's libwxa.a.
 CXX ?= g++
-test-cxx: libs
+test-cxx: libs test-c
 	@for s in $(SPECS); do for std in c++11 c++17; do \
-	  $(CXX) -std=$$std $(CXX_WARN) -Ic_core/generated/$$s c_core/tests/test_cxx.cpp $(BUILD)/$$s/libwxa.a \
+	  $(CXX) -std=$$std $(CXX_WARN) -Ic_core/generated/$$s -include $(BUILD)/$$s/wxa_alias.h c_core/tests/test_cxx.cpp $(BUILD)/$$s/libwxa.a \
 	    -o $(BUILD)/$$s/test_cxx_$$std -lm && $(BUILD)/$$s/test_cxx_$$std || exit 1; \
 	done; done
 
-test: check-generated lint-imports test-c test-cxx test-abi fms-example test-install test-py
+test: check-generated lint-imports test-c test-cxx test-abi test-two-specs fms-example test-install test-py
 
 # Certification evidence (after the tests): report in build/evidence/REPORT.md; non-zero exit if a gate fails.
 FUZZ_SECONDS ?= 60

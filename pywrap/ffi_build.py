@@ -48,13 +48,32 @@ def cdef_and_preamble(gen: Path) -> tuple[str, str]:
     preamble = '#include "wxa_planner.h"\n'
     if upper == "WXA_":
         return cdef, preamble
-    aliases = []
-    for name in sorted(set(re.findall(rf"\b{lower}(\w+)", cdef))):
-        aliases.append(f"typedef {lower}{name} wxa_{name};" if name.endswith("_t") else f"#define wxa_{name} {lower}{name}")
-    for name in sorted(set(re.findall(rf"\b{upper}(\w+)", cdef))):
-        aliases.append(f"#define WXA_{name} {upper}{name}")
     cdef = re.sub(rf"\b{lower}", "wxa_", re.sub(rf"\b{upper}", "WXA_", cdef))
-    return cdef, preamble + "\n".join(aliases) + "\n"
+    return cdef, preamble + alias_lines(gen, upper)
+
+
+def alias_lines(gen: Path, upper: str) -> str:
+    """`typedef <p>x_t wxa_x_t;` / `#define wxa_x <p>x` / `#define WXA_X <P>X` for every prefixed name
+    of the generated headers (none for the wxa_ prefix)."""
+    if upper == "WXA_":
+        return ""
+    lower = upper.lower()
+    text = (gen / "wxa_config.h").read_text() + (gen / "wxa_planner.h").read_text()
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    out = []
+    for name in sorted(set(re.findall(rf"\b{lower}(\w+)", text))):
+        out.append(f"typedef {lower}{name} wxa_{name};" if name.endswith("_t") else f"#define wxa_{name} {lower}{name}")
+    for name in sorted(set(re.findall(rf"\b{upper}(\w+)", text)) - {"PLANNER_H", "CONFIG_H"}):
+        out.append(f"#define WXA_{name} {upper}{name}")
+    return "\n".join(out) + "\n"
+
+
+def alias_header(spec: str) -> str:
+    """A header that includes a spec's wxa_planner.h and names everything under wxa_ (the C tests
+    and the FMS example are written against the wxa_ names; `make test-c` force-includes it)."""
+    gen = ROOT / "c_core" / "generated" / spec
+    m = re.search(r"^#define ([A-Z][A-Z0-9]*_)SPEC_NAME ", (gen / "wxa_config.h").read_text(), re.M)
+    return '#include "wxa_planner.h"\n' + alias_lines(gen, m.group(1) if m else "WXA_")
 
 
 def install_ffi(spec: str) -> cffi.FFI:
@@ -104,7 +123,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--variant")
     ap.add_argument("--cflags", default="")
     ap.add_argument("--ldflags", default="")
+    ap.add_argument("--alias-header", type=Path, help="write the wxa_ alias header of --spec here and stop")
     a = ap.parse_args(argv)
+    if a.alias_header:
+        a.alias_header.parent.mkdir(parents=True, exist_ok=True)
+        a.alias_header.write_text(alias_header(a.spec))
+        return 0
     lib = a.lib or ROOT / "build" / a.spec / "libwxa.a"
     if not lib.is_file():
         print(f"ffi_build: {lib} not found: run make first", file=sys.stderr)

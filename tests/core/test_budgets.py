@@ -16,7 +16,8 @@ GEN = Path(__file__).resolve().parents[2] / "c_core" / "generated"
 
 def _macros(spec: str) -> dict[str, int]:
     text = (GEN / spec / "wxa_planner.h").read_text()
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^#define (WXA_\w+) (\d+)u\b", text, re.M)}
+    upper = SPECS[spec].prefix.upper()                 # under the WXA_ names whatever the spec's prefix
+    return {"WXA_" + m.group(1): int(m.group(2)) for m in re.finditer(rf"^#define {upper}(\w+) (\d+)u\b", text, re.M)}
 
 
 @pytest.mark.req("WXA-REQ-033")

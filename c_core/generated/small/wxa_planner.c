@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+b32e038f — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+150511ad — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
