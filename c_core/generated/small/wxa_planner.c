@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+150511ad — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+022d6b99 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -940,7 +940,8 @@ static void search_tables(const search_t *s, wxa_workspace_t *ws)
     }
     for (h = 0u; h < 4u; h++) {
         for (dr = -1; dr <= 1; dr++) {
-            ws->twist_term[(h * 3u) + (uint32_t)(dr + 1)] = s->params->zeta_t * twist_cost(s, h, dr);
+            const int32_t dr1 = dr + 1;        /* MISRA 10.8: cast a plain value, not a composite expression */
+            ws->twist_term[(h * 3u) + (uint32_t)dr1] = s->params->zeta_t * twist_cost(s, h, dr);
         }
     }
     ws->move_len[0] = WXA_SQRT2 * s->d;
@@ -952,8 +953,10 @@ static void search_tables(const search_t *s, wxa_workspace_t *ws)
  * mirrors: spec.core.astar.move_cost, spec.core.astar.edge_cost */
 static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
 {
-    const uint32_t brow = (uint32_t)((int32_t)row + dr);
-    const uint32_t head = (uint32_t)(dr + 1);
+    const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
+    const int32_t head_s = dr + 1;
+    const uint32_t brow = (uint32_t)brow_s;
+    const uint32_t head = (uint32_t)head_s;
     double obst = 1.0;
     if (weather != 0u) {
         obst = s->params->w_obstacle;
@@ -1074,8 +1077,10 @@ static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, u
     const uint32_t n = s->n;
     const uint32_t node = (col * n) + row;
     const uint32_t heading = u % 4u;
-    const uint32_t brow = (uint32_t)((int32_t)row + dr);
-    const uint32_t head = (uint32_t)(dr + 1);
+    const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
+    const int32_t head_s = dr + 1;
+    const uint32_t brow = (uint32_t)brow_s;
+    const uint32_t head = (uint32_t)head_s;
     const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + head;
     const uint32_t mv = (node * 3u) + head;
     if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
