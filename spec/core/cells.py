@@ -110,12 +110,12 @@ def convex_hull(xs: list[float], ys: list[float]) -> tuple[list[float], list[flo
             j = j - 1
     hx = [0.0] * (2 * n)                           # the chain: at most n + (n - 1) pushes
     hy = [0.0] * (2 * n)
-    k = 0
-    for i in range(n):
+    k = hull_push(hx, hy, 0, 2, px[0], py[0])     # the chain is never empty: k >= 1, t >= 2
+    for i in range(1, n):
         k = hull_push(hx, hy, k, 2, px[i], py[i])
     t = k + 1
-    for i in range(n - 2, -1, -1):
-        k = hull_push(hx, hy, k, t, px[i], py[i])
+    for i in range(n, 1, -1):
+        k = hull_push(hx, hy, k, t, px[i - 2], py[i - 2])
     return hx[:k - 1], hy[:k - 1]
 
 

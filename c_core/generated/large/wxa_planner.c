@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+022d6b99 — do not edit */
+/* generated from spec cb51f15b403e83fc by codegen 1.0.0+202ac3e4 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -673,12 +673,13 @@ static uint32_t convex_hull(double *xs, double *ys, uint32_t n, double *hx, doub
             }
         }
     }
-    for (i = 0u; i < m; i++) {    /* lower chain: at most m pushes */
+    k = hull_push(hx, hy, k, 2u, xs[0], ys[0]);      /* the chain is never empty: k >= 1, t >= 2 */
+    for (i = 1u; i < m; i++) {    /* lower chain: at most m pushes */
         k = hull_push(hx, hy, k, 2u, xs[i], ys[i]);
     }
     t = k + 1u;
-    for (i = m - 1u; i > 0u; i--) {   /* upper chain, points m-2 .. 0: at most m - 1 more pushes */
-        k = hull_push(hx, hy, k, t, xs[i - 1u], ys[i - 1u]);
+    for (i = m; i > 1u; i--) {    /* upper chain, points m-2 .. 0: at most m - 1 more pushes */
+        k = hull_push(hx, hy, k, t, xs[i - 2u], ys[i - 2u]);
     }
     return k - 1u;                /* the last point is the first again */
 }
