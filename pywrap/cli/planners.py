@@ -91,8 +91,12 @@ def _evaluate(dql: Any, policy: Any, cfg: Any, a: argparse.Namespace) -> list[st
 def _train_dql(a: argparse.Namespace) -> int:
     from spec.planners import dql
 
-    cfg = dql.DqlConfig(n=a.n, n_cols=a.cols, hidden=a.hidden, iterations=a.iterations, seed=a.seed,
-                        obstacle_test=a.obstacle_test).validated()
+    from dataclasses import replace
+
+    base = dql.LOCAL_CONFIG if a.obs == "local" else dql.DqlConfig()
+    given = {"n": a.n, "n_cols": a.cols, "hidden": a.hidden, "iterations": a.iterations, "seed": a.seed,
+             "obstacle_test": a.obstacle_test}
+    cfg = replace(base, **{k: v for k, v in given.items() if v is not None}).validated()
     sizes = "x".join(str(s) for s in (cfg.n_cols * cfg.n,) + cfg.hidden + (3,))
     print(f"DQL (§4.12): {cfg.n * cfg.n} nodes, {cfg.n_cols} columns ({cfg.n_cols * cfg.n} inputs), network {sizes}, "
           f"{cfg.iterations} iterations, seed {cfg.seed}, obstacle test {cfg.obstacle_test}")
@@ -143,12 +147,17 @@ def _bench(a: argparse.Namespace) -> int:
 def register(sub: argparse._SubParsersAction) -> None:
     """Add `train-dql` and `bench-planners`."""
     t = sub.add_parser("train-dql", help="train the DQL agent (thesis §4.12) and report its success rate")
-    t.add_argument("--iterations", type=int, default=3000, help="training iterations (default 3000, the thesis's)")
-    t.add_argument("--seed", type=int, default=0, help="seed of the scenarios and of the network (default 0)")
-    t.add_argument("--hidden", type=_hidden, default=(1000, 500), help="hidden layer sizes (default 1000,500)")
-    t.add_argument("--n", type=int, default=7, help="grid side (default 7: 49 nodes)")
-    t.add_argument("--cols", type=int, default=4, help="state columns (default 4)")
-    t.add_argument("--obstacle-test", choices=("node", "segment"), default="node",
+    t.add_argument("--obs", choices=("global", "local"), default="global",
+                   help="observation: global = the thesis's §4.12 state (one grid side); local = the egocentric "
+                        "window that plans any grid (defaults of spec.planners.dql.LOCAL_CONFIG, the shipped "
+                        "dql_policy_local.npz)")
+    t.add_argument("--iterations", type=int, default=None, help="training iterations (default 3000, the thesis's; "
+                                                                  "local: 2500)")
+    t.add_argument("--seed", type=int, default=None, help="seed of the scenarios and of the network (default 0)")
+    t.add_argument("--hidden", type=_hidden, default=None, help="hidden layer sizes (default 1000,500; local: 128,64)")
+    t.add_argument("--n", type=int, default=None, help="grid side (default 7: 49 nodes)")
+    t.add_argument("--cols", type=int, default=None, help="state columns (default 4)")
+    t.add_argument("--obstacle-test", choices=("node", "segment"), default=None,
                    help="weather test of a move in training: its end node (default, the thesis's) or the segment")
     t.add_argument("--plot", metavar="OUT.png", help="plot mean batch Q, batch error and mean reward")
     t.add_argument("--out", metavar="POLICY.npz", help="save the trained policy")

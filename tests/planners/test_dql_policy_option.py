@@ -34,3 +34,15 @@ def test_the_cli_answers_a_missing_policy_with_status_2(tmp_path: Path, capsys: 
 
     assert main(["plan", str(EXAMPLE), "--algorithm", "dql", "--policy", str(tmp_path / "none.npz")]) == 2
     assert '"no_file"' in capsys.readouterr().out
+
+
+def test_train_dql_local_is_reproducible_and_its_policy_plans_the_4_11_leg(tmp_path: Path) -> None:
+    from pywrap.cli import main
+
+    outs = [tmp_path / "a.npz", tmp_path / "b.npz"]
+    for out in outs:
+        assert main(["train-dql", "--obs", "local", "--iterations", "30", "--eval", "0", "--quiet",
+                     "--out", str(out)]) == 0
+    assert outs[0].read_bytes() == outs[1].read_bytes()          # seeded, one BLAS thread: the same bytes
+    res = pywrap.plan(EXAMPLE, algorithm="dql", policy=str(outs[0]))
+    assert res["grid"]["n"] == 21 and res["path_nodes"][-1] == [20, 10]
