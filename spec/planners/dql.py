@@ -398,6 +398,21 @@ class Evaluation:
         return self.success / self.eligible if self.eligible else math.nan
 
 
+def _score(paths: list[tuple[Any, Any, dict[str, Any]]], n_scenarios: int, masked: int) -> Evaluation:
+    """Evaluation of (problem, A* plan, agent result) triples: success where A* avoids weather,
+    equal-cost count, mean cost ratio over the successes."""
+    eligible = success = equal = 0
+    ratios = []
+    for _, ref, res in paths:
+        if not ref.through_weather:
+            eligible += 1
+            success += not res["through_weather"]
+            if not res["through_weather"]:
+                ratios.append(res["cost"] / ref.cost)
+        equal += math.isclose(res["cost"], ref.cost, rel_tol=1e-9)
+    return Evaluation(n_scenarios, eligible, success, masked, equal, float(np.mean(ratios)) if ratios else math.nan)
+
+
 def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
              obstacle_test: str | None = None, n: int | None = None, cells: int = 1) -> Evaluation:
     """Success rate on held-out random scenarios of grid side `n` (default the policy's)
@@ -406,22 +421,15 @@ def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
     side = n if n is not None else policy.config.n
     rng = np.random.default_rng([seed, 0x5EED])
     test = obstacle_test or policy.config.obstacle_test
-    eligible = success = masked = equal = 0
-    ratios = []
+    masked = 0
+    paths = []
     with threadpool_limits(1, user_api="blas"):
         for _ in range(n_scenarios):
             p = problem_of(random_scenario(rng, side, test, policy.config.zeta_c, cells=cells))
-            ref = astar(p)
             ro = rollout(policy, p)
-            res = grid_result(p, ro.nodes, 0)
             masked += ro.masked_moves
-            if not ref.through_weather:
-                eligible += 1
-                success += not res["through_weather"]
-                if not res["through_weather"]:
-                    ratios.append(res["cost"] / ref.cost)
-            equal += math.isclose(res["cost"], ref.cost, rel_tol=1e-9)
-    return Evaluation(n_scenarios, eligible, success, masked, equal, float(np.mean(ratios)) if ratios else math.nan)
+            paths.append((p, astar(p), grid_result(p, ro.nodes, 0)))
+    return _score(paths, n_scenarios, masked)
 
 
 def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test: str = "node",
@@ -429,11 +437,9 @@ def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test:
     """The same measure for a uniformly random (masked) agent: the baseline."""
     rng = np.random.default_rng([seed, 0x5EED])
     pick = np.random.default_rng([seed, 0xBAD])
-    eligible = success = equal = 0
-    ratios = []
+    paths = []
     for _ in range(n_scenarios):
         p = problem_of(random_scenario(rng, n, obstacle_test, zeta_c))
-        ref = astar(p)
         env = GridEnv(p)
         env.reset()
         nodes = [(env.col, env.row)]
@@ -441,11 +447,5 @@ def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test:
             ok = np.flatnonzero(env.valid_actions())
             env.step(int(pick.choice(ok)))
             nodes.append((env.col, env.row))
-        res = grid_result(p, nodes, 0)
-        if not ref.through_weather:
-            eligible += 1
-            success += not res["through_weather"]
-            if not res["through_weather"]:
-                ratios.append(res["cost"] / ref.cost)
-        equal += math.isclose(res["cost"], ref.cost, rel_tol=1e-9)
-    return Evaluation(n_scenarios, eligible, success, 0, equal, float(np.mean(ratios)) if ratios else math.nan)
+        paths.append((p, astar(p), grid_result(p, nodes, 0)))
+    return _score(paths, n_scenarios, 0)
