@@ -42,6 +42,6 @@ def test_gcc_and_clang_builds_are_bit_identical(spec, data):
 
 def _outcome_python(doc, spec):
     try:
-        return pywrap.plan(doc, engine="python", spec=spec)
+        return pywrap.plan(doc, engine="python", spec=spec, warnings=False)   # c_engine results carry none
     except WxaError as exc:
         return exc.code
