@@ -83,7 +83,9 @@ def write_report(results: Sequence[CaseResult], out: str | Path, profile: str, e
         for g in groups:
             lines += markdown_table(g) + [""]
         lines += [f"- {n}" for n in r.notes]
-        lines += [f"- {'✓' if ok else '✗ FAILED'} {w}" for w, ok in r.checks] + [""]
+        lines += [f"- {'✓' if ok else '✗ FAILED'} {w}" for w, ok in r.checks]
+        lines += [f"- (timing, measured on this machine, not a check) {'yes' if ok else 'no'}: {w}"
+                  for w, ok in r.measured] + [""]
         for f in r.figures:
             rel = os.path.relpath(f, out)
             lines.append(f"![{Path(f).stem}]({rel})")

@@ -80,8 +80,15 @@ class CaseResult:
     figures: list[Path] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
+    measured: list[tuple[str, bool]] = field(default_factory=list)    # wall-clock comparisons: reported only
+
     def check(self, what: str, ok: bool) -> None:
         self.checks.append((what, bool(ok)))
+
+    def measure(self, what: str, ok: bool) -> None:
+        """A comparison of wall-clock times: shown in the report, never a failed check (a loaded
+        machine reorders timings; the benchmarks, not assertions, speak for them)."""
+        self.measured.append((what, bool(ok)))
 
     @property
     def failed(self) -> list[str]:

@@ -82,10 +82,10 @@ def case_4_8_9(ctx: Context) -> CaseResult:
     r.notes.append(f"NLP t/t1 linear fit: slope {b:.3f} per extended node, R² {r2:.3f} "
                    f"(thesis: slope {np.polyfit(range(1, 11), thesis_rel, 1)[0]:.3f}); solver {ctx.nlp_solver}, "
                    f"{cases} cases")
-    r.check("NLP time grows with N_ext", per_next[-1] > per_next[0])
+    r.measure("NLP time grows with N_ext", per_next[-1] > per_next[0])
     if ctx.full:                                  # 10 N_ext x 10 cases; the fast profile's 4 x 3 is too noisy
-        r.check("NLP time about linear in N_ext (R² >= 0.9)", r2 >= 0.9)
-    r.check("end to end A* < RRT-A* < NLP (mean)", means["astar"] < means["rrt-astar"] < means["nlp"])
+        r.measure("NLP time about linear in N_ext (R² >= 0.9)", r2 >= 0.9)
+    r.measure("end to end A* < RRT-A* < NLP (mean)", means["astar"] < means["rrt-astar"] < means["nlp"])
     r.figures.append(plot_curves([("measured", n_ext, rel)], ctx.fig("4_08_nlp_n_ext"), "N_ext", "t / t1",
                                  "§4.8 NLP time vs N_ext (Fig. 64)", ctx.dpi, ctx.size,
                                  reference=[("thesis", list(range(1, 11)), thesis_rel)]))

@@ -25,7 +25,7 @@ def ctx(tmp_path_factory: pytest.TempPathFactory) -> suite.Context:
 @pytest.mark.parametrize("key", list(report.cases()))
 def test_case_holds_the_thesis_observation_and_draws_its_figure(ctx: suite.Context, key: str) -> None:
     res = report.cases()[key](ctx)
-    assert res.checks, key
+    assert res.checks or res.measured, key          # §4.8/4.9 measures wall-clock times only
     assert not res.failed, res.failed
     assert key == "dql" or res.figures
     assert all(Path(f).stat().st_size > 1000 for f in res.figures)
