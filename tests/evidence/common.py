@@ -87,6 +87,7 @@ class Check:
     passed: bool
     figures: dict[str, object] = field(default_factory=dict)
     body: str = ""
+    gating: bool = True          # False: reported (PASS/FAIL shown) but not part of the gate, with a reason in body
 
 
 @dataclass
