@@ -9,22 +9,16 @@ import pytest
 from hypothesis import assume, given, strategies as st
 
 import pywrap
-from spec import WxaError
 from spec.core.astar import astar, move_cost, weather_on_move, START
 from spec.core.params import SPECS
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
 from tests.support import oracle
-from tests.support.strategies import scenarios
+from tests.support.strategies import problem_or_none, scenarios
 
 SPEC = SPECS["default"]
 
 
 def _problem(doc):
-    try:
-        return prepare(parse_scenario(doc, SPEC), SPEC)
-    except WxaError:
-        return None
+    return problem_or_none(doc, SPEC)
 
 
 def _reference_path_cost(p, nodes):

@@ -11,19 +11,14 @@ from hypothesis import assume, given, strategies as st
 import pywrap
 from spec import WxaError
 from spec.core.params import SPECS
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
 from tests.support import oracle
-from tests.support.strategies import scenarios
+from tests.support.strategies import problem_or_none, scenarios
 
 SPEC = SPECS["default"]
 
 
 def _problem(doc):
-    try:
-        return prepare(parse_scenario(doc, SPEC), SPEC)
-    except WxaError:
-        return None
+    return problem_or_none(doc, SPEC)
 
 
 def _plan(doc, engine="c"):

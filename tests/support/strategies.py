@@ -185,3 +185,14 @@ def convex_cells(draw, max_r: float = 3.0e4) -> np.ndarray:
     if draw(st.booleans()):
         ring = ring[::-1].copy()          # clockwise is allowed too
     return ring
+
+
+def problem_or_none(doc: dict[str, Any], spec: PlannerSpec) -> Any:
+    """The prepared Problem of a drawn scenario, or None when it is (validly) rejected."""
+    from spec.core.errors import WxaError
+    from spec.core.problem import problem_of
+
+    try:
+        return problem_of(doc, spec)
+    except WxaError:
+        return None
