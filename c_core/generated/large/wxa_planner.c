@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+202ac3e4 — do not edit */
+/* generated from spec cb51f15b403e83fc by codegen 1.0.0+37f6a069 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -976,18 +976,33 @@ static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
     return sqrt(ws->hx2[row] + ws->hy2[col]);
 }
 
-/* OPEN: a 4-ary min-heap of (f, state id) kept in two parallel arrays
- * (heap_f[i], heap[i]), heap_pos[state] its slot; it yields the smallest
- * (f, state id) (WXA-REQ-021), a strict total order, so the pops are those of
- * any exact priority queue (the reference's heapq with lazy deletion). */
+/* OPEN: a 4-ary min-heap of entries (f, state id), open[i] for slot i and
+ * heap_pos[state] the slot of a state; it yields the smallest (f, state id)
+ * (WXA-REQ-021), a strict total order, so the pops are those of any exact
+ * priority queue (the reference's heapq with lazy deletion): the layout and the
+ * sift strategy below change the work, never a result. */
 /* Implements: WXA-REQ-021 */
-static uint32_t key_less(double fa, uint32_t a, double fb, uint32_t b)
+static uint32_t key_less(const wxa_open_t *a, const wxa_open_t *b)
 {
-    return ((fa < fb) || ((fa == fb) && (a < b))) ? 1u : 0u;
+    /* the order of f as a 0/1 value, not a branch (its outcome is data-dependent
+     * and would be mispredicted about half the time); equal f is rare, so the
+     * branch to the id tie-break is predictable */
+    uint32_t lt = (a->f < b->f) ? 1u : 0u;
+    if (a->f == b->f) {
+        lt = (a->id < b->id) ? 1u : 0u;
+    }
+    return lt;
 }
 
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t id)
+static void heap_place(wxa_workspace_t *ws, uint32_t slot, const wxa_open_t *e)
+{
+    ws->open[slot] = *e;
+    ws->heap_pos[e->id] = slot;
+}
+
+/* Implements: WXA-REQ-021, WXA-REQ-025 */
+static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, const wxa_open_t *e)
 {
     uint32_t p = pos;
     uint32_t step;
@@ -997,79 +1012,85 @@ static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t i
             moving = 0u;
         } else {
             const uint32_t up = (p - 1u) / 4u;
-            if (key_less(f, id, ws->heap_f[up], ws->heap[up]) != 0u) {
-                ws->heap_f[p] = ws->heap_f[up];
-                ws->heap[p] = ws->heap[up];
-                ws->heap_pos[ws->heap[p]] = p;
+            if (key_less(e, &ws->open[up]) != 0u) {
+                heap_place(ws, p, &ws->open[up]);
                 p = up;
             } else {
                 moving = 0u;
             }
         }
     }
-    ws->heap_f[p] = f;
-    ws->heap[p] = id;
-    ws->heap_pos[id] = p;
+    heap_place(ws, p, e);
 }
 
-/* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_down(wxa_workspace_t *ws, uint32_t size, double f, uint32_t id)
+/* The smallest of the children first .. first + 3 (all < size): a two-round
+ * tournament (the minimum is unique: ids differ). */
+/* Implements: WXA-REQ-021 */
+static uint32_t min_of_four(const wxa_open_t *o, uint32_t first)
 {
-    uint32_t p = 0u;
+    /* index arithmetic on the 0/1 outcomes, no branch: b > a, so b - a does not wrap */
+    const uint32_t a = first + key_less(&o[first + 1u], &o[first]);
+    const uint32_t b = (first + 2u) + key_less(&o[first + 3u], &o[first + 2u]);
+    return a + ((b - a) * key_less(&o[b], &o[a]));
+}
+
+/* Pop the root (size >= 1 entries before): the hole left at the root walks
+ * down along the smaller child to a leaf (no comparison with the moved entry
+ * on the way), then the last entry sifts up from there (Floyd). */
+/* Implements: WXA-REQ-021, WXA-REQ-025 */
+static void heap_pop(wxa_workspace_t *ws, uint32_t size)
+{
+    const uint32_t last = size - 1u;
+    uint32_t hole = 0u;
     uint32_t step;
     uint32_t moving = 1u;
     for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
-        const uint32_t first = (4u * p) + 1u;
-        if (first >= size) {
+        const uint32_t first = (4u * hole) + 1u;
+        if (first >= last) {
             moving = 0u;
         } else {
             uint32_t best = first;
-            if ((first + 3u) < size) {
-                /* four children: a two-round tournament (the minimum is unique: ids differ) */
-                const uint32_t a = (key_less(ws->heap_f[first + 1u], ws->heap[first + 1u],
-                                             ws->heap_f[first], ws->heap[first]) != 0u) ? (first + 1u) : first;
-                const uint32_t b = (key_less(ws->heap_f[first + 3u], ws->heap[first + 3u],
-                                             ws->heap_f[first + 2u], ws->heap[first + 2u]) != 0u) ? (first + 3u) : (first + 2u);
-                best = (key_less(ws->heap_f[b], ws->heap[b], ws->heap_f[a], ws->heap[a]) != 0u) ? b : a;
+            if ((first + 3u) < last) {
+                best = min_of_four(ws->open, first);
             } else {
                 uint32_t c;
-                for (c = first + 1u; c < size; c++) {
-                    if (key_less(ws->heap_f[c], ws->heap[c], ws->heap_f[best], ws->heap[best]) != 0u) {
+                for (c = first + 1u; c < last; c++) {
+                    if (key_less(&ws->open[c], &ws->open[best]) != 0u) {
                         best = c;
                     }
                 }
             }
-            if (key_less(ws->heap_f[best], ws->heap[best], f, id) != 0u) {
-                ws->heap_f[p] = ws->heap_f[best];
-                ws->heap[p] = ws->heap[best];
-                ws->heap_pos[ws->heap[p]] = p;
-                p = best;
-            } else {
-                moving = 0u;
-            }
+            heap_place(ws, hole, &ws->open[best]);
+            hole = best;
         }
     }
-    ws->heap_f[p] = f;
-    ws->heap[p] = id;
-    ws->heap_pos[id] = p;
+    if (hole < last) {
+        const wxa_open_t e = ws->open[last];
+        heap_sift_up(ws, hole, &e);
+    }
 }
 
+/* The row changes dr in [*dlo, *dhi] (within -1..1; empty when *dlo > *dhi) of
+ * the forward moves from (col, row) that stay on the grid and in the target
+ * cone |r - mid| <= n - 1 - (col + 1) (WXA-REQ-012): the reference's per-move
+ * test, solved once per expansion. */
 /* Implements: WXA-REQ-012
  * mirrors: spec.core.astar.successors, spec.core.problem.in_target_cone */
-static uint32_t move_allowed(const search_t *s, uint32_t col, uint32_t row, int32_t dr)
+static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *dlo, int32_t *dhi)
 {
-    uint32_t ok = 0u;
-    const int32_t r = (int32_t)row + dr;
-    const int32_t c = (int32_t)col + 1;
     const int32_t n1 = (int32_t)s->n - 1;
-    if ((r >= 0) && (r <= n1)) {      /* c > n1 fails the cone test below */
-        int32_t off = r - (int32_t)s->mid;
-        if (off < 0) {
-            off = -off;
-        }
-        ok = (off <= (n1 - c)) ? 1u : 0u;
+    const int32_t reach = n1 - ((int32_t)col + 1);     /* < 0 on the last column: no move */
+    const int32_t r = (int32_t)row;
+    int32_t lo = (int32_t)s->mid - reach;
+    int32_t hi = (int32_t)s->mid + reach;
+    if (lo < 0) {
+        lo = 0;                   /* testcase: cone wider than the grid (first columns) */
     }
-    return ok;
+    if (hi > n1) {
+        hi = n1;
+    }
+    *dlo = ((lo - r) > -1) ? (lo - r) : -1;
+    *dhi = ((hi - r) < 1) ? (hi - r) : 1;
 }
 
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
@@ -1091,34 +1112,30 @@ static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, u
         }
         cost = ws->g[u] + move_cost(s, ws, col, row, heading, dr, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
         if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
-            const double f = cost + heuristic(ws, col + 1u, brow);
+            wxa_open_t e;
+            e.f = cost + heuristic(ws, col + 1u, brow);
+            e.id = v;
             ws->g[v] = cost;
             ws->parent[v] = (uint8_t)heading;
             if ((ws->flags[v] & FLAG_OPEN) == 0u) {
                 ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
                 *heap_size = *heap_size + 1u;
-                heap_sift_up(ws, *heap_size - 1u, f, v);
+                heap_sift_up(ws, *heap_size - 1u, &e);
             } else {
-                heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
+                heap_sift_up(ws, ws->heap_pos[v], &e);     /* f only decreases */
             }
         }
     }
 }
 
-/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
- * mirrors: spec.core.astar.astar */
-static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
+/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
+static void search_init(const search_t *s, wxa_workspace_t *ws)
 {
-    wxa_status_t st = WXA_E_INTERNAL;
     const uint32_t n = s->n;
     const uint32_t nstates = n * n * 4u;
-    const uint32_t target = (((n - 1u) * n) + s->mid);
-    const uint32_t start = (((s->col0 * n) + s->row0) * 4u) + HEADING_START;
-    uint32_t heap_size = 1u;
-    uint32_t iter;
-    uint32_t i;
-    uint32_t searching = 1u;
     const uint32_t nmoves = n * n * 3u;
+    const uint32_t start = (((s->col0 * n) + s->row0) * 4u) + HEADING_START;
+    uint32_t i;
     for (i = 0u; i < cap(nstates, WXA_MAX_STATES); i++) {
         ws->flags[i] = 0u;
     }
@@ -1130,20 +1147,31 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
     ws->g[start] = 0.0;
     ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);
     ws->parent[start] = (uint8_t)HEADING_START;
-    ws->heap_f[0] = heuristic(ws, s->col0, s->row0);
-    ws->heap[0] = start;
+    ws->open[0].f = heuristic(ws, s->col0, s->row0);
+    ws->open[0].id = start;
     ws->heap_pos[start] = 0u;
+}
+
+/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
+ * mirrors: spec.core.astar.astar */
+static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
+{
+    wxa_status_t st = WXA_E_INTERNAL;
+    const uint32_t n = s->n;
+    const uint32_t target = (((n - 1u) * n) + s->mid);
+    uint32_t heap_size = 1u;
+    uint32_t iter;
+    uint32_t searching = 1u;
+    search_init(s, ws);
     *expanded = 0u;
     for (iter = 0u; (iter < WXA_MAX_STATES) && (searching != 0u); iter++) {
         if (heap_size == 0u) {
             searching = 0u;     /* unreachable: the target cone guarantees a path */
         } else {
-            const uint32_t u = ws->heap[0];
+            const uint32_t u = ws->open[0].id;
             const uint32_t node = u / 4u;
+            heap_pop(ws, heap_size);
             heap_size = heap_size - 1u;
-            if (heap_size > 0u) {
-                heap_sift_down(ws, heap_size, ws->heap_f[heap_size], ws->heap[heap_size]);
-            }
             ws->flags[u] = (uint8_t)((ws->flags[u] & (uint8_t)(~FLAG_OPEN)) | FLAG_CLOSED);
             if (node == target) {
                 *goal = u;
@@ -1152,12 +1180,19 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
             } else {
                 const uint32_t col = node / n;
                 const uint32_t row = node % n;
-                int32_t dr;
+                int32_t dlo;
+                int32_t dhi;
                 *expanded = *expanded + 1u;
-                for (dr = -1; dr <= 1; dr++) {
-                    if (move_allowed(s, col, row, dr) != 0u) {
-                        relax(s, ws, &heap_size, u, col, row, dr);
-                    }
+                move_range(s, col, row, &dlo, &dhi);
+                /* row changes -1, 0, +1 in this order (WXA-REQ-021), unrolled */
+                if (dlo <= -1) {
+                    relax(s, ws, &heap_size, u, col, row, -1);
+                }
+                if ((dlo <= 0) && (dhi >= 0)) {
+                    relax(s, ws, &heap_size, u, col, row, 0);
+                }
+                if (dhi >= 1) {
+                    relax(s, ws, &heap_size, u, col, row, 1);
                 }
             }
         }
