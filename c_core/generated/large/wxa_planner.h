@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+37f6a069 — do not edit */
+/* generated from spec cb51f15b403e83fc by codegen 1.0.0+41418575 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -197,12 +197,6 @@ typedef struct {
     double y[WXA_MAX_VERTICES];   /* m */
 } wxa_pcell_t;
 
-/** An OPEN entry: f = g + heuristic of a state. Internal to the workspace. */
-typedef struct {
-    double f;                     /* m-equivalent cost */
-    uint32_t id;                  /* state id (WXA-REQ-021) */
-} wxa_open_t;
-
 /** Caller-owned working storage of wxa_plan(); contents are private. */
 typedef struct {
     uint32_t n_forecasts;
@@ -213,7 +207,8 @@ typedef struct {
     double hull_x[2u * WXA_MAX_VERTICES];   /* convex_hull scratch: the monotone chain (< 2 n pushes), m */
     double hull_y[2u * WXA_MAX_VERTICES];
     double g[WXA_MAX_STATES];         /* cost from active */
-    wxa_open_t open[WXA_MAX_STATES];  /* OPEN: 4-ary min-heap of (f, state id) */
+    double heap_f[WXA_MAX_STATES];    /* OPEN: 4-ary heap, f = g + heuristic of each slot */
+    uint32_t heap[WXA_MAX_STATES];    /* OPEN: state id of each slot */
     uint32_t heap_pos[WXA_MAX_STATES]; /* slot of a state in OPEN */
     uint8_t flags[WXA_MAX_STATES];    /* bit 0: g valid, bit 1: in OPEN, bit 2: closed */
     uint8_t parent[WXA_MAX_STATES];   /* heading of the predecessor state */
@@ -240,7 +235,7 @@ typedef struct {
 /* sizeof the caller-owned structs, bytes (computed by codegen/layout.py, confirmed by the compiler below);
  * WXA_SIZEOF_FORECAST_OUT: the out array of wxa_forecast(), WXA_MAX_FORECASTS weather sets. */
 #define WXA_SIZEOF_PROBLEM 124608u  /* wxa-deviation: DEV-003 (budget constant) */
-#define WXA_SIZEOF_WORKSPACE 8237800u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_WORKSPACE 7197400u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_RESULT 10448u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_WEATHER 41480u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_FORECAST_OUT 124440u  /* wxa-deviation: DEV-003 (budget constant) */

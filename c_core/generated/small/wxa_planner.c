@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+37f6a069 — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+41418575 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -543,8 +543,9 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
     uint32_t first = 0u;
     uint32_t prev = 0u;
     uint32_t i;
-    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
-        const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
+    const uint32_t m = cap(n, WXA_MAX_VERTICES);      /* n validated <= max: never bites */
+    for (i = 0u; i < m; i++) {
+        const uint32_t j = ((i + 1u) < m) ? (i + 1u) : 0u;
         const double dx = xs[j] - xs[i];
         if (dx != 0.0) {
             const uint32_t sgn = (dx > 0.0) ? 1u : 0u;
@@ -573,12 +574,13 @@ static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
     uint32_t left = 0u;
     uint32_t right = 0u;
     uint32_t i;
-    if (n < 3u) {
+    const uint32_t m = cap(n, WXA_MAX_VERTICES);      /* n validated <= max: never bites */
+    if (m < 3u) {
         st = WXA_E_CELL_DEGENERATE;
     }
-    for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
-        const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
-        const uint32_t k = ((j + 1u) < n) ? (j + 1u) : 0u;
+    for (i = 0u; (i < m) && (st == WXA_OK); i++) {
+        const uint32_t j = ((i + 1u) < m) ? (i + 1u) : 0u;
+        const uint32_t k = ((j + 1u) < m) ? (j + 1u) : 0u;
         const double ex = xs[j] - xs[i];
         const double ey = ys[j] - ys[i];
         const double fx = xs[k] - xs[j];
@@ -600,7 +602,7 @@ static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
         /* no turn at all is impossible here: a closed ring without a turn doubles back (a spike, above) */
         if ((left != 0u) && (right != 0u)) {
             st = WXA_E_CELL_NONCONVEX;
-        } else if (dx_sign_changes(xs, n) != 2u) {
+        } else if (dx_sign_changes(xs, m) != 2u) {
             st = WXA_E_CELL_NONCONVEX;
         } else {
             st = WXA_OK;
@@ -608,10 +610,10 @@ static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
     }
     if (st == WXA_OK) {
         double twice = 0.0;
-        for (i = 0u; (i < cap(n, WXA_MAX_VERTICES)); i++) {
-            const uint32_t j = ((i + 1u) < n) ? (i + 1u) : 0u;
-            const uint32_t a = (right != 0u) ? ((n - 1u) - i) : i;     /* counter-clockwise order */
-            const uint32_t b = (right != 0u) ? ((n - 1u) - j) : j;
+        for (i = 0u; i < m; i++) {          /* m >= 3 here */
+            const uint32_t j = ((i + 1u) < m) ? (i + 1u) : 0u;
+            const uint32_t a = cap((right != 0u) ? ((m - 1u) - i) : i, WXA_MAX_VERTICES - 1u);   /* counter-clockwise */
+            const uint32_t b = cap((right != 0u) ? ((m - 1u) - j) : j, WXA_MAX_VERTICES - 1u);
             twice = twice + ((xs[a] * ys[b]) - (xs[b] * ys[a]));
         }
         if (!((0.5 * twice) > 0.0)) {
@@ -827,23 +829,20 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
 
 /* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018
  * mirrors: spec.core.astar.weather_on_move, spec.core.astar.weather_between, spec.core.astar.weather_set */
-static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, int32_t dr)
+static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t brow)
 {
     uint32_t hit = 0u;
-    uint32_t k = (col + 1u) - s->col0;
-    const int32_t brow_s = (int32_t)row + dr;
-    const uint32_t brow = (uint32_t)brow_s;
+    /* set min(k, F) of the F sets, k = columns ahead of the active node (>= 1);
+     * each index capped at its array (visible to the analyser; never bites) */
+    const uint32_t k = cap(cap((col + 1u) - s->col0, ws->n_forecasts) - 1u, WXA_MAX_FORECASTS - 1u);
+    const uint32_t band = cap(col, WXA_MAX_GRID_SIDE - 2u);
     const double ax = node_x(s, row);
     const double ay = node_y(s, col);
     const double bx = node_x(s, brow);
     const double by = node_y(s, col + 1u);
     uint32_t c;
-    if (k > ws->n_forecasts) {
-        k = ws->n_forecasts;
-    }
-    k = k - 1u;
-    for (c = 0u; (c < cap(ws->n_cand[k][col], WXA_MAX_CELLS)) && (hit == 0u); c++) {
-        const wxa_pcell_t *cp = &ws->cells[k][ws->cand[k][col][c]];   /* area filter applied by index_cells */
+    for (c = 0u; (c < cap(ws->n_cand[k][band], WXA_MAX_CELLS)) && (hit == 0u); c++) {
+        const wxa_pcell_t *cp = &ws->cells[k][cap(ws->cand[k][band][c], WXA_MAX_CELLS - 1u)];   /* area filter applied by index_cells */
         if (s->params->obstacle_test == WXA_OBST_NODE) {
             hit = point_in_cell(bx, by, cp);
         } else {
@@ -952,16 +951,12 @@ static void search_tables(const search_t *s, wxa_workspace_t *ws)
 
 /* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019
  * mirrors: spec.core.astar.move_cost, spec.core.astar.edge_cost */
-static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t heading, int32_t dr, uint32_t weather)
+static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c1, uint32_t brow, uint32_t heading, uint32_t head, uint32_t weather)
 {
-    const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
-    const int32_t head_s = dr + 1;
-    const uint32_t brow = (uint32_t)brow_s;
-    const uint32_t head = (uint32_t)head_s;
     double obst = 1.0;
     if (weather != 0u) {
         obst = s->params->w_obstacle;
-    } else if ((s->radar != 0u) && (in_radar_shadow(s, node_x(s, brow), node_y(s, col + 1u)) != 0u)) {
+    } else if ((s->radar != 0u) && (in_radar_shadow(s, node_x(s, brow), node_y(s, c1)) != 0u)) {
         obst = s->params->w_obstacle;
     } else {
         /* clear move */
@@ -973,38 +968,45 @@ static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c
  * mirrors: spec.core.astar.heuristic */
 static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
 {
-    return sqrt(ws->hx2[row] + ws->hy2[col]);
+    return sqrt(ws->hx2[cap(row, WXA_MAX_GRID_SIDE - 1u)] + ws->hy2[cap(col, WXA_MAX_GRID_SIDE - 1u)]);
 }
 
-/* OPEN: a 4-ary min-heap of entries (f, state id), open[i] for slot i and
- * heap_pos[state] the slot of a state; it yields the smallest (f, state id)
- * (WXA-REQ-021), a strict total order, so the pops are those of any exact
- * priority queue (the reference's heapq with lazy deletion): the layout and the
- * sift strategy below change the work, never a result. */
+/* OPEN: a 4-ary min-heap of (f, state id) kept in two parallel arrays
+ * (heap_f[i], heap[i]), heap_pos[state] its slot; it yields the smallest
+ * (f, state id) (WXA-REQ-021), a strict total order, so the pops are those of
+ * any exact priority queue (the reference's heapq with lazy deletion): the
+ * sift strategy below changes the work, never a result. */
 /* Implements: WXA-REQ-021 */
-static uint32_t key_less(const wxa_open_t *a, const wxa_open_t *b)
+static uint32_t key_less(double fa, uint32_t a, double fb, uint32_t b)
 {
     /* the order of f as a 0/1 value, not a branch (its outcome is data-dependent
      * and would be mispredicted about half the time); equal f is rare, so the
      * branch to the id tie-break is predictable */
-    uint32_t lt = (a->f < b->f) ? 1u : 0u;
-    if (a->f == b->f) {
-        lt = (a->id < b->id) ? 1u : 0u;
+    uint32_t lt = (fa < fb) ? 1u : 0u;
+    if (fa == fb) {
+        lt = (a < b) ? 1u : 0u;
     }
     return lt;
 }
 
-/* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_place(wxa_workspace_t *ws, uint32_t slot, const wxa_open_t *e)
+/* Implements: WXA-REQ-021 */
+static uint32_t slot_less(const wxa_workspace_t *ws, uint32_t i, uint32_t j)
 {
-    ws->open[slot] = *e;
-    ws->heap_pos[e->id] = slot;
+    return key_less(ws->heap_f[i], ws->heap[i], ws->heap_f[j], ws->heap[j]);
 }
 
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, const wxa_open_t *e)
+static void heap_place(wxa_workspace_t *ws, uint32_t slot, double f, uint32_t id)
 {
-    uint32_t p = pos;
+    ws->heap_f[slot] = f;
+    ws->heap[slot] = id;
+    ws->heap_pos[id] = slot;
+}
+
+/* Implements: WXA-REQ-021, WXA-REQ-025 */
+static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t id)
+{
+    uint32_t p = cap(pos, WXA_MAX_STATES - 1u);      /* slots < size <= max states: never bites */
     uint32_t step;
     uint32_t moving = 1u;
     for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
@@ -1012,26 +1014,26 @@ static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, const wxa_open_t *e)
             moving = 0u;
         } else {
             const uint32_t up = (p - 1u) / 4u;
-            if (key_less(e, &ws->open[up]) != 0u) {
-                heap_place(ws, p, &ws->open[up]);
+            if (key_less(f, id, ws->heap_f[up], ws->heap[up]) != 0u) {
+                heap_place(ws, p, ws->heap_f[up], ws->heap[up]);
                 p = up;
             } else {
                 moving = 0u;
             }
         }
     }
-    heap_place(ws, p, e);
+    heap_place(ws, p, f, id);
 }
 
 /* The smallest of the children first .. first + 3 (all < size): a two-round
  * tournament (the minimum is unique: ids differ). */
 /* Implements: WXA-REQ-021 */
-static uint32_t min_of_four(const wxa_open_t *o, uint32_t first)
+static uint32_t min_of_four(const wxa_workspace_t *ws, uint32_t first)
 {
     /* index arithmetic on the 0/1 outcomes, no branch: b > a, so b - a does not wrap */
-    const uint32_t a = first + key_less(&o[first + 1u], &o[first]);
-    const uint32_t b = (first + 2u) + key_less(&o[first + 3u], &o[first + 2u]);
-    return a + ((b - a) * key_less(&o[b], &o[a]));
+    const uint32_t a = first + slot_less(ws, first + 1u, first);
+    const uint32_t b = (first + 2u) + slot_less(ws, first + 3u, first + 2u);
+    return a + ((b - a) * slot_less(ws, b, a));
 }
 
 /* Pop the root (size >= 1 entries before): the hole left at the root walks
@@ -1040,7 +1042,7 @@ static uint32_t min_of_four(const wxa_open_t *o, uint32_t first)
 /* Implements: WXA-REQ-021, WXA-REQ-025 */
 static void heap_pop(wxa_workspace_t *ws, uint32_t size)
 {
-    const uint32_t last = size - 1u;
+    const uint32_t last = cap(size - 1u, WXA_MAX_STATES - 1u);      /* size >= 1: never bites */
     uint32_t hole = 0u;
     uint32_t step;
     uint32_t moving = 1u;
@@ -1051,22 +1053,21 @@ static void heap_pop(wxa_workspace_t *ws, uint32_t size)
         } else {
             uint32_t best = first;
             if ((first + 3u) < last) {
-                best = min_of_four(ws->open, first);
+                best = min_of_four(ws, first);
             } else {
                 uint32_t c;
                 for (c = first + 1u; c < last; c++) {
-                    if (key_less(&ws->open[c], &ws->open[best]) != 0u) {
+                    if (slot_less(ws, c, best) != 0u) {
                         best = c;
                     }
                 }
             }
-            heap_place(ws, hole, &ws->open[best]);
+            heap_place(ws, hole, ws->heap_f[best], ws->heap[best]);
             hole = best;
         }
     }
     if (hole < last) {
-        const wxa_open_t e = ws->open[last];
-        heap_sift_up(ws, hole, &e);
+        heap_sift_up(ws, hole, ws->heap_f[last], ws->heap[last]);
     }
 }
 
@@ -1078,11 +1079,15 @@ static void heap_pop(wxa_workspace_t *ws, uint32_t size)
  * mirrors: spec.core.astar.successors, spec.core.problem.in_target_cone */
 static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *dlo, int32_t *dhi)
 {
-    const int32_t n1 = (int32_t)s->n - 1;
-    const int32_t reach = n1 - ((int32_t)col + 1);     /* < 0 on the last column: no move */
-    const int32_t r = (int32_t)row;
-    int32_t lo = (int32_t)s->mid - reach;
-    int32_t hi = (int32_t)s->mid + reach;
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);     /* values capped for the analyser; never bite */
+    const uint32_t m = cap(s->mid, WXA_MAX_GRID_SIDE);
+    const uint32_t c = cap(col, WXA_MAX_GRID_SIDE);
+    const uint32_t rr = cap(row, WXA_MAX_GRID_SIDE);
+    const int32_t n1 = (int32_t)n - 1;
+    const int32_t reach = n1 - ((int32_t)c + 1);     /* < 0 on the last column: no move */
+    const int32_t r = (int32_t)rr;
+    int32_t lo = (int32_t)m - reach;
+    int32_t hi = (int32_t)m + reach;
     if (lo < 0) {
         lo = 0;                   /* testcase: cone wider than the grid (first columns) */
     }
@@ -1096,33 +1101,33 @@ static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *d
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
 static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, uint32_t u, uint32_t col, uint32_t row, int32_t dr)
 {
-    const uint32_t n = s->n;
-    const uint32_t node = (col * n) + row;
+    /* move (col, row) -> (col + 1, row + dr): move_range keeps it on the grid; every
+     * index is also capped at its array (visible to the analyser; never bites) */
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
     const uint32_t heading = u % 4u;
     const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
     const int32_t head_s = dr + 1;
-    const uint32_t brow = (uint32_t)brow_s;
-    const uint32_t head = (uint32_t)head_s;
-    const uint32_t v = ((((col + 1u) * n) + brow) * 4u) + head;
-    const uint32_t mv = (node * 3u) + head;
+    const uint32_t c1 = cap(col + 1u, WXA_MAX_GRID_SIDE - 1u);
+    const uint32_t brow = cap((uint32_t)brow_s, WXA_MAX_GRID_SIDE - 1u);
+    const uint32_t head = cap((uint32_t)head_s, 2u);
+    const uint32_t v = cap((((c1 * n) + brow) * 4u) + head, WXA_MAX_STATES - 1u);
+    const uint32_t mv = cap((((col * n) + row) * 3u) + head, WXA_MAX_MOVES - 1u);
     if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
         double cost;
         if (ws->weather[mv] == MOVE_UNKNOWN) {
-            ws->weather[mv] = (weather_on_move(s, ws, col, row, dr) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
+            ws->weather[mv] = (weather_on_move(s, ws, col, row, brow) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
         }
-        cost = ws->g[u] + move_cost(s, ws, col, row, heading, dr, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
+        cost = ws->g[u] + move_cost(s, ws, c1, brow, heading, head, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
         if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
-            wxa_open_t e;
-            e.f = cost + heuristic(ws, col + 1u, brow);
-            e.id = v;
+            const double f = cost + heuristic(ws, c1, brow);
             ws->g[v] = cost;
             ws->parent[v] = (uint8_t)heading;
             if ((ws->flags[v] & FLAG_OPEN) == 0u) {
                 ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
                 *heap_size = *heap_size + 1u;
-                heap_sift_up(ws, *heap_size - 1u, &e);
+                heap_sift_up(ws, *heap_size - 1u, f, v);
             } else {
-                heap_sift_up(ws, ws->heap_pos[v], &e);     /* f only decreases */
+                heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
             }
         }
     }
@@ -1134,7 +1139,7 @@ static void search_init(const search_t *s, wxa_workspace_t *ws)
     const uint32_t n = s->n;
     const uint32_t nstates = n * n * 4u;
     const uint32_t nmoves = n * n * 3u;
-    const uint32_t start = (((s->col0 * n) + s->row0) * 4u) + HEADING_START;
+    const uint32_t start = cap((((s->col0 * n) + s->row0) * 4u) + HEADING_START, WXA_MAX_STATES - 1u);
     uint32_t i;
     for (i = 0u; i < cap(nstates, WXA_MAX_STATES); i++) {
         ws->flags[i] = 0u;
@@ -1147,8 +1152,8 @@ static void search_init(const search_t *s, wxa_workspace_t *ws)
     ws->g[start] = 0.0;
     ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);
     ws->parent[start] = (uint8_t)HEADING_START;
-    ws->open[0].f = heuristic(ws, s->col0, s->row0);
-    ws->open[0].id = start;
+    ws->heap_f[0] = heuristic(ws, s->col0, s->row0);
+    ws->heap[0] = start;
     ws->heap_pos[start] = 0u;
 }
 
@@ -1157,7 +1162,7 @@ static void search_init(const search_t *s, wxa_workspace_t *ws)
 static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
 {
     wxa_status_t st = WXA_E_INTERNAL;
-    const uint32_t n = s->n;
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
     const uint32_t target = (((n - 1u) * n) + s->mid);
     uint32_t heap_size = 1u;
     uint32_t iter;
@@ -1168,7 +1173,7 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
         if (heap_size == 0u) {
             searching = 0u;     /* unreachable: the target cone guarantees a path */
         } else {
-            const uint32_t u = ws->open[0].id;
+            const uint32_t u = cap(ws->heap[0], WXA_MAX_STATES - 1u);
             const uint32_t node = u / 4u;
             heap_pop(ws, heap_size);
             heap_size = heap_size - 1u;
@@ -1178,7 +1183,7 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
                 st = WXA_OK;
                 searching = 0u;
             } else {
-                const uint32_t col = node / n;
+                const uint32_t col = cap(node / n, n - 1u);
                 const uint32_t row = node % n;
                 int32_t dlo;
                 int32_t dhi;
@@ -1206,15 +1211,17 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
  * mirrors: spec.core.result.plan_problem, spec.core.result.turn_points */
 static void build_result(const search_t *s, const frames_t *fr, const wxa_workspace_t *ws, uint32_t goal, wxa_result_t *res)
 {
-    const uint32_t n = s->n;
-    const uint32_t len = cap(n - s->col0, WXA_MAX_GRID_SIDE);   /* n <= max: the cap makes idx < max evident */
-    uint32_t st = goal;
+    /* the caps below never bite (goal is a state of the grid, the path has one node per column
+     * from the active one); they make every index's bound evident to the analyser */
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
+    const uint32_t len = cap(n - s->col0, WXA_MAX_GRID_SIDE);
+    uint32_t st = cap(goal, WXA_MAX_STATES - 1u);
     uint32_t i;
-    res->cost = ws->g[goal];
+    res->cost = ws->g[st];
     res->n_path = len;
     res->through_weather = 0u;
     for (i = 0u; (i < cap(len, WXA_MAX_GRID_SIDE)); i++) {
-        const uint32_t idx = (len - 1u) - i;
+        const uint32_t idx = cap((len - 1u) - i, WXA_MAX_GRID_SIDE - 1u);
         const uint32_t node = st / 4u;
         const uint32_t heading = st % 4u;
         const uint32_t col = node / n;
@@ -1226,11 +1233,11 @@ static void build_result(const search_t *s, const frames_t *fr, const wxa_worksp
             const int32_t prow_s = (int32_t)row - ((int32_t)heading - 1);
             const uint32_t prow = (uint32_t)prow_s;
             const uint32_t pnode = ((col - 1u) * n) + prow;
-            if ((ws->weather[(pnode * 3u) + heading] == MOVE_WEATHER) ||
+            if ((ws->weather[cap((pnode * 3u) + heading, WXA_MAX_MOVES - 1u)] == MOVE_WEATHER) ||
                 (in_radar_shadow(s, node_x(s, row), node_y(s, col)) != 0u)) {
                 res->through_weather = 1u;
             }
-            st = (pnode * 4u) + (uint32_t)ws->parent[st];
+            st = cap((pnode * 4u) + (uint32_t)ws->parent[st], WXA_MAX_STATES - 1u);
         }
     }
     res->n_planned = (s->params->n_intent < (len - 1u)) ? s->params->n_intent : (len - 1u);
@@ -1242,13 +1249,14 @@ static void build_result(const search_t *s, const frames_t *fr, const wxa_worksp
         uint32_t turn = ((i == 0u) || (i == (len - 1u))) ? 1u : 0u;
         if (turn == 0u) {
             const int32_t din = (int32_t)res->path_nodes[i].row - (int32_t)res->path_nodes[i - 1u].row;
-            const int32_t dout = (int32_t)res->path_nodes[i + 1u].row - (int32_t)res->path_nodes[i].row;
+            const int32_t dout = (int32_t)res->path_nodes[cap(i + 1u, WXA_MAX_GRID_SIDE - 1u)].row - (int32_t)res->path_nodes[i].row;
             turn = (din != dout) ? 1u : 0u;
         }
         if (turn != 0u) {
-            res->waypoint_index[res->n_waypoints] = i;
-            res->waypoints[res->n_waypoints] = res->path[i];
-            res->n_waypoints = res->n_waypoints + 1u;
+            const uint32_t w = cap(res->n_waypoints, WXA_MAX_GRID_SIDE - 1u);    /* at most one per node */
+            res->waypoint_index[w] = i;
+            res->waypoints[w] = res->path[i];
+            res->n_waypoints = w + 1u;
         }
     }
 }
@@ -1342,8 +1350,8 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
         uint32_t expanded = 0u;
         clear_result(result);
         s.params = &problem->params;
-        s.n = 0u;
-        s.mid = 0u;
+        s.n = 3u;                 /* the smallest grid until grid_side sets it: 3 <= n <= max on every path */
+        s.mid = 1u;
         s.d = 0.0;
         st = validate_inputs(problem, result);
         if (st == WXA_OK) {
