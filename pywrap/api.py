@@ -11,6 +11,7 @@ import os
 import threading
 from dataclasses import replace
 from importlib import metadata
+from itertools import chain, islice
 from pathlib import Path
 from typing import Any, Callable, Mapping, Union
 
@@ -18,8 +19,8 @@ import numpy as np
 
 from spec.core.constants import GATE_MPS
 from spec.core.errors import WxaError
-from spec.core.params import SPECS
-from spec.core.problem import Problem, prepare
+from spec.core.params import SPECS, Params
+from spec.core.problem import Frames, Problem, frames_init, grid_side, prepare
 from spec.core.result import plan_problem
 from spec.core.scenario import Scenario, parse_scenario
 from spec.planners import registry
@@ -133,7 +134,16 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
     _check_policy(policy, algorithm)
     doc, _ = load_document(scenario)
     if algorithm == "astar" and engine == "c":
-        res = _default_engine(spec).plan_doc(doc)           # dict -> C structs in one pass
+        eng = _default_engine(spec)
+        res = eng.try_plan_doc(doc)                         # dict -> C structs in one pass
+        if res is not None:
+            if warnings:
+                fast = _fast_warnings(doc, eng, spec)
+                res["warnings"] = fast if fast is not None else warnings_of(parse_scenario(doc, SPECS[spec]), spec)
+            if with_provenance:
+                res["provenance"] = provenance(spec, engine, algorithm)
+            return res
+        res = eng.plan_doc(doc)                             # the reference way: parse, fill, located errors
     elif algorithm != "astar":
         res = registry.plan(doc, algorithm, SPECS[spec], policy=policy)
     else:
@@ -199,14 +209,18 @@ def _area_warnings(p: Problem) -> list[dict[str, str]]:
     return out
 
 
+def _identical_warning(k: int) -> dict[str, str]:
+    return _warning("identical_forecasts", f"forecasts[{k}]", (
+        f"identical to forecasts[{k - 1}]: the cells do not move; give one weather set for static "
+        "weather, or forecasts of the moving cells (wxavoid.forecast)"))
+
+
 def _identical_sets(scn: Scenario) -> list[dict[str, str]]:
     out = []
     for k in range(1, len(scn.forecasts)):
         a, b = scn.forecasts[k - 1], scn.forecasts[k]
         if len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b)):
-            out.append(_warning("identical_forecasts", f"forecasts[{k}]", (
-                f"identical to forecasts[{k - 1}]: the cells do not move; give one weather set for static "
-                "weather, or forecasts of the moving cells (wxavoid.forecast)")))
+            out.append(_identical_warning(k))
     return out
 
 
@@ -224,6 +238,58 @@ def warnings_of(scn: Scenario, spec: str = "default") -> list[dict[str, str]]:
     if p.params.a_wmin_m2 > 0.0:
         out += _area_warnings(p)
     return out + _identical_sets(scn)
+
+
+_LEG_MEMO: dict[Any, tuple[Frames, float, float]] = {}
+_NEAR_MARGIN_M = 1.0      # far above the rounding of a hull (nm): a vertex this deep inside is in its cell's box
+_NEAR_PROBES = 4          # cells whose vertices are tried (in order, up to the first inside) before the full check
+
+
+def _leg_extent(doc: dict[str, Any], params: Params, spec: str) -> tuple[Frames, float, float]:
+    """(frames, half width, length) of the grid's square as prepare() computes them (memoised)."""
+    frame = doc.get("frame", "geo")
+    s, t = doc["source"], doc["target"]
+    src, dst = (float(s[0]), float(s[1])), (float(t[0]), float(t[1]))
+    key = (frame, src, dst, params.d_corr_m, spec)
+    hit = _LEG_MEMO.get(key)
+    if hit is None:
+        ps = SPECS[spec]
+        fr = frames_init(Scenario(frame, src, dst, (), params), ps)
+        n = grid_side(fr.leg.length, params.d_corr_m, ps)
+        if n is None:
+            raise WxaError("leg_too_long", "target", "the core planned it")     # unreachable after a plan
+        d = fr.leg.length / float(n - 1)
+        hit = (fr, ((n - 1) // 2) * d, (n - 1) * d)
+        if len(_LEG_MEMO) > 256:
+            _LEG_MEMO.clear()
+        _LEG_MEMO[key] = hit
+    return hit
+
+
+def _fast_warnings(doc: dict[str, Any], eng: Any, spec: str) -> list[dict[str, str]] | None:
+    """warnings_of(parse_scenario(doc)) for a document the C fast path planned (plain lists of
+    numbers the core validated), without preparing every cell; None when it cannot decide so.
+    Near: a vertex of one of the first cells lies inside the grid's square by _NEAR_MARGIN_M (then
+    its hull's box meets the square); identical sets: the coordinate lists compare equal (finite
+    numbers of at most 1e8 in size: equal as lists exactly when equal as float64 arrays)."""
+    params = eng.doc_params(doc)
+    if params.a_wmin_m2 > 0.0:
+        return None
+    fc = doc["forecasts"]
+    kx, ky = ("lon", "lat") if doc.get("frame", "geo") == "geo" else ("x", "y")
+    if any(fc):
+        fr, half, length = _leg_extent(doc, params, spec)
+        lo_x, hi_x, hi_y, m = -half + _NEAR_MARGIN_M, half - _NEAR_MARGIN_M, length - _NEAR_MARGIN_M, _NEAR_MARGIN_M
+        to_leg = fr.to_leg
+        if not any(lo_x <= x <= hi_x and m <= y <= hi_y for cell in islice(chain.from_iterable(fc), _NEAR_PROBES)
+                   for x, y in map(to_leg, zip(map(float, cell[kx]), map(float, cell[ky])))):
+            return None
+    out = []
+    for k in range(1, len(fc)):
+        a, b = fc[k - 1], fc[k]
+        if len(a) == len(b) and all(ca[kx] == cb[kx] and ca[ky] == cb[ky] for ca, cb in zip(a, b)):
+            out.append(_identical_warning(k))
+    return out
 
 
 def plan_many(scenarios: Any, engine: str = "c", spec: str = "default") -> list[dict[str, Any]]:

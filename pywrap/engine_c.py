@@ -6,6 +6,8 @@ so that the C core's own validation answers oversize inputs."""
 from __future__ import annotations
 
 import importlib
+from itertools import chain
+from operator import itemgetter
 from types import ModuleType
 from typing import Any
 
@@ -13,7 +15,7 @@ import numpy as np
 
 from spec.core.constants import GATE_MPS
 from spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
-from spec.core.params import SPECS
+from spec.core.params import SPECS, Params
 from spec.core.result import format_result
 from spec.core.scenario import Scenario
 
@@ -23,6 +25,9 @@ _OBST = {"segment": 0, "node": 1}
 _NUM_TYPES = frozenset((int, float))
 _DOC_KEYS = frozenset(("source", "target", "forecasts", "active", "previous", "speed_kt", "params", "frame"))
 _CELL_KEYS = {"geo": ("lon", "lat"), "local_m": ("x", "y")}
+_LIST, _DICT, _TWO = frozenset((list,)), {dict}, {2}
+_ZERO2 = (0.0, 0.0)
+_N_HEAD = 15                 # fill_doc's staged doubles before the vertices: 4 points, 7 params reals
 
 
 class _Slow(Exception):
@@ -77,8 +82,6 @@ class CEngine:
         """float64 / uint32 / uint16 views of the problem and result structs and the offsets the
         fast path writes and reads (every double of these structs is 8-byte aligned)."""
         ffi = self.mod.ffi
-        self._pd = ffi.cast("double *", self.problem)       # cffi pointer slices: C-level list stores
-        self._pu = ffi.cast("uint32_t *", self.problem)
         self._rd = np.frombuffer(ffi.buffer(self.result), dtype=np.float64)
         self._ru16 = np.frombuffer(ffi.buffer(self.result), dtype=np.uint16)
         self._ru32 = np.frombuffer(ffi.buffer(self.result), dtype=np.uint32)
@@ -96,6 +99,12 @@ class CEngine:
         self._o_pn = self._o["params"] + off("wxa_params_t", "n_intent")
         self._frame_geo, self._frame_local = int(self.mod.lib.WXA_FRAME_GEO), int(self.mod.lib.WXA_FRAME_LOCAL)
         self._params_memo: dict[Any, Any] = {}
+        self._scatter_memo: dict[Any, Any] = {}
+        self._n_stage = _N_HEAD + 2 * self.max_f * self.max_c * self.max_v
+        self._stage = ffi.new("double[]", self._n_stage)
+        self._stage_np = np.frombuffer(ffi.buffer(self._stage), dtype=np.float64)
+        self._pd_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:ffi.sizeof("wxa_problem_t") // 8 * 8].view(np.float64)
+        self._pu_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:ffi.sizeof("wxa_problem_t") // 4 * 4].view(np.uint32)
 
     def _ring(self, dst: Any, ring: np.ndarray) -> None:
         n = int(ring.shape[0])
@@ -190,15 +199,15 @@ class CEngine:
         """Call wxa_plan on the filled problem; return the status code."""
         return int(self.mod.lib.wxa_plan(self.problem, self.workspace, self.result))
 
-    def _fast_params(self, doc: dict[str, Any]) -> Any:
-        """The params struct words of parse_scenario for this doc's speed_kt/params, memoised by type and
-        repr (the same code decides; its errors propagate)."""
+    def _fast_params(self, doc: dict[str, Any]) -> tuple[Params, list[float], list[int]]:
+        """(Params, the params struct's reals, its words) of parse_scenario for this doc's
+        speed_kt/params, memoised by type and repr (the same code decides; its errors propagate)."""
         over = doc.get("params", {})
-        if not isinstance(over, dict):
+        if type(over) is not dict:
             raise _Slow
         sk = doc.get("speed_kt")
-        key = ("speed_kt" in doc, type(sk).__name__, repr(sk),
-               tuple(sorted((repr(k), type(v).__name__, repr(v)) for k, v in over.items())))
+        key = ("speed_kt" in doc, type(sk), repr(sk),
+               tuple(sorted((repr(k), type(v).__name__, repr(v)) for k, v in over.items())) if over else ())
         hit = self._params_memo.get(key)
         if hit is None:
             from spec.core.scenario import parse_scenario
@@ -209,71 +218,120 @@ class CEngine:
             p = parse_scenario(probe, self.spec).params
             lib = self.mod.lib
             radar = lib.WXA_RADAR_AUTO if p.radar_rule is None else (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)
-            hit = ([p.d_corr_m, p.zeta_c, p.zeta_t, p.w_obstacle, p.epsilon, p.a_wmin_m2, p.speed_mps],
+            hit = (p, [p.d_corr_m, p.zeta_c, p.zeta_t, p.w_obstacle, p.epsilon, p.a_wmin_m2, p.speed_mps],
                    [_u32(p.n_intent), _OBST.get(p.obstacle_test, _U32_MAX), int(radar)])
             if len(self._params_memo) > 256:
                 self._params_memo.clear()
             self._params_memo[key] = hit
         return hit
 
+    def doc_params(self, doc: dict[str, Any]) -> Params:
+        """The parsed Params of a document fill_doc accepted (memoised)."""
+        return self._fast_params(doc)[0]
+
+    def _scatter(self, sig: tuple[tuple[int, ...], tuple[int, ...]]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For weather sets of sig[0] cells whose vertex counts are sig[1] (flattened): the float64
+        slots of [points and params reals] + every x + every y, and the uint32 slots and values of
+        n_forecasts, every n_cells and every n_vertices (memoised per shape)."""
+        hit = self._scatter_memo.get(sig)
+        if hit is not None:
+            return hit
+        n_sets, n_verts = sig
+        o, ox, oy = self._o, self._o_cx, self._o_cy
+        head = [o[f] // 8 + i for f in ("source", "target", "active", "previous") for i in (0, 1)]
+        head += [o["params"] // 8 + i for i in range(7)]
+        xs: list[np.ndarray] = []
+        ys: list[np.ndarray] = []
+        u_idx, u_val = [o["n_forecasts"] // 4], [len(n_sets)]
+        j = 0
+        for k in range(self.max_f):
+            n_c = n_sets[k] if k < len(n_sets) else 0
+            u_idx.append(self._o_ncells[k])
+            u_val.append(n_c)
+            for c in range(n_c):
+                oc, m = self._o_cell[k][c], n_verts[j]
+                u_idx.append(oc // 4)
+                u_val.append(m)
+                xs.append((oc + ox) // 8 + np.arange(m))
+                ys.append((oc + oy) // 8 + np.arange(m))
+                j += 1
+        idx = np.concatenate([np.asarray(head, dtype=np.intp)] + [a.astype(np.intp) for a in xs + ys])
+        hit = (idx, np.asarray(u_idx, dtype=np.intp), np.asarray(u_val, dtype=np.uint32))
+        if len(self._scatter_memo) > 256:
+            self._scatter_memo.clear()
+        self._scatter_memo[sig] = hit
+        return hit
+
     def fill_doc(self, doc: Any) -> None:
-        """Scenario dict -> problem struct in one pass, equal to fill(parse_scenario(doc)) for every doc
-        it accepts (bulk numpy stores into the struct); anything else raises _Slow."""
-        if not isinstance(doc, dict) or not _DOC_KEYS.issuperset(doc):
+        """Scenario dict -> problem struct, equal (in every field the core reads) to
+        fill(parse_scenario(doc)) for every doc it accepts: plain lists of int/float, cells
+        {"lon"/"x": [...], "lat"/"y": [...]} as dicts, counts within the struct's capacity.
+        C-level type scans and one numpy scatter store per struct; anything else raises _Slow."""
+        if type(doc) is not dict or not _DOC_KEYS.issuperset(doc):
             raise _Slow
         frame = doc.get("frame", "geo")
-        keys = _CELL_KEYS.get(frame) if isinstance(frame, str) else None
+        keys = _CELL_KEYS.get(frame) if type(frame) is str else None
         fc = doc.get("forecasts")
-        if keys is None or not isinstance(fc, list) or not _pair(doc.get("source")) or not _pair(doc.get("target")):
+        src, dst = doc.get("source"), doc.get("target")
+        if keys is None or type(fc) is not list or not _pair(src) or not _pair(dst):
             raise _Slow
         active, previous = doc.get("active"), doc.get("previous")
         if ("active" in doc and not _pair(active)) or ("previous" in doc and not _pair(previous)):
             raise _Slow
-        kx, ky = keys
-        for ws in fc:
-            if not isinstance(ws, list):
+        if not fc or len(fc) > self.max_f or not set(map(type, fc)) <= _LIST:
+            raise _Slow
+        n_sets = tuple(map(len, fc))
+        if max(n_sets) > self.max_c:
+            raise _Slow
+        cells = list(chain.from_iterable(fc))
+        if cells:
+            kx, ky = keys
+            if set(map(type, cells)) != _DICT or set(map(len, cells)) != _TWO:
                 raise _Slow
-            for cell in ws:
-                if not isinstance(cell, dict) or len(cell) != 2 or not _nums(cell.get(kx)) or not _nums(cell.get(ky)) \
-                        or len(cell[kx]) != len(cell[ky]):
-                    raise _Slow
-        reals, words = self._fast_params(doc)
-        pd, pu, o = self._pd, self._pu, self._o
+            try:
+                xs, ys = list(map(itemgetter(kx), cells)), list(map(itemgetter(ky), cells))
+            except KeyError:
+                raise _Slow from None
+            if set(map(type, xs)) != _LIST or set(map(type, ys)) != _LIST:
+                raise _Slow
+            n_verts = tuple(map(len, xs))
+            if n_verts != tuple(map(len, ys)) or max(n_verts) > self.max_v:
+                raise _Slow
+            coords = [*chain.from_iterable(xs), *chain.from_iterable(ys)]
+            if not set(map(type, coords)) <= _NUM_TYPES:
+                raise _Slow
+        else:
+            n_verts, coords = (), []
+        _, reals, words = self._fast_params(doc)
+        idx, u_idx, u_val = self._scatter((n_sets, n_verts))
+        n = _N_HEAD + len(coords)
+        st = self._stage                  # cffi converts the list into the staging doubles, numpy scatters them
+        st[0:_N_HEAD] = [*src, *dst, *(active or _ZERO2), *(previous or _ZERO2), *reals]
+        st[_N_HEAD:n] = coords
+        self._pd_np[idx] = self._stage_np[:n]
+        pu, o = self._pu_np, self._o
+        pu[u_idx] = u_val
         pu[o["frame"] // 4] = self._frame_geo if frame == "geo" else self._frame_local
-        pd[o["source"] // 8:o["source"] // 8 + 2] = doc["source"]
-        pd[o["target"] // 8:o["target"] // 8 + 2] = doc["target"]
-        pu[o["has_active"] // 4] = 0 if active is None else 1
-        pd[o["active"] // 8:o["active"] // 8 + 2] = (0.0, 0.0) if active is None else active
-        pu[o["has_previous"] // 4] = 0 if previous is None else 1
-        pd[o["previous"] // 8:o["previous"] // 8 + 2] = (0.0, 0.0) if previous is None else previous
-        pu[o["n_forecasts"] // 4] = _u32(len(fc))
-        for k in range(self.max_f):
-            pu[self._o_ncells[k]] = 0
-        max_c, max_v, ox, oy = self.max_c, self.max_v, self._o_cx, self._o_cy
-        for k, ws in enumerate(fc[: self.max_f]):
-            pu[self._o_ncells[k]] = _u32(len(ws))
-            base = self._o_cell[k]
-            for c, cell in enumerate(ws[:max_c]):
-                xs, ys = cell[kx], cell[ky]
-                n = len(xs)
-                m = n if n < max_v else max_v
-                oc = base[c]
-                pu[oc // 4] = _u32(n)
-                pd[(oc + ox) // 8:(oc + ox) // 8 + m] = xs[:m]
-                pd[(oc + oy) // 8:(oc + oy) // 8 + m] = ys[:m]
-        pd[o["params"] // 8:o["params"] // 8 + 7] = reals
+        pu[o["has_active"] // 4] = active is not None
+        pu[o["has_previous"] // 4] = previous is not None
         pu[self._o_pn // 4:self._o_pn // 4 + 3] = words
 
-    def plan_doc(self, doc: Any) -> dict[str, Any]:
-        """pywrap.plan(doc, engine="c") in one pass (fill_doc, wxa_plan, bulk result read); a doc the
-        fast path does not decide, or a failed plan, goes the reference way (parse, fill, errors)."""
+    def try_plan_doc(self, doc: Any) -> dict[str, Any] | None:
+        """The result of a doc fill_doc accepts and the core plans; None for any other doc (the
+        caller then takes the reference way: parse, fill, plan, located errors)."""
         try:
             self.fill_doc(doc)
         except (_Slow, OverflowError, ValueError, TypeError):
-            return self._plan_slow(doc)
+            return None
         if self.run() != 0:
-            return self._plan_slow(doc)
+            return None
         return self._result()
+
+    def plan_doc(self, doc: Any) -> dict[str, Any]:
+        """pywrap.plan(doc, engine="c") without warnings in one pass (fill_doc, wxa_plan, bulk
+        result read); a doc the fast path does not decide, or a failed plan, goes the reference way."""
+        res = self.try_plan_doc(doc)
+        return self._plan_slow(doc) if res is None else res
 
     def _plan_slow(self, doc: Any) -> dict[str, Any]:
         from spec.core.scenario import parse_scenario
