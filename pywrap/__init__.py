@@ -2,6 +2,7 @@
 
     plan(scenario, engine="c" | "python", spec="default", algorithm="astar")  -> result dict
     plan_many(scenarios, engine="c", spec="default")                         -> result dicts (batch)
+    plan_arrays(source, target, cells, n_cells, n_vertices, ...)             -> result arrays (batch, C)
     forecast(scan1, scan2, T_s, dT_s, n=3, ...)                              -> weather sets
     project(source, target, point, inverse=False)                            -> the leg's frame (m) / lon-lat
     simulate(sim_scenario, engine="c", algorithm="astar")                    -> SimResult
@@ -11,12 +12,12 @@
 Bad input raises WxaError (a ValueError) whose `.code` is the status name and
 whose message names the field."""
 
-from pywrap.api import (ENGINES, ScenarioLike, __version__, c_engine, forecast, plan, plan_many, project, provenance,
-                        simulate, simulation_json, warnings_of)
+from pywrap.api import (ENGINES, ScenarioLike, __version__, c_engine, forecast, plan, plan_arrays, plan_many, project,
+                        provenance, simulate, simulation_json, warnings_of)
 from spec.core.errors import WxaError
 
-__all__ = ["plan", "plan_many", "forecast", "project", "simulate", "simulation_json", "provenance", "warnings_of", "c_engine",
-           "ENGINES", "ScenarioLike", "WxaError", "__version__"]
+__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "project", "simulate", "simulation_json", "provenance",
+           "warnings_of", "c_engine", "ENGINES", "ScenarioLike", "WxaError", "__version__"]
 
 
 def __dir__() -> list[str]:

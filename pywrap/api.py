@@ -302,6 +302,28 @@ def plan_many(scenarios: Any, engine: str = "c", spec: str = "default") -> list[
     return _default_engine(spec).plan_many(scenarios)
 
 
+def plan_arrays(source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: Any, *, frame: str = "geo",
+                params: Mapping[str, Any] | None = None, speed_kt: Any = None, n_forecasts: Any = None,
+                spec: str = "default") -> dict[str, np.ndarray]:
+    """A* on the C core over B legs given as arrays, results as arrays (the batch throughput path).
+
+    In: `source`, `target` (B, 2); `cells` (B, F, C, V, 2) the vertices [x, y] ([lon, lat] for
+    frame "geo") of cell c of weather set k of leg b, of which the first n_forecasts[b] sets (all F
+    when None), their first n_cells[b, k] cells and these cells' first n_vertices[b, k, c] vertices
+    count (`n_forecasts` (B,), `n_cells` (B, F), `n_vertices` (B, F, C) integers; the rest is padding);
+    `params` and `speed_kt` as in a scenario, shared by all legs; no active or previous point.
+    Out: a dict of arrays over the legs: `status` (the C status code, 0 = ok, name =
+    spec.core.errors.STATUS_NAMES[code]; a failed leg raises nothing and its other fields are 0), `cost`, `through_weather`, `expanded`, `n`, `spacing_m`, `dt_s`, `n_path`,
+    `n_planned`, `n_waypoints`, `path` (B, S, 2) and `path_nodes` (B, S, 2) with S the spec's largest
+    grid side (rows from n_path on are 0) and `waypoint_index` (B, S). Leg b's plan is the one
+    pywrap.plan gives for the scenario of its arrays (plan's path[i] = path[b, i], waypoints =
+    path[b, waypoint_index[b, :n_waypoints[b]]], planned = path[b, 1:1 + n_planned[b]]).
+    Bad shapes or counts raise WxaError("bad_argument"); bad params as in plan."""
+    _check_choice("spec", spec, SPECS)
+    return _default_engine(spec).plan_arrays(source, target, cells, n_cells, n_vertices, frame,
+                                             None if params is None else dict(params), speed_kt, n_forecasts)
+
+
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
              gate_mps: float = GATE_MPS, engine: str = "c", spec: str = "default") -> list[list[Any]]:
     """Thesis Alg. 7: `n` forecast weather sets from two scans `T_s` apart (lists of (k, 2)
@@ -386,5 +408,6 @@ def simulation_json(res: SimResult, timings: bool = False) -> dict[str, Any]:
     return out
 
 
-__all__ = ["plan", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "load_document",
+__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "simulate", "simulation_json", "provenance", "warnings_of",
+           "load_document",
            "c_engine", "ENGINES", "ScenarioLike", "__version__"]

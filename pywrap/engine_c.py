@@ -103,8 +103,9 @@ class CEngine:
         self._n_stage = _N_HEAD + 2 * self.max_f * self.max_c * self.max_v
         self._stage = ffi.new("double[]", self._n_stage)
         self._stage_np = np.frombuffer(ffi.buffer(self._stage), dtype=np.float64)
-        self._pd_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:ffi.sizeof("wxa_problem_t") // 8 * 8].view(np.float64)
-        self._pu_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:ffi.sizeof("wxa_problem_t") // 4 * 4].view(np.uint32)
+        size = ffi.sizeof("wxa_problem_t")
+        self._pd_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:size // 8 * 8].view(np.float64)
+        self._pu_np = np.frombuffer(ffi.buffer(self.problem), dtype=np.uint8)[:size // 4 * 4].view(np.uint32)
 
     def _ring(self, dst: Any, ring: np.ndarray) -> None:
         n = int(ring.shape[0])
@@ -217,7 +218,8 @@ class CEngine:
                 probe["speed_kt"] = sk
             p = parse_scenario(probe, self.spec).params
             lib = self.mod.lib
-            radar = lib.WXA_RADAR_AUTO if p.radar_rule is None else (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)
+            radar = lib.WXA_RADAR_AUTO if p.radar_rule is None else \
+                (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)
             hit = (p, [p.d_corr_m, p.zeta_c, p.zeta_t, p.w_obstacle, p.epsilon, p.a_wmin_m2, p.speed_mps],
                    [_u32(p.n_intent), _OBST.get(p.obstacle_test, _U32_MAX), int(radar)])
             if len(self._params_memo) > 256:
@@ -357,6 +359,111 @@ class CEngine:
         """plan_doc over a sequence, one engine, buffers reused."""
         plan_doc = self.plan_doc
         return [plan_doc(d) for d in docs]
+
+    def plan_arrays(self, source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: Any, frame: str = "geo",
+                    params: dict[str, Any] | None = None, speed_kt: Any = None,
+                    n_forecasts: Any = None) -> dict[str, np.ndarray]:
+        """B legs with shared params, arrays in and out (pywrap.plan_arrays documents the layout):
+        per leg one scatter of its numbers into the problem struct, wxa_plan, one copy of the result
+        struct; the outputs are decoded for the whole batch at the end. Shapes are checked here, values
+        by the core (a leg's `status` is its C status code, 0 = ok; nothing is raised for it)."""
+        src = np.ascontiguousarray(source, dtype=np.float64)
+        dst = np.ascontiguousarray(target, dtype=np.float64)
+        xy = np.ascontiguousarray(cells, dtype=np.float64)
+        if src.ndim != 2 or src.shape[1] != 2 or dst.shape != src.shape:
+            raise WxaError("bad_argument", "source",
+                           f"source and target must be (B, 2) arrays, got {src.shape} and {dst.shape}")
+        if xy.ndim != 5 or xy.shape[0] != src.shape[0] or xy.shape[4] != 2:
+            raise WxaError("bad_argument", "cells", f"must be a (B, F, C, V, 2) array, got {xy.shape}")
+        b_n, f_n, c_n, v_n, _ = xy.shape
+        if not (1 <= f_n <= self.max_f and c_n <= self.max_c and v_n <= self.max_v):
+            raise WxaError("bad_argument", "cells", f"(F, C, V) = {(f_n, c_n, v_n)} beyond the spec's "
+                                                    f"({self.max_f}, {self.max_c}, {self.max_v}), F >= 1")
+        nc, nv = np.asarray(n_cells), np.asarray(n_vertices)
+        if nc.shape != (b_n, f_n) or nv.shape != (b_n, f_n, c_n) or nc.dtype.kind not in "iu" \
+                or nv.dtype.kind not in "iu":
+            raise WxaError("bad_argument", "n_cells", "n_cells (B, F) and n_vertices (B, F, C) integer arrays "
+                                                      f"wanted, got {nc.shape} {nc.dtype} and {nv.shape} {nv.dtype}")
+        if nc.size and (nc.min() < 0 or nc.max() > c_n) or nv.size and (nv.min() < 0 or nv.max() > v_n):
+            raise WxaError("bad_argument", "n_cells",
+                           f"counts must lie in 0..C = {c_n} (cells) and 0..V = {v_n} (vertices)")
+        nf = np.full(b_n, f_n) if n_forecasts is None else np.asarray(n_forecasts)
+        if nf.shape != (b_n,) or nf.dtype.kind not in "iu" or nf.size and (nf.min() < 0 or nf.max() > f_n):
+            raise WxaError("bad_argument", "n_forecasts", f"must be a (B,) integer array in 0..F = {f_n}")
+        if frame not in _CELL_KEYS:
+            raise WxaError("bad_argument", "frame", f"{frame!r} not one of {tuple(_CELL_KEYS)}")
+        doc: dict[str, Any] = {"params": {} if params is None else params}
+        if speed_kt is not None:
+            doc["speed_kt"] = speed_kt
+        _, reals, words = self._fast_params(doc)
+        idx, u_idx, vals, u_vals = self._batch_layout(src, dst, xy, nf, nc, nv)
+        pd, pu, o = self._pd_np, self._pu_np, self._o
+        pd[o["params"] // 8:o["params"] // 8 + 7] = reals
+        pu[self._o_pn // 4:self._o_pn // 4 + 3] = words
+        pu[o["frame"] // 4] = self._frame_geo if frame == "geo" else self._frame_local
+        pu[o["has_active"] // 4] = 0
+        pu[o["has_previous"] // 4] = 0
+        ru8 = np.frombuffer(self.mod.ffi.buffer(self.result), dtype=np.uint8)
+        raw = np.empty((b_n, ru8.size), dtype=np.uint8)
+        status = np.empty(b_n, dtype=np.int32)
+        plan, pb, ws, res = self.mod.lib.wxa_plan, self.problem, self.workspace, self.result
+        for b in range(b_n):
+            pd[idx] = vals[b]
+            pu[u_idx] = u_vals[b]
+            status[b] = plan(pb, ws, res)
+            raw[b] = ru8
+        return self._decode(raw, status)
+
+    def _batch_layout(self, src: np.ndarray, dst: np.ndarray, xy: np.ndarray, nf: np.ndarray, nc: np.ndarray,
+                      nv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """plan_arrays' float64 slots (source, target, every x, every y) with each leg's values in
+        that order, and its uint32 slots (n_forecasts, every n_cells, every n_vertices) with values."""
+        b_n, f_n, c_n, v_n, _ = xy.shape
+        o, ox, oy = self._o, self._o_cx, self._o_cy
+        head = [o[f] // 8 + i for f in ("source", "target") for i in (0, 1)]
+        cell_off = np.asarray([[self._o_cell[k][c] for c in range(c_n)] for k in range(f_n)], dtype=np.intp)
+        xs = ((cell_off + ox) // 8)[:, :, None] + np.arange(v_n)
+        ys = ((cell_off + oy) // 8)[:, :, None] + np.arange(v_n)
+        idx = np.concatenate([np.asarray(head, dtype=np.intp), xs.ravel(), ys.ravel()])
+        vals = np.concatenate([src, dst, xy[..., 0].reshape(b_n, -1), xy[..., 1].reshape(b_n, -1)], axis=1)
+        u_idx = np.concatenate([[o["n_forecasts"] // 4], self._o_ncells, (cell_off // 4).ravel()]).astype(np.intp)
+        n_cells = np.zeros((b_n, self.max_f), dtype=np.uint32)
+        n_cells[:, :f_n] = np.where(np.arange(f_n)[None, :] < nf[:, None], nc, 0)
+        u_vals = np.concatenate([nf.astype(np.uint32)[:, None], n_cells,
+                                 nv.reshape(b_n, -1).astype(np.uint32)], axis=1)
+        return idx, u_idx, vals, u_vals
+
+    def _decode(self, raw: np.ndarray, status: np.ndarray) -> dict[str, np.ndarray]:
+        """The result structs copied by plan_arrays -> the output arrays (zero where not planned)."""
+        ffi, b_n = self.mod.ffi, raw.shape[0]
+        side = int(self.mod.lib.WXA_MAX_GRID_SIDE)
+
+        def field(name: str, dtype: Any, count: int = 1) -> np.ndarray:
+            off = ffi.offsetof("wxa_result_t", name)
+            size = np.dtype(dtype).itemsize * count
+            return raw[:, off:off + size].copy().view(dtype).reshape((b_n,) if count == 1 else (b_n, count))
+
+        ok = status == 0
+        out = {"status": status, "cost": field("cost", np.float64),
+               "through_weather": field("through_weather", np.uint32) != 0,
+               "expanded": field("expanded", np.uint32), "n": field("n", np.uint32),
+               "spacing_m": field("spacing_m", np.float64), "dt_s": field("dt_s", np.float64),
+               "n_path": field("n_path", np.uint32), "n_planned": field("n_planned", np.uint32),
+               "n_waypoints": field("n_waypoints", np.uint32),
+               "path": field("path", np.float64, 2 * side).reshape(b_n, side, 2),
+               "path_nodes": field("path_nodes", np.uint16, 2 * side).reshape(b_n, side, 2),
+               "waypoint_index": field("waypoint_index", np.uint32, side)}
+        for name, arr in out.items():
+            if name != "status":
+                arr[~ok] = 0
+        beyond = np.arange(side)[None, :] >= out["n_path"][:, None]
+        out["path"][beyond] = 0.0
+        out["path_nodes"][beyond] = 0
+        out["waypoint_index"][np.arange(side)[None, :] >= out["n_waypoints"][:, None]] = 0
+        st_spec = STATS.setdefault(self.spec.name, {"calls": 0, "max_expanded": 0})
+        st_spec["calls"] += int(ok.sum())
+        st_spec["max_expanded"] = max(st_spec["max_expanded"], int(out["expanded"].max(initial=0)))
+        return out
 
     def plan(self, scn: Scenario) -> dict[str, Any]:
         self.fill(scn)

@@ -17,6 +17,7 @@ from hypothesis import event, given, strategies as st
 import pywrap
 from pywrap import api
 from spec import WxaError
+from spec.core.errors import STATUS_NAMES
 from spec.core.params import SPECS
 from spec.core.scenario import parse_scenario
 from tests.studies.bench import bench_scenario
@@ -219,3 +220,64 @@ def test_a_failed_plan_raises_the_located_error_of_the_validating_path() -> None
         pywrap.plan(doc)
     assert (info.value.code, info.value.field) == ("nonfinite", "forecasts[1][2].vertex[3][1]")
     assert outcome(lambda: pywrap.plan_many([bench_scenario(), doc])) == outcome(lambda: slow_c(doc))
+
+
+@st.composite
+def array_batches(draw: Any) -> list[dict[str, Any]]:
+    """1..4 generated scenarios of one frame with the first one's params and speed, no active or
+    previous point; sometimes one vertex made NaN (that leg fails alone)."""
+    geo = draw(st.booleans())
+    docs = [copy.deepcopy(draw(scenarios(SPEC, max_cells=6, geo=geo, active=False, previous=False)))
+            for _ in range(draw(st.integers(1, 4)))]
+    speed = draw(st.one_of(st.none(), st.floats(60.0, 600.0)))
+    for d in docs:
+        d["params"] = docs[0]["params"]
+        if speed is not None:
+            d["speed_kt"] = speed
+    cells = [c for d in docs for ws in d["forecasts"] for c in ws]
+    if cells and draw(st.integers(0, 3)) == 0:
+        c = draw(st.sampled_from(cells))
+        c["lat" if geo else "y"][0] = math.nan
+    return docs
+
+
+@given(array_batches())
+def test_plan_arrays_gives_each_leg_the_plan_of_its_scenario(docs: list[dict[str, Any]]) -> None:
+    from tests.studies.bench import as_arrays
+
+    out = pywrap.plan_arrays(**as_arrays(docs))
+    for b, doc in enumerate(docs):
+        got = outcome(lambda: slow_c(doc, False))
+        if got[0] != "ok":
+            event(f"leg fails: {got[1]}")
+            assert STATUS_NAMES[out["status"][b]] == got[1] and out["n_path"][b] == 0 and out["cost"][b] == 0.0
+            continue
+        res, n_path, n_w = got[1], int(out["n_path"][b]), int(out["n_waypoints"][b])
+        path = out["path"][b]
+        assert out["status"][b] == 0 and not path[n_path:].any()
+        assert path[:n_path].tolist() == res["path"] and out["path_nodes"][b, :n_path].tolist() == res["path_nodes"]
+        assert path[1:1 + int(out["n_planned"][b])].tolist() == res["planned"]
+        assert path[out["waypoint_index"][b, :n_w]].tolist() == res["waypoints"]
+        assert (float(out["cost"][b]), bool(out["through_weather"][b]), int(out["expanded"][b])) == \
+            (res["cost"], res["through_weather"], res["expanded"])
+        assert {"n": int(out["n"][b]), "spacing_m": float(out["spacing_m"][b]), "dt_s": float(out["dt_s"][b])} \
+            == res["grid"]
+
+
+def test_plan_arrays_rejects_bad_shapes_and_counts() -> None:
+    from tests.studies.bench import as_arrays
+
+    good = as_arrays([bench_scenario()])
+    bad = [{"source": np.zeros((1, 3))}, {"cells": good["cells"][..., :1]},
+           {"n_cells": good["n_cells"] + 100}, {"n_vertices": good["n_vertices"].astype(float)},
+           {"cells": np.zeros((1, SPEC.max_forecasts + 1, 1, 3, 2)),
+            "n_cells": np.zeros((1, SPEC.max_forecasts + 1), int),
+            "n_vertices": np.zeros((1, SPEC.max_forecasts + 1, 1), int)},
+           {"n_forecasts": np.full(1, SPEC.max_forecasts + 1)}, {"frame": "polar"}]
+    for change in bad:
+        with pytest.raises(WxaError) as info:
+            pywrap.plan_arrays(**{**good, **change})
+        assert info.value.code == "bad_argument"
+    with pytest.raises(WxaError) as info:
+        pywrap.plan_arrays(**{**good, "params": {"zeta_c": True}})
+    assert (info.value.code, info.value.field) == ("bad_scenario", "params.zeta_c")

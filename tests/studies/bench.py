@@ -4,17 +4,21 @@ were made on callgrind instruction counts).
  1. Peer table: the C core (spec large) against pyastar2d and tcod A* (solve only, the N x N weight
     grid made beforehand) on the same grid, N = 21, 65, 129, 255, two layouts (five cells, 30 cells);
     the Python reference where it is quick enough; larcfm reRouteWx when build/larcfm/bench exists.
- 2. The §4.11 scenario (examples/thesis_4_11.json): Python reference / C core, one process.
- 3. pywrap.plan(engine="c") end to end / C core; pywrap.plan_many throughput.
- 4. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
+ 2. The §4.11 default scenario (bench_scenario(): the §4.11 leg, 10 octagonal cells of 8 vertices near
+    it, 3 forecasts, cells drifting 50 km/h, lon/lat): Python reference / C core, pywrap.plan(engine="c")
+    end to end / C core, pywrap.plan_many and pywrap.plan_arrays throughput (plans/s on one core);
+    then the same ratios on examples/thesis_4_11.json (the §4.11 leg with its one cell).
+ 3. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
 
-Peers come from requirements-bench.txt (bench only). Default scenario of bench_scenario(): the
-§4.11 leg, 10 octagonal cells near the leg, 3 forecasts (cells drift 50 km/h)."""
+`python -m tests.studies.bench ratios` prints part 2 only. Peers come from requirements-bench.txt
+(bench only). The first line gives the machine's measured
+load average and core count (medians are noisy when the load nears the core count)."""
 
 from __future__ import annotations
 
 import json
 import math
+import os
 import statistics
 import subprocess
 import sys
@@ -57,6 +61,80 @@ def bench_scenario(seed: int = 7, n_cells: int = 10, n_vertices: int = 8) -> dic
                                  oy + r * math.sin(2 * math.pi * i / n_vertices + 0.1)) for i in range(n_vertices)]
             sets[k].append({"lon": [p[0] for p in ring], "lat": [p[1] for p in ring]})
     return {"source": list(src), "target": list(dst), "speed_kt": 180, "forecasts": sets}
+
+
+def as_arrays(docs: list[dict[str, Any]]) -> dict[str, Any]:
+    """Scenario dicts sharing frame, params and speed_kt, without active/previous -> the keyword
+    arguments of pywrap.plan_arrays (cells padded to the largest count in the batch)."""
+    frame = docs[0].get("frame", "geo")
+    kx, ky = ("lon", "lat") if frame == "geo" else ("x", "y")
+    f_n = max(len(d["forecasts"]) for d in docs)
+    c_n = max((len(ws) for d in docs for ws in d["forecasts"]), default=0)
+    v_n = max((len(c[kx]) for d in docs for ws in d["forecasts"] for c in ws), default=0)
+    cells = np.zeros((len(docs), f_n, c_n, v_n, 2))
+    n_forecasts = np.array([len(d["forecasts"]) for d in docs], dtype=np.int64)
+    n_cells = np.zeros((len(docs), f_n), dtype=np.int64)
+    n_vertices = np.zeros((len(docs), f_n, c_n), dtype=np.int64)
+    for b, d in enumerate(docs):
+        assert d.get("frame", "geo") == frame and d.get("params") == docs[0].get("params") \
+            and d.get("speed_kt") == docs[0].get("speed_kt") and "active" not in d and "previous" not in d
+        for k, ws in enumerate(d["forecasts"]):
+            n_cells[b, k] = len(ws)
+            for c, cell in enumerate(ws):
+                m = len(cell[kx])
+                n_vertices[b, k, c] = m
+                cells[b, k, c, :m, 0], cells[b, k, c, :m, 1] = cell[kx], cell[ky]
+    return {"source": np.array([d["source"] for d in docs], dtype=float),
+            "target": np.array([d["target"] for d in docs], dtype=float), "cells": cells, "n_forecasts": n_forecasts,
+            "n_cells": n_cells, "n_vertices": n_vertices, "frame": frame, "params": docs[0].get("params"),
+            "speed_kt": docs[0].get("speed_kt")}
+
+
+def machine() -> str:
+    """The measured load average and the core count (a shared machine's timings depend on both)."""
+    one, five, fifteen = os.getloadavg()
+    return (f"machine: load average {one:.2f} / {five:.2f} / {fifteen:.2f} (1 / 5 / 15 min) on {os.cpu_count()} cores"
+            + (": loaded, medians are noisy" if one > 0.5 * (os.cpu_count() or 1) else ""))
+
+
+def scenario_ratios(title: str, doc: dict[str, Any], batch_size: int = 2000) -> bool:
+    """Print the C core, Python reference / core, end to end / core and the batch throughputs for
+    one scenario; True when the C and Python results are equal."""
+    eng = pywrap.c_engine("default")
+    eng.fill(parse_scenario(doc, SPECS["default"]))
+    assert eng.run() == 0
+    expanded = int(eng.result.expanded)
+    same = pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
+    t_core = median_time(eng.run)
+    t_py = median_time(lambda: pywrap.plan(doc, engine="python"), budget_s=1.0)
+    t_api = median_time(lambda: pywrap.plan(doc, engine="c"))
+    t_nw = median_time(lambda: pywrap.plan(doc, engine="c", warnings=False))
+    batch = [doc] * batch_size
+    t_many = median_time(lambda: pywrap.plan_many(batch), budget_s=2.0, repeat=5) / batch_size
+    print(f"{title}, {expanded} expanded, C == Python: {same}")
+    print(f"  C core wxa_plan()                 : {t_core * 1e6:8.2f} µs")
+    print(f"  Python reference                  : {t_py * 1e6:8.1f} µs   ratio {t_py / t_core:6.1f}x")
+    print(f"  pywrap.plan(engine='c')           : {t_api * 1e6:8.2f} µs   end to end / core {t_api / t_core:5.2f}x")
+    print(f"  pywrap.plan(..., warnings=False)  : {t_nw * 1e6:8.2f} µs   end to end / core {t_nw / t_core:5.2f}x")
+    print(f"  pywrap.plan_many ({batch_size})         : {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
+    if "active" not in doc and "previous" not in doc:
+        arrays = as_arrays(batch)
+        out = pywrap.plan_arrays(**arrays)
+        one = pywrap.plan(doc, engine="c", warnings=False)
+        same_arrays = bool((out["status"] == 0).all()) and out["path"][0, :out["n_path"][0]].tolist() == one["path"]
+        t_arr = median_time(lambda: pywrap.plan_arrays(**arrays), budget_s=2.0, repeat=5) / batch_size
+        print(f"  pywrap.plan_arrays ({batch_size})       : {t_arr * 1e6:8.2f} µs/plan = {1.0 / t_arr:,.0f} plans/s"
+              f"   (same plans: {same_arrays})")
+        same = same and same_arrays
+    return same
+
+
+def ratios() -> bool:
+    """The §4.11 lines: bench_scenario() (the issue's default scenario), then examples/thesis_4_11.json."""
+    same = scenario_ratios("§4.11 default scenario (bench_scenario(): 10 cells x 8 vertices x 3 forecasts, lon/lat)",
+                           bench_scenario())
+    doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
+    return scenario_ratios("§4.11 leg of examples/thesis_4_11.json (1 cell, 1 weather set)", doc) and same
 
 
 def median_time(fn: Callable[[], Any], budget_s: float = 0.4, repeat: int = 7) -> float:
@@ -144,34 +222,17 @@ def exponent(points: list[tuple[int, float]]) -> float:
     return float(np.polyfit(x, y, 1)[0])
 
 
-def main() -> int:
-    print("machine: shared, loaded (2 cores, several concurrent jobs): medians are noisy")
+def main(argv: list[str]) -> int:
+    """The whole bench; `ratios` as the argument: only the machine line and the §4.11 ratios."""
+    print(machine())
+    if argv == ["ratios"]:
+        return 0 if ratios() else 1
     rows, fits = peer_table()
     print("\n".join(rows))
     for name, pts in fits.items():
         print(f"fitted exponent of C time in expanded states, layout {name}: {exponent(pts):.3f}")
 
-    doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
-    eng = pywrap.c_engine("default")
-    eng.fill(parse_scenario(doc, SPECS["default"]))
-    assert eng.run() == 0
-    same = pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
-    t_core = median_time(eng.run)
-    t_py = median_time(lambda: pywrap.plan(doc, engine="python"), budget_s=1.0)
-    t_api = median_time(lambda: pywrap.plan(doc, engine="c"))
-    batch = [doc] * 2000
-    t_many = median_time(lambda: pywrap.plan_many(batch), budget_s=2.0, repeat=5) / len(batch)
-    print(f"§4.11 (examples/thesis_4_11.json), {eng.result.expanded} expanded, C == Python: {same}")
-    print(f"  C core wxa_plan()        : {t_core * 1e6:8.2f} µs")
-    print(f"  Python reference         : {t_py * 1e6:8.1f} µs   ratio {t_py / t_core:6.1f}x")
-    print(f"  pywrap.plan(engine='c')  : {t_api * 1e6:8.2f} µs   end to end / core {t_api / t_core:5.2f}x")
-    print(f"  pywrap.plan_many (2000)  : {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
-    bdoc = bench_scenario()
-    eng.fill(parse_scenario(bdoc, SPECS["default"]))
-    assert eng.run() == 0
-    tb_core, tb_api = median_time(eng.run), median_time(lambda: pywrap.plan(bdoc, engine="c"))
-    print(f"bench_scenario (30 cells x 8 vertices): core {tb_core * 1e6:.1f} µs, plan {tb_api * 1e6:.1f} µs "
-          f"({tb_api / tb_core:.2f}x)")
+    same = ratios()
 
     ns_state = max(t / e for pts in fits.values() for e, t in pts)
     for spec_name in ("small", "default", "large"):
@@ -189,4 +250,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
