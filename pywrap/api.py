@@ -313,8 +313,9 @@ def plan_arrays(source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: 
     count (`n_forecasts` (B,), `n_cells` (B, F), `n_vertices` (B, F, C) integers; the rest is padding);
     `params` and `speed_kt` as in a scenario, shared by all legs; no active or previous point.
     Out: a dict of arrays over the legs: `status` (the C status code, 0 = ok, name =
-    spec.core.errors.STATUS_NAMES[code]; a failed leg raises nothing and its other fields are 0), `cost`, `through_weather`, `expanded`, `n`, `spacing_m`, `dt_s`, `n_path`,
-    `n_planned`, `n_waypoints`, `path` (B, S, 2) and `path_nodes` (B, S, 2) with S the spec's largest
+    spec.core.errors.STATUS_NAMES[code]; a failed leg raises nothing and its other fields are 0),
+    `cost`, `through_weather`, `expanded`, `n`, `spacing_m`, `dt_s`, `n_path`, `n_planned`,
+    `n_waypoints`, `path` (B, S, 2) and `path_nodes` (B, S, 2) with S the spec's largest
     grid side (rows from n_path on are 0) and `waypoint_index` (B, S). Leg b's plan is the one
     pywrap.plan gives for the scenario of its arrays (plan's path[i] = path[b, i], waypoints =
     path[b, waypoint_index[b, :n_waypoints[b]]], planned = path[b, 1:1 + n_planned[b]]).
