@@ -34,13 +34,11 @@ class _Slow(Exception):
     """The fast path met something it does not decide itself: take the reference path."""
 
 
-def _nums(v: Any) -> bool:
-    """A list whose items are all exactly int or float (bools and strings excluded); C-level scan."""
-    return isinstance(v, list) and set(map(type, v)) <= _NUM_TYPES
-
-
 def _pair(v: Any) -> bool:
+    """A list or tuple of two numbers that are exactly int or float (bools and numpy scalars excluded)."""
     return isinstance(v, (list, tuple)) and len(v) == 2 and type(v[0]) in _NUM_TYPES and type(v[1]) in _NUM_TYPES
+
+
 # Per spec: number of successful plans and the largest `expanded` seen (evidence: observed work bound).
 STATS: dict[str, dict[str, int]] = {}
 _U32_MAX = 0xFFFFFFFF
