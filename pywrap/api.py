@@ -143,7 +143,7 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
             if with_provenance:
                 res["provenance"] = provenance(spec, engine, algorithm)
             return res
-        res = eng.plan_doc(doc)                             # the reference way: parse, fill, located errors
+        res = eng.plan(parse_scenario(doc, SPECS[spec]))    # the reference way: parse, fill, located errors
     elif algorithm != "astar":
         res = registry.plan(doc, algorithm, SPECS[spec], policy=policy)
     else:
