@@ -116,14 +116,14 @@ def scenario_ratios(title: str, doc: dict[str, Any], batch_size: int = 2000) -> 
     print(f"  Python reference                  : {t_py * 1e6:8.1f} µs   ratio {t_py / t_core:6.1f}x")
     print(f"  pywrap.plan(engine='c')           : {t_api * 1e6:8.2f} µs   end to end / core {t_api / t_core:5.2f}x")
     print(f"  pywrap.plan(..., warnings=False)  : {t_nw * 1e6:8.2f} µs   end to end / core {t_nw / t_core:5.2f}x")
-    print(f"  pywrap.plan_many ({batch_size})         : {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
+    print(f"  {f'pywrap.plan_many ({batch_size})':34s}: {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
     if "active" not in doc and "previous" not in doc:
         arrays = as_arrays(batch)
         out = pywrap.plan_arrays(**arrays)
         one = pywrap.plan(doc, engine="c", warnings=False)
         same_arrays = bool((out["status"] == 0).all()) and out["path"][0, :out["n_path"][0]].tolist() == one["path"]
         t_arr = median_time(lambda: pywrap.plan_arrays(**arrays), budget_s=2.0, repeat=5) / batch_size
-        print(f"  pywrap.plan_arrays ({batch_size})       : {t_arr * 1e6:8.2f} µs/plan = {1.0 / t_arr:,.0f} plans/s"
+        print(f"  {f'pywrap.plan_arrays ({batch_size})':34s}: {t_arr * 1e6:8.2f} µs/plan = {1.0 / t_arr:,.0f} plans/s"
               f"   (same plans: {same_arrays})")
         same = same and same_arrays
     return same
