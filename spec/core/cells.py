@@ -143,7 +143,8 @@ def hull_cell(xs: list[float], ys: list[float]) -> Cell | str:
     area = 0.5 * twice_area
     if not area > 0.0:
         return "cell_degenerate"
-    return Cell(tuple(hx), tuple(hy), area, min(hx), max(hx), min(hy), max(hy))
+    # xmin = hx[0]: the hull starts at the least point in (x, y) order (as the C, which has no xmin update)
+    return Cell(tuple(hx), tuple(hy), area, hx[0], max(hx), min(hy), max(hy))
 
 
 def _dx_sign_changes(xs: list[float]) -> int:

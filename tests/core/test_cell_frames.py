@@ -92,6 +92,20 @@ def test_hull_rule_sorted_start_ccw_collinear_and_repeats_dropped():
     assert isinstance(cell, Cell) and cell.xs == (0.0, 2.0, 2.0, 0.0) and cell.area == 4.0
 
 
+@pytest.mark.req("WXA-REQ-006")
+@given(pts=st.lists(st.tuples(st.floats(-1e6, 1e6), st.floats(-1e6, 1e6)), min_size=3, max_size=40))
+def test_hull_starts_at_the_least_point_so_its_first_x_is_the_bounding_box_xmin(pts):
+    """The hull starts at the least point in (x, y) order, which is why hull_cell (C and Python) takes
+    xmin from its first vertex with no update in the loop: xmin is min(x) of the points, the box holds the hull."""
+    xs, ys = [x for x, _ in pts], [y for _, y in pts]
+    hx, hy = convex_hull(xs, ys)
+    assert (hx[0], hy[0]) == min(pts)
+    assert hx[0] == min(xs) == min(hx)
+    cell = hull_cell(xs, ys)
+    if isinstance(cell, Cell):
+        assert (cell.xmin, cell.xmax, cell.ymin, cell.ymax) == (min(xs), max(xs), min(ys), max(ys))
+
+
 # ---- lon/lat hulls of random point clouds ---------------------------------------------------
 
 @st.composite

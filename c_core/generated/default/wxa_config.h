@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+202ac3e4 — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+0465ab70 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.

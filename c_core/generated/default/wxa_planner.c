@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+202ac3e4 — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+0465ab70 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -104,12 +104,9 @@ static void locate(wxa_result_t *res, uint32_t field, double value, double lo, d
  * mirrors: spec.core.params.Params.validated */
 static wxa_status_t validate_params(const wxa_params_t *p, wxa_result_t *res)
 {
-    wxa_status_t st = WXA_OK;
-    if (st == WXA_OK) {
-        st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
-        if (st != WXA_OK) {
-            locate(res, WXA_FIELD_D_CORR_M, p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
-        }
+    wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
+    if (st != WXA_OK) {
+        locate(res, WXA_FIELD_D_CORR_M, p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
     }
     if (st == WXA_OK) {
         st = check_range_cc(p->zeta_c, WXA_ZETA_C_MIN, WXA_ZETA_C_MAX);
@@ -632,11 +629,14 @@ static double orient(double ax, double ay, double bx, double by, double cx, doub
  * mirrors: spec.core.cells.hull_push */
 static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, double px, double py)
 {
-    uint32_t top = k;             /* floor_k >= 2: hx[top - 2] exists while top >= floor_k */
+    uint32_t top = k;
+    /* the points above the floor, which may be popped: top = k - step >= floor_k >= 2 in the loop, so
+       hx[top - 2] exists; the chain holds fewer than 2 WXA_MAX_VERTICES points (fixed bound) */
+    const uint32_t poppable = cap((k >= floor_k) ? ((k - floor_k) + 1u) : 0u, 2u * WXA_MAX_VERTICES);
     uint32_t step;
     uint32_t popping = 1u;
-    for (step = 0u; (step < (2u * WXA_MAX_VERTICES)) && (popping != 0u); step++) {
-        if ((top >= floor_k) && (orient(hx[top - 2u], hy[top - 2u], hx[top - 1u], hy[top - 1u], px, py) <= 0.0)) {
+    for (step = 0u; (step < poppable) && (popping != 0u); step++) {
+        if (orient(hx[top - 2u], hy[top - 2u], hx[top - 1u], hy[top - 1u], px, py) <= 0.0) {
             top--;
         } else {
             popping = 0u;
@@ -701,16 +701,13 @@ static wxa_status_t hull_cell(double *xs, double *ys, uint32_t n, wxa_workspace_
             out->x[i] = ws->hull_x[i];
             out->y[i] = ws->hull_y[i];
         }
-        out->xmin = out->x[0];
+        out->xmin = out->x[0];    /* the hull starts at the first point in (x, y) order: the least x */
         out->xmax = out->x[0];
         out->ymin = out->y[0];
         out->ymax = out->y[0];
         for (i = 0u; i < m; i++) {
             const uint32_t j = ((i + 1u) < m) ? (i + 1u) : 0u;
             twice = twice + ((out->x[i] * out->y[j]) - (out->x[j] * out->y[i]));
-            if (out->x[i] < out->xmin) {
-                out->xmin = out->x[i];
-            }
             if (out->x[i] > out->xmax) {
                 out->xmax = out->x[i];
             }

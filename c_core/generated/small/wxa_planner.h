@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+202ac3e4 — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+0465ab70 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
