@@ -390,6 +390,43 @@ static void test_forecast_outputs_finite(void)
     CHECK(strcmp(wxa_status_name(WXA_E_FORECAST_NONFINITE), "forecast_nonfinite") == 0);
 }
 
+/* WXA-REQ-035: every checked entry point refuses another spec's digest or a wrong struct size and writes
+ * nothing; with this header's digest and sizes it runs (the header's macros pass them everywhere else). */
+static void test_abi_mismatch(void)
+{
+    wxa_params_t prm;
+    wxa_forecast_params_t fp;
+    wxa_point_t s = {9.2, 47.5};
+    wxa_point_t t = {12.0, 50.0};
+    wxa_point_t o = {7.0, 8.0};
+    const uint32_t dg = WXA_ABI_DIGEST;
+    memset(&prm, 0xA5, sizeof prm);
+    CHECK(wxa_params_default_abi(&prm, dg ^ 1u, sizeof prm) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_params_default_abi(&prm, dg, sizeof prm + 8u) == WXA_E_ABI_MISMATCH);
+    CHECK(prm.n_intent == 0xA5A5A5A5u);
+    CHECK(wxa_params_default_abi(&prm, dg, sizeof prm) == WXA_OK && prm.n_intent >= 1u);
+    CHECK(forecast_case(120.0, 100.0, 0.0, 40.0) == WXA_OK);      /* fc_scans filled, fc_out written */
+    memset(fc_out, 0x5A, sizeof fc_out);
+    fp.t_s = 120.0;
+    fp.dt_s = 100.0;
+    fp.lead_s = 0.0;
+    fp.gate_mps = 40.0;
+    fp.n = 1u;
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg ^ 1u, sizeof(wxa_weather_t), sizeof fp) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t) - 8u, sizeof fp) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t), sizeof fp + 8u) == WXA_E_ABI_MISMATCH);
+    CHECK(fc_out[0].n_cells == 0x5A5A5A5Au);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t), sizeof fp) == WXA_OK &&
+          fc_out[0].n_cells == 1u);
+    CHECK(wxa_project_abi(&s, &t, &s, &o, dg ^ 1u, sizeof o) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_project_abi(&s, &t, &s, &o, dg, sizeof o / 2u) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_unproject_abi(&s, &t, &s, &o, dg ^ 1u, sizeof o) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_unproject_abi(&s, &t, &s, &o, dg, sizeof o * 2u) == WXA_E_ABI_MISMATCH);
+    CHECK(o.x == 7.0 && o.y == 8.0);
+    CHECK(wxa_project_abi(&s, &t, &s, &o, dg, sizeof o) == WXA_OK && o.x != 7.0);
+    CHECK(wxa_unproject_abi(&s, &t, &o, &o, dg, sizeof o) == WXA_OK && fabs(o.x - s.x) < 1e-9 && fabs(o.y - s.y) < 1e-9);
+}
+
 int main(void)
 {
     test_null_pointers();
@@ -402,6 +439,7 @@ int main(void)
     test_forecast_outputs_finite();
     test_located_errors();
     test_project();
+    test_abi_mismatch();
     printf("spec %s: sizeof problem %zu, workspace %zu, result %zu bytes\n", WXA_SPEC_NAME, sizeof(pb), sizeof(ws), sizeof(res));
     printf("%u passed, %u failed\n", g_pass, g_fail);
     return (g_fail == 0u) ? 0 : 1;

@@ -88,6 +88,28 @@ def test_named_error_from_both_engines(name):
     assert _codes(doc) == [code, code]
 
 
+SHAPE_CASES = ("two vertices", "repeated vertex", "collinear cell", "spike", "non-convex cell", "pentagram")
+
+
+@pytest.mark.req("WXA-REQ-006", "WXA-REQ-026", "WXA-REQ-032")
+@pytest.mark.parametrize("spec", sorted(SPECS))
+@pytest.mark.parametrize("name", SHAPE_CASES)
+def test_bad_cell_shape_is_located_in_a_later_set_and_cell_on_every_spec(spec, name):
+    """A bad cell as cell 1 of weather set 1 (after good cells): both engines give its status and name
+    forecasts[1][1] (the same message); a later cell, bad in another way, does not win."""
+    doc, code = CASES[name]
+    good = BASE["forecasts"][0][0]
+    bad = doc["forecasts"][0][0]
+    other = "two vertices" if name != "two vertices" else "non-convex cell"
+    later = CASES[other][0]["forecasts"][0][0]
+    scn = _with(forecasts=[[good, good], [good, bad, later]])
+    assert _codes(scn, spec) == [code, code]
+    with pytest.raises(WxaError) as info:
+        pywrap.plan(scn, engine="c", spec=spec)
+    assert info.value.field == "forecasts[1][1]"
+    assert pywrap.plan(_with(forecasts=[[good, good], [good, good]]), engine="c", spec=spec)["status"] == "ok"
+
+
 @pytest.mark.req("WXA-REQ-005")
 def test_closing_vertex_is_dropped_and_orientation_is_free():
     ring = _cell([-D, D, D, -D], [3 * D, 3 * D, 5 * D, 5 * D])

@@ -133,3 +133,28 @@ def test_c_forecast_refuses_nonfinite_outputs_like_python(spec, T, dT, lead, gat
     assert info.value.code == "forecast_nonfinite"
     with pytest.raises(ValueError, match="is not finite"):
         pywrap.forecast([ring], [ring + 500.0], T, dT, n=3, lead_s=lead, gate_mps=gate, engine="python")
+
+
+@pytest.mark.req("WXA-REQ-031")
+@pytest.mark.parametrize("spec", sorted(SPECS))
+@pytest.mark.parametrize("T, dT, what", [
+    (5e-324, 100.0, "velocity"),            # vx = 0 / T = 0, vy = 500 / T = inf: the y component alone
+    (60.0, 1e308, "forecast 1 vertex 0"),   # vx = 0, vy finite; y + h * vy overflows, x stays finite (n = 1: h = dT)
+])
+@pytest.mark.parametrize("bad_first", [True, False])
+def test_c_forecast_checks_each_component_and_stops_at_the_first_bad_cell(spec, T, dT, what, bad_first):
+    """A cell moving along y only: a non-finite y with a finite x is refused (velocity, then moved
+    vertex); with two scan-2 cells the status is the same whichever holds the overflow, and Python
+    names the same cell."""
+    ring = np.array([[0.0, 0.0], [1e3, 0.0], [0.0, 1e3]])
+    calm = ring + np.array([5e4, 5e4])          # its own partner: velocity 0, stays put
+    moving = ring + np.array([0.0, 500.0])
+    s1, s2 = [ring, calm], ([moving, calm] if bad_first else [calm, moving])
+    with pytest.raises(WxaError) as info:
+        pywrap.forecast(s1, s2, T, dT, n=1, gate_mps=math.inf, spec=spec)
+    assert info.value.code == "forecast_nonfinite"
+    bad = 0 if bad_first else 1
+    with pytest.raises(ValueError, match=rf"^scan2\[{bad}\]: {what} is not finite"):
+        pywrap.forecast(s1, s2, T, dT, n=1, gate_mps=math.inf, engine="python")
+    ok = pywrap.forecast(s1, [calm], T, dT, n=1, gate_mps=math.inf, spec=spec)   # the calm cell alone is fine
+    assert all(np.array_equal(ws[0], calm) for ws in ok)
