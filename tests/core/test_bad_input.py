@@ -95,14 +95,14 @@ SHAPE_CASES = ("two vertices", "repeated vertex", "collinear cell", "spike", "no
 @pytest.mark.parametrize("spec", sorted(SPECS))
 @pytest.mark.parametrize("name", SHAPE_CASES)
 def test_bad_cell_shape_is_located_in_a_later_set_and_cell_on_every_spec(spec, name):
-    """A bad cell as cell 1 of weather set 1 (after good cells): both engines give its status and name
-    forecasts[1][1] (the same message); a later cell, bad in another way, does not win."""
+    """A bad cell as cell 1 of weather set 1 (after good cells, before set 2): both engines give its status
+    and name forecasts[1][1] (the same message); a later cell, bad in another way, does not win."""
     doc, code = CASES[name]
     good = BASE["forecasts"][0][0]
     bad = doc["forecasts"][0][0]
     other = "two vertices" if name != "two vertices" else "non-convex cell"
     later = CASES[other][0]["forecasts"][0][0]
-    scn = _with(forecasts=[[good, good], [good, bad, later]])
+    scn = _with(forecasts=[[good, good], [good, bad, later], [later]])
     assert _codes(scn, spec) == [code, code]
     with pytest.raises(WxaError) as info:
         pywrap.plan(scn, engine="c", spec=spec)

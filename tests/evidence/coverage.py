@@ -23,14 +23,7 @@ JUST = ROOT / "c_core" / "coverage" / "justifications.json"
 GCOVR = str(ROOT / ".venv" / "bin" / "gcovr")
 LLVM_PROFDATA, LLVM_COV = "llvm-profdata-19", "llvm-cov-19"
 BUILD = ROOT / "build"
-# Out of the gate until the code added for issue 9 (located errors, wxa_project/unproject, the
-# *_abi wrappers, forecast finiteness) and the hull have instrumented tests or justified items:
-# measured at the end of the stop that added them, statement 98.2 %, branch 94.1 %, MC/DC 92.0 %,
-# with items left unjustified. The report still shows the result and every item.
-COVERAGE_IN_GATE = False
-COVERAGE_OUT_OF_GATE = ("the new code of issue 9 (located errors, wxa_project/wxa_unproject, the *_abi entry points, "
-                        "forecast finiteness) and of the input-frame hull lacks instrumented tests; the floors and "
-                        "the justification of every item stay the target, and the result below is reported as measured.")
+COVERAGE_IN_GATE = True
 COVERAGE_TESTS = ("tests/core tests/sim tests/ingest/test_end_to_end.py "
                   "--ignore=tests/sim/test_flight.py --ignore=tests/sim/test_campaign.py")
 
@@ -177,8 +170,6 @@ def run(ctx: Context) -> Check:
             f"HTML: build/evidence/coverage/html/index.html, MC/DC detail: build/evidence/coverage/mcdc.txt.", ""]
     if rows:
         body.append(md_table(["kind", "where", "function", "code", "detail", "justification"], rows))
-    if not COVERAGE_IN_GATE:
-        body = [f"**Not in the gate:** {COVERAGE_OUT_OF_GATE}", ""] + body
     return Check("Structural coverage (statement, branch, MC/DC)", passed, figures, "\n".join(body), gating=COVERAGE_IN_GATE)
 
 
