@@ -92,11 +92,16 @@ static void any_problem(uint32_t frame, double xlim, double ylim)
     pb.has_previous = Frama_C_unsigned_int_interval(0u, 1u);
     any_point(&pb.previous, xlim, ylim);
     pb.n_forecasts = any_count(WXA_MAX_FORECASTS);
+    /* unrolled, so that every write is a strong update of one field (a merged,
+     * imprecise cell pointer would smear doubles over the count fields) */
+    /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
         pb.forecasts[k].n_cells = any_count(WXA_MAX_CELLS);
+        /*@ loop unroll WXA_MAX_CELLS; */
         for (c = 0u; c < WXA_MAX_CELLS; c++) {
             wxa_cell_t *cp = &pb.forecasts[k].cells[c];
             cp->n_vertices = any_count(WXA_MAX_VERTICES);
+            /*@ loop unroll WXA_MAX_VERTICES; */
             for (i = 0u; i < WXA_MAX_VERTICES; i++) {
                 cp->x[i] = any_between(-xlim, xlim);
                 cp->y[i] = any_between(-ylim, ylim);
@@ -132,8 +137,10 @@ int eva_leg(void)
     pb.target.x = 0.0;
     pb.target.y = any_between(1.0 * EVA_D, 14.0 * EVA_D);
     pb.n_forecasts = Frama_C_unsigned_int_interval(1u, WXA_MAX_FORECASTS);
+    /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
         pb.forecasts[k].n_cells = Frama_C_unsigned_int_interval(0u, WXA_MAX_CELLS);
+        /*@ loop unroll WXA_MAX_CELLS; */
         for (c = 0u; c < WXA_MAX_CELLS; c++) {
             wxa_cell_t *cp = &pb.forecasts[k].cells[c];
             const double cx = any_between(-60000.0, 60000.0);
