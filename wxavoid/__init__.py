@@ -12,12 +12,12 @@ generated C core)::
 
 Bad input raises `wxavoid.WxaError` (a ValueError naming the field)."""
 
-from pywrap.api import (ENGINES, ScenarioLike, __version__, forecast, plan, plan_many, provenance, simulate,
-                        simulation_json, warnings_of)
+from pywrap.api import (ENGINES, ScenarioLike, __version__, forecast, plan, plan_arrays, plan_many, provenance,
+                        simulate, simulation_json, warnings_of)
 from spec.core.errors import WxaError
 from spec.core.params import SPECS, PlannerSpec
 
-__all__ = ["plan", "plan_many", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "ENGINES", "SPECS",
+__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "ENGINES", "SPECS",
            "PlannerSpec", "ScenarioLike", "WxaError", "__version__"]
 
 
