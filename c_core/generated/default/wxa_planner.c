@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+9cea6431 — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2df4fcae — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -43,6 +43,7 @@ typedef struct {
     uint32_t has_vh;              /* 1: previous given */
     double vhx;                   /* m, active - previous */
     double vhy;
+    double vh_len;                /* m, |vh| (only when has_vh) */
     uint32_t radar;               /* 1: radar rule in force */
     double qx;                    /* m, previous + (1 + eps) vh */
     double qy;
@@ -503,6 +504,7 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
     s->has_vh = 0u;
     s->vhx = 0.0;
     s->vhy = 0.0;
+    s->vh_len = 1.0;
     s->qx = 0.0;
     s->qy = 0.0;
     if ((s->radar != 0u) && (pb->has_previous == 0u)) {
@@ -511,15 +513,18 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
     } else if (pb->has_previous != 0u) {
         double px;
         double py;
+        double len2;
         to_leg(fr, pb->previous.x, pb->previous.y, &px, &py);
         s->vhx = node_x(s, s->row0) - px;
         s->vhy = node_y(s, s->col0) - py;
-        if (((s->vhx * s->vhx) + (s->vhy * s->vhy)) <= (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
+        len2 = (s->vhx * s->vhx) + (s->vhy * s->vhy);
+        if (len2 <= (WXA_ACTIVE_TOL_M * WXA_ACTIVE_TOL_M)) {
             st = WXA_E_PREVIOUS_INVALID;    /* no usable heading; also keeps |vh|^2 from underflowing */
             locate(res, WXA_FIELD_PREVIOUS, 0.0, WXA_ACTIVE_TOL_M, 0.0);
         } else {
             const double sc = 1.0 + pb->params.epsilon;
             s->has_vh = 1u;
+            s->vh_len = sqrt(len2);   /* m, > active_tol_m: the twist of the first move divides by it */
             s->qx = px + (sc * s->vhx);
             s->qy = py + (sc * s->vhy);
         }
@@ -637,15 +642,18 @@ static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, 
     const uint32_t poppable = cap((k >= floor_k) ? ((k - floor_k) + 1u) : 0u, 2u * WXA_MAX_VERTICES);
     uint32_t step;
     uint32_t popping = 1u;
+    uint32_t at;
     for (step = 0u; (step < poppable) && (popping != 0u); step++) {
-        if (orient(hx[top - 2u], hy[top - 2u], hx[top - 1u], hy[top - 1u], px, py) <= 0.0) {
+        const uint32_t a = cap(top - 2u, (2u * WXA_MAX_VERTICES) - 2u);   /* top - 2: the cap never bites */
+        if (orient(hx[a], hy[a], hx[a + 1u], hy[a + 1u], px, py) <= 0.0) {
             top--;
         } else {
             popping = 0u;
         }
     }
-    hx[top] = px;
-    hy[top] = py;
+    at = cap(top, (2u * WXA_MAX_VERTICES) - 1u);     /* never bites (above) */
+    hx[at] = px;
+    hy[at] = py;
     return top + 1u;
 }
 
@@ -752,9 +760,12 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
     uint32_t k;
     uint32_t c;
     ws->n_forecasts = pb->n_forecasts;
+    /* (ACSL) unrolled by the Eva analysis: one precise cell per iteration, not a merged cell pointer */
+    /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *w = &pb->forecasts[k];
         ws->n_cells[k] = w->n_cells;
+        /*@ loop unroll WXA_MAX_CELLS; */
         for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
             const wxa_cell_t *cp = &w->cells[c];
             uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);     /* validated; capped at the point of use */
@@ -897,7 +908,7 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
     if (heading == HEADING_START) {
         if (s->has_vh != 0u) {
             const double mlen = (dr != 0) ? WXA_SQRT2 : 1.0;
-            double c = ((s->vhx * (double)dr) + s->vhy) / (sqrt((s->vhx * s->vhx) + (s->vhy * s->vhy)) * mlen);
+            double c = ((s->vhx * (double)dr) + s->vhy) / (s->vh_len * mlen);
             if (c > 1.0) {
                 c = 1.0;
             }
@@ -1050,7 +1061,7 @@ static void heap_pop(wxa_workspace_t *ws, uint32_t size)
         } else {
             uint32_t best = first;
             if ((first + 3u) < last) {
-                best = min_of_four(ws, first);
+                best = cap(min_of_four(ws, first), WXA_MAX_STATES - 1u);     /* < last: never bites */
             } else {
                 uint32_t c;
                 for (c = first + 1u; c < last; c++) {
