@@ -9,10 +9,10 @@ diagnostic counts, compiler warnings included), and both still report every
 seeded defect of c_core/evidence/sa_canary.c (so a clean report cannot come
 from a tool that stopped looking).
 
-Stretch (Frama-C Eva, sound abstract interpretation): the drivers of
-c_core/evidence/eva_main.c on the small spec. It joins the gate only when
-EVA_IN_GATE is True (set it once the analysis reaches 0 alarms); until then
-its alarms are reported and the gate does not depend on them.
+Frama-C Eva (sound abstract interpretation): the drivers of
+c_core/evidence/eva_main.c on the small spec, 0 alarms required while
+EVA_IN_GATE is True (it is: both drivers reach 0 alarms); set it False only
+with the reason in the commit, and the alarms are still reported.
 """
 
 from __future__ import annotations
@@ -44,8 +44,8 @@ EVA_SPEC = "small"
 # problem a separate location (576 doubles). The two runs go in parallel, each bounded by EVA_TIMEOUT_S.
 EVA_RUNS = (("eva_local_y", 3), ("eva_leg", 3))
 EVA_OPTS = ["-eva-plevel", "2000"]
-EVA_TIMEOUT_S = 330.0
-EVA_IN_GATE = False
+EVA_TIMEOUT_S = 2400.0   # s per run: measured 1122 s and 1534 s at load average 3-5 on 2 cores (2026-12-15)
+EVA_IN_GATE = True      # 0 alarms on both drivers since 2026-12-15
 
 _DIAG = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):(?P<col>\d+): (?P<kind>warning|error): (?P<msg>.*)$")
 
@@ -300,7 +300,7 @@ def analyzers_body(versions: dict[str, str], res: dict, canary_ok: bool, canary_
 def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int | None, eva_seconds: float | None,
              eva_canary_ok: bool, eva_canary_lines: list[int]) -> list[str]:
     """The report on the Frama-C Eva stretch item."""
-    body = ["", "### Frama-C Eva (stretch)", ""]
+    body = ["", "### Frama-C Eva" + ("" if EVA_IN_GATE else " (stretch)"), ""]
     if not eva["available"]:
         body.append("frama-c not found: not run.")
         return body
@@ -308,9 +308,9 @@ def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int 
     if eva_ok:
         status = "**met**: 0 alarms"
     elif failed:
-        status = f"**stretch not met**: analysis did not complete for {', '.join(failed)} (see the logs)"
+        status = f"**not met**: analysis did not complete for {', '.join(failed)} (see the logs)"
     else:
-        status = f"**stretch not met**: {eva_alarms} alarm(s)"
+        status = f"**not met**: {eva_alarms} alarm(s)"
     body += [
         f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `{EVA_SPEC}` spec "
         f"(input ranges in the driver's header comment). {status}; runs in parallel, {eva_seconds} s wall. "
