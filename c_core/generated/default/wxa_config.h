@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2df4fcae — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2bef547e — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.

@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2df4fcae — do not edit */
+/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2bef547e — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -49,6 +49,14 @@ typedef struct {
     double qy;
     const wxa_params_t *params;
 } search_t;
+
+/** The state being expanded: its id and node. */
+typedef struct {
+    uint32_t u;                   /* state id */
+    uint32_t col;
+    uint32_t row;
+    uint32_t heap_size;           /* entries in OPEN, updated by relax */
+} expansion_t;
 
 /* Every loop runs to a count capped by a spec constant (Power of Ten rule 2):
  * counts are validated against the same constants, so the cap never bites
@@ -1107,8 +1115,12 @@ static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *d
 }
 
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
-static void relax(const search_t *s, wxa_workspace_t *ws, uint32_t *heap_size, uint32_t u, uint32_t col, uint32_t row, int32_t dr)
+static void relax(const search_t *s, wxa_workspace_t *ws, expansion_t *x, int32_t dr)
 {
+    uint32_t *heap_size = &x->heap_size;   /* few arguments, none on the stack: a static frame */
+    const uint32_t u = x->u;
+    const uint32_t col = x->col;
+    const uint32_t row = x->row;
     /* move (col, row) -> (col + 1, row + dr): move_range keeps it on the grid; every
      * index is also capped at its array (visible to the analyser; never bites) */
     const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
@@ -1191,22 +1203,26 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
                 st = WXA_OK;
                 searching = 0u;
             } else {
-                const uint32_t col = cap(node / n, n - 1u);
-                const uint32_t row = node % n;
+                expansion_t x;
                 int32_t dlo;
                 int32_t dhi;
+                x.u = u;
+                x.heap_size = heap_size;
+                x.col = cap(node / n, n - 1u);
+                x.row = node % n;
                 *expanded = *expanded + 1u;
-                move_range(s, col, row, &dlo, &dhi);
+                move_range(s, x.col, x.row, &dlo, &dhi);
                 /* row changes -1, 0, +1 in this order (WXA-REQ-021), unrolled */
                 if (dlo <= -1) {
-                    relax(s, ws, &heap_size, u, col, row, -1);
+                    relax(s, ws, &x, -1);
                 }
                 if ((dlo <= 0) && (dhi >= 0)) {
-                    relax(s, ws, &heap_size, u, col, row, 0);
+                    relax(s, ws, &x, 0);
                 }
                 if (dhi >= 1) {
-                    relax(s, ws, &heap_size, u, col, row, 1);
+                    relax(s, ws, &x, 1);
                 }
+                heap_size = x.heap_size;
             }
         }
     }

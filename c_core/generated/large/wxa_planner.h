@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+2df4fcae — do not edit */
+/* generated from spec cb51f15b403e83fc by codegen 1.0.0+2bef547e — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.

@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+2df4fcae — do not edit */
+/* generated from spec 76e52fdca519d006 by codegen 1.0.0+2bef547e — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
