@@ -328,12 +328,15 @@ def plan_arrays(source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: 
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
              gate_mps: float = GATE_MPS, engine: str = "c", spec: str = "default") -> list[list[Any]]:
     """Thesis Alg. 7: `n` forecast weather sets from two scans `T_s` apart (lists of (k, 2)
-    arrays, metres), each `dT_s` further ahead, on the chosen engine (spec.core.forecast rules)."""
+    arrays, metres), each `dT_s` further ahead, on the chosen engine (spec.core.forecast rules).
+    A bad input raises the same WxaError (code, field, message) on both engines, within the
+    capacity of `spec` (its max_forecasts, max_cells, max_vertices)."""
     _check_choice("engine", engine, ENGINES)
+    _check_choice("spec", spec, SPECS)
     if engine == "python":
         from spec.core.forecast import forecast as py_forecast
 
-        return py_forecast(scan1, scan2, T_s, dT_s, n=n, lead_s=lead_s, gate_mps=gate_mps)
+        return py_forecast(scan1, scan2, T_s, dT_s, n=n, lead_s=lead_s, gate_mps=gate_mps, spec=SPECS[spec])
     return c_engine(spec).forecast(scan1, scan2, T_s, dT_s, n, lead_s, gate_mps)
 
 

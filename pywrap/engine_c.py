@@ -15,11 +15,12 @@ import numpy as np
 
 from spec.core.constants import GATE_MPS
 from spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
+from spec.core.forecast import as_scan, check_arguments
 from spec.core.params import SPECS, Params
 from spec.core.result import format_result
 from spec.core.scenario import Scenario
 
-from pywrap.errors_c import located_error
+from pywrap.errors_c import forecast_error, located_error
 
 _OBST = {"segment": 0, "node": 1}
 _NUM_TYPES = frozenset((int, float))
@@ -152,21 +153,27 @@ class CEngine:
 
     def forecast(self, scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3,
                  lead_s: float = 0.0, gate_mps: float = GATE_MPS) -> list[list[np.ndarray]]:
-        """wxa_forecast() on two scans of (k, 2) arrays (metres); the same contract as spec.forecast."""
+        """wxa_forecast() on two scans of (k, 2) arrays (metres); the same contract, refusals and
+        located errors as spec.core.forecast.forecast with this core's spec."""
         ffi, lib = self.mod.ffi, self.mod.lib
         if not hasattr(self, "_scans"):
             self._scans = ffi.new("wxa_weather_t[2]")
             self._fout = ffi.new("wxa_weather_t[]", self.max_f)
             self._fp = ffi.new("wxa_forecast_params_t *")
-        self._weather(self._scans[0], scan1)
-        self._weather(self._scans[1], scan2)
+            self._ferr = ffi.new("wxa_error_t *")
+        reals = (T_s, dT_s, lead_s, gate_mps)
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in reals):
+            check_arguments(T_s, dT_s, n, lead_s, gate_mps, self.max_f)   # raises what the reference raises
+        self._weather(self._scans[0], as_scan(1, scan1))
+        self._weather(self._scans[1], as_scan(2, scan2))
         fp = self._fp
-        fp.t_s, fp.dt_s, fp.lead_s, fp.gate_mps = float(T_s), float(dT_s), float(lead_s), float(gate_mps)
+        fp.t_s, fp.dt_s, fp.lead_s, fp.gate_mps = (float(v) for v in reals)
         fp.n = _u32(n) if isinstance(n, int) and not isinstance(n, bool) else _U32_MAX
-        st = int(lib.wxa_forecast(ffi.addressof(self._scans[0]), ffi.addressof(self._scans[1]), fp, self._fout))
+        st = int(lib.wxa_forecast(ffi.addressof(self._scans[0]), ffi.addressof(self._scans[1]), fp, self._fout, self._ferr))
         if st != 0:
             name = STATUS_NAMES[st] if 0 <= st < len(STATUS_NAMES) else "internal"
-            raise WxaError(name, "forecast", STATUS_TEXT.get(name, "unknown status") + " (C core)")
+            args = dict(zip(("t_s", "dt_s", "lead_s", "gate_mps", "forecast_n"), (*reals, n)))
+            raise forecast_error(name, self._ferr, args)
         out = []
         for k in range(int(n)):
             ws = self._fout[k]

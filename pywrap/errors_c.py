@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, field_text
+from spec.core.forecast import forecast_detail
 from spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
 from spec.core.scenario import Scenario
 
@@ -44,10 +45,25 @@ def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -
     return STATUS_TEXT.get(name, "unknown status") + " (C core)"
 
 
-def located_error(name: str, err: Any, scn: Scenario, spec: PlannerSpec) -> WxaError:
-    """WxaError(code, field, message) from a failed wxa_plan's status name and result->err."""
+def _where(err: Any) -> tuple[str, str]:
+    """(field name, field string) of a wxa_error_t."""
     fid = int(err.field)
     field = FIELD_NAMES[fid] if 0 <= fid < len(FIELD_NAMES) else "none"
     axis = int(err.axis) if int(err.axis) in (0, 1) else AXIS_NONE
-    where = "scenario" if field == "none" else field_text(field, int(err.forecast), int(err.cell_index), int(err.vertex), axis)
-    return WxaError(name, where, _detail(name, field, err, scn, spec))
+    return field, field_text(field, int(err.forecast), int(err.cell_index), int(err.vertex), axis)
+
+
+def located_error(name: str, err: Any, scn: Scenario, spec: PlannerSpec) -> WxaError:
+    """WxaError(code, field, message) from a failed wxa_plan's status name and result->err."""
+    field, where = _where(err)
+    return WxaError(name, "scenario" if field == "none" else where, _detail(name, field, err, scn, spec))
+
+
+def forecast_error(name: str, err: Any, args: dict[str, Any]) -> WxaError:
+    """WxaError(code, field, message) from a failed wxa_forecast's status name and err; `args`:
+    the caller's T_s, dT_s, lead_s, gate_mps and n by field name (as the caller gave them)."""
+    field, where = _where(err)
+    if field == "none":
+        return WxaError(name, "forecast", STATUS_TEXT.get(name, "unknown status") + " (C core)")
+    value = args[field] if field in args else (int(err.value) if field in ("scan", "scan_cell") else float(err.value))
+    return WxaError(name, where, forecast_detail(name, field, value, float(err.lo), float(err.hi)))

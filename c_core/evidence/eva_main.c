@@ -1,8 +1,14 @@
 /**
  * @file eva_main.c
  * @brief Frama-C Eva analysis drivers for the generated planner core (build
- *        against c_core/generated/small: the analysis keeps every state of
- *        the small spec's 15 x 15 grid). Not part of the product.
+ *        against the generated headers of one spec: c_core/generated/small
+ *        or c_core/generated/default). Not part of the product.
+ *
+ * EVA_CELLS (preprocessor, default WXA_MAX_CELLS): the most cells per weather
+ * set the drivers build. The small spec's runs take every count; the default
+ * spec's runs (64 cells x 40 vertices x 3 sets) take up to EVA_CELLS cells of
+ * any vertex count, plus the count WXA_MAX_CELLS + 1 (too_many_cells), since
+ * the unrolled cell loops would otherwise take hours.
  *
  * Each entry point (frama-c -eva -main <entry>) builds one problem whose
  * fields are abstract values over the stated ranges, then calls wxa_plan
@@ -20,11 +26,12 @@
  *                vertices, n_intent) in 0 .. max + 1; every real parameter
  *                anywhere in its documented range; obstacle_test 0..2,
  *                radar_rule 0..3, has_active and has_previous 0..1.
- *   eva_leg      the search in depth: local frame, a leg of 1 to 14 grid
- *                spacings along y, 1 to WXA_MAX_FORECASTS sets of 0 to
- *                WXA_MAX_CELLS squares (as 4 vertices: the vertices are
- *                independent for Eva, so any quadrilateral in that hull)
- *                with centre x in +-60 km, y in -10 .. 270 km and half-size
+ *   eva_leg      the search in depth: local frame, a leg of 1 to
+ *                WXA_MAX_GRID_SIDE - 1 grid spacings along y, 1 to
+ *                WXA_MAX_FORECASTS sets of 0 to EVA_CELLS squares (as 4
+ *                vertices: the vertices are independent for Eva, so any
+ *                quadrilateral in that hull) with centre x in +-60 km, y
+ *                from -10 km to 10 km past the longest leg and half-size
  *                0.5 .. 30 km, default parameters.
  *
  * Not covered here (Eva's interval domain cannot bound |dx| / L for a leg
@@ -41,6 +48,9 @@
 #include "wxa_planner.h"
 
 #define EVA_BOX_M 1.5e8      /* m, local coordinates: beyond WXA_LOCAL_COORD_LIMIT_M */
+#ifndef EVA_CELLS
+#define EVA_CELLS WXA_MAX_CELLS
+#endif
 
 static wxa_problem_t pb;
 static wxa_workspace_t ws;
@@ -54,6 +64,16 @@ static double any_between(double lo, double hi)
 static uint32_t any_count(uint32_t max)
 {
     return Frama_C_unsigned_int_interval(0u, max + 1u);
+}
+
+/* 0 .. EVA_CELLS, or WXA_MAX_CELLS + 1 (one over the spec's limit) */
+static uint32_t any_cell_count(void)
+{
+    uint32_t n = Frama_C_unsigned_int_interval(0u, EVA_CELLS + 1u);
+    if (n > EVA_CELLS) {
+        n = WXA_MAX_CELLS + 1u;
+    }
+    return n;
 }
 
 static void any_params(wxa_params_t *p)
@@ -96,9 +116,9 @@ static void any_problem(uint32_t frame, double xlim, double ylim)
      * imprecise cell pointer would smear doubles over the count fields) */
     /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
-        pb.forecasts[k].n_cells = any_count(WXA_MAX_CELLS);
-        /*@ loop unroll WXA_MAX_CELLS; */
-        for (c = 0u; c < WXA_MAX_CELLS; c++) {
+        pb.forecasts[k].n_cells = any_cell_count();
+        /*@ loop unroll EVA_CELLS; */
+        for (c = 0u; c < EVA_CELLS; c++) {
             wxa_cell_t *cp = &pb.forecasts[k].cells[c];
             cp->n_vertices = any_count(WXA_MAX_VERTICES);
             /*@ loop unroll WXA_MAX_VERTICES; */
@@ -135,16 +155,16 @@ int eva_leg(void)
     pb.source.x = 0.0;
     pb.source.y = 0.0;
     pb.target.x = 0.0;
-    pb.target.y = any_between(1.0 * EVA_D, 14.0 * EVA_D);
+    pb.target.y = any_between(1.0 * EVA_D, (double)(WXA_MAX_GRID_SIDE - 1u) * EVA_D);
     pb.n_forecasts = Frama_C_unsigned_int_interval(1u, WXA_MAX_FORECASTS);
     /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
-        pb.forecasts[k].n_cells = Frama_C_unsigned_int_interval(0u, WXA_MAX_CELLS);
-        /*@ loop unroll WXA_MAX_CELLS; */
-        for (c = 0u; c < WXA_MAX_CELLS; c++) {
+        pb.forecasts[k].n_cells = Frama_C_unsigned_int_interval(0u, EVA_CELLS);
+        /*@ loop unroll EVA_CELLS; */
+        for (c = 0u; c < EVA_CELLS; c++) {
             wxa_cell_t *cp = &pb.forecasts[k].cells[c];
             const double cx = any_between(-60000.0, 60000.0);
-            const double cy = any_between(-10000.0, 270000.0);
+            const double cy = any_between(-10000.0, ((double)(WXA_MAX_GRID_SIDE - 1u) * EVA_D) + 10000.0);
             const double h = any_between(500.0, 30000.0);
             cp->n_vertices = 4u;
             cp->x[0] = cx - h;

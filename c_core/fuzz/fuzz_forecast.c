@@ -53,6 +53,7 @@ static wxa_weather_t g_scan[2];
 static wxa_weather_t g_copy[2];
 static wxa_weather_t g_out[WXA_MAX_FORECASTS];
 static wxa_weather_t g_out2[WXA_MAX_FORECASTS];
+static wxa_error_t g_err;
 
 typedef struct {
     const uint8_t *p;
@@ -162,6 +163,36 @@ static void check_ok(const wxa_forecast_params_t *fp)
     }
 }
 
+/* WXA-REQ-032: ok <=> no location; an error names one of the forecast's fields, with indices within
+ * the inputs it names, and a scan vertex it names is indeed not finite. */
+static void check_located(wxa_status_t st)
+{
+    const wxa_error_t *e = &g_err;
+    FUZZ_CHECK((st == WXA_OK) == (e->field == WXA_FIELD_NONE));
+    FUZZ_CHECK((e->axis == 0u) || (e->axis == 1u) || (e->axis == WXA_AXIS_NONE));
+    if (st != WXA_OK) {
+        FUZZ_CHECK((e->field >= WXA_FIELD_T_S) && (e->field <= WXA_FIELD_OUT_VERTEX));
+        FUZZ_CHECK(((st == WXA_E_FORECAST_NONFINITE) != 0) ==
+                   ((e->field == WXA_FIELD_VELOCITY) || (e->field == WXA_FIELD_OUT_VERTEX)));
+    }
+    if ((e->field == WXA_FIELD_SCAN) || (e->field == WXA_FIELD_SCAN_CELL) || (e->field == WXA_FIELD_SCAN_VERTEX)) {
+        FUZZ_CHECK((e->forecast == 1u) || (e->forecast == 2u));
+    }
+    if ((e->field == WXA_FIELD_SCAN_CELL) || (e->field == WXA_FIELD_SCAN_VERTEX)) {
+        const wxa_weather_t *w = &g_scan[(e->forecast == 2u) ? 1u : 0u];
+        FUZZ_CHECK(e->cell_index < w->n_cells);
+        if ((e->field == WXA_FIELD_SCAN_VERTEX) && (e->cell_index < WXA_MAX_CELLS) && (e->vertex < WXA_MAX_VERTICES)) {
+            const wxa_cell_t *cp = &w->cells[e->cell_index];
+            FUZZ_CHECK(e->axis != WXA_AXIS_NONE);
+            FUZZ_CHECK(!isfinite((e->axis == 0u) ? cp->x[e->vertex] : cp->y[e->vertex]));
+        }
+    }
+    if ((e->field == WXA_FIELD_VELOCITY) || (e->field == WXA_FIELD_OUT_VERTEX)) {
+        FUZZ_CHECK(e->cell_index < g_scan[1].n_cells);
+        FUZZ_CHECK(!isfinite(e->value));
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
@@ -170,6 +201,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     wxa_forecast_params_t fp_copy;
     wxa_status_t st;
     wxa_status_t st2;
+    wxa_error_t err_copy;
     uint8_t nb;
     wxa_fuzz_inputs++;
     wxa_fuzz_first_status = -1;
@@ -183,9 +215,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     rd_scan(&r, &g_scan[1]);
     memcpy(g_copy, g_scan, sizeof g_scan);
     fp_copy = fp;
-    FUZZ_CHECK(wxa_forecast(NULL, &g_scan[1], &fp, g_out) == WXA_E_NULL_POINTER);
-    FUZZ_CHECK(wxa_forecast(&g_scan[0], &g_scan[1], &fp, NULL) == WXA_E_NULL_POINTER);
-    st = wxa_forecast(&g_scan[0], &g_scan[1], &fp, g_out);
+    FUZZ_CHECK(wxa_forecast(NULL, &g_scan[1], &fp, g_out, &g_err) == WXA_E_NULL_POINTER);
+    FUZZ_CHECK(wxa_forecast(&g_scan[0], &g_scan[1], &fp, NULL, &g_err) == WXA_E_NULL_POINTER);
+    FUZZ_CHECK(wxa_forecast(&g_scan[0], &g_scan[1], &fp, g_out, NULL) == WXA_E_NULL_POINTER);
+    st = wxa_forecast(&g_scan[0], &g_scan[1], &fp, g_out, &g_err);
+    check_located(st);
     FUZZ_CHECK((st >= 0) && (st < WXA_STATUS_COUNT));
     FUZZ_CHECK(memcmp(g_copy, g_scan, sizeof g_scan) == 0);
     FUZZ_CHECK(memcmp(&fp_copy, &fp, sizeof fp) == 0);
@@ -197,7 +231,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         check_ok(&fp);
         memcpy(g_out2, g_out, sizeof g_out);
     }
-    st2 = wxa_forecast(&g_scan[0], &g_scan[1], &fp, g_out);
+    err_copy = g_err;
+    st2 = wxa_forecast(&g_scan[0], &g_scan[1], &fp, g_out, &g_err);
+    FUZZ_CHECK(memcmp(&err_copy, &g_err, sizeof g_err) == 0);
     FUZZ_CHECK(st2 == st);
     if (st == WXA_OK) {
         FUZZ_CHECK(memcmp(g_out2, g_out, sizeof g_out) == 0);

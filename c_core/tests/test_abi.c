@@ -25,6 +25,7 @@ int main(void)
 {
     wxa_params_t prm;
     wxa_forecast_params_t fp;
+    wxa_error_t fe;
     wxa_point_t a = {9.0, 47.0};
     wxa_point_t b = {10.0, 48.0};
     wxa_point_t c;
@@ -36,7 +37,9 @@ int main(void)
     CHECK(wxa_params_default(&prm) == WXA_E_ABI_MISMATCH);
     CHECK(wxa_plan(&pb, &ws, &res) == WXA_E_ABI_MISMATCH);
     CHECK(res.status == 0x5A5A5A5A);                     /* untouched: not even the status is written */
-    CHECK(wxa_forecast(&scans[0], &scans[1], &fp, out) == WXA_E_ABI_MISMATCH);
+    memset(&fe, 0x5A, sizeof fe);
+    CHECK(wxa_forecast(&scans[0], &scans[1], &fp, out, &fe) == WXA_E_ABI_MISMATCH);
+    CHECK(fe.field == 0x5A5A5A5Au);                      /* untouched */
     CHECK(wxa_project(&a, &b, &a, &c) == WXA_E_ABI_MISMATCH);
     CHECK(wxa_unproject(&a, &b, &a, &c) == WXA_E_ABI_MISMATCH);
     CHECK(strcmp(wxa_status_name(WXA_E_ABI_MISMATCH), "abi_mismatch") == 0);

@@ -357,6 +357,7 @@ static void test_located_errors(void)
 /* WXA-REQ-031: finite inputs whose forecast overflows give a status, never inf/NaN with ok. */
 static wxa_weather_t fc_scans[2];
 static wxa_weather_t fc_out[WXA_MAX_FORECASTS];
+static wxa_error_t fc_err;
 static wxa_status_t forecast_case(double t_s, double dt_s, double lead_s, double gate_mps)
 {
     wxa_forecast_params_t fp;
@@ -376,7 +377,39 @@ static wxa_status_t forecast_case(double t_s, double dt_s, double lead_s, double
     fp.lead_s = lead_s;
     fp.gate_mps = gate_mps;
     fp.n = WXA_MAX_FORECASTS;
-    return wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out);
+    return wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err);
+}
+
+/* WXA-REQ-030, WXA-REQ-032: every bad forecast input is located (field, scan, cell, vertex, axis, limits);
+ * an ok call and a NULL-pointer call leave err at "no location". */
+static void test_forecast_errors_located(void)
+{
+    wxa_forecast_params_t fp = {120.0, 100.0, 0.0, 40.0, 1u};
+    CHECK(forecast_case(0.0, 100.0, 0.0, 40.0) == WXA_E_PARAM_RANGE && fc_err.field == WXA_FIELD_T_S);
+    CHECK(forecast_case(0.0, NAN, 0.0, 40.0) == WXA_E_PARAM_RANGE && fc_err.field == WXA_FIELD_T_S);  /* T_s first */
+    CHECK(forecast_case(120.0, INFINITY, 0.0, 40.0) == WXA_E_NONFINITE && fc_err.field == WXA_FIELD_DT_S);
+    CHECK(forecast_case(120.0, 100.0, -150.0, 40.0) == WXA_E_PARAM_RANGE && fc_err.field == WXA_FIELD_LEAD_S &&
+          fc_err.value == -150.0 && fc_err.lo == -100.0);
+    CHECK(forecast_case(120.0, 100.0, 0.0, NAN) == WXA_E_NONFINITE && fc_err.field == WXA_FIELD_GATE_MPS);
+    CHECK(forecast_case(120.0, 100.0, 0.0, -1.0) == WXA_E_PARAM_RANGE && fc_err.field == WXA_FIELD_GATE_MPS);
+    CHECK(forecast_case(120.0, 100.0, 0.0, 40.0) == WXA_OK && fc_err.field == WXA_FIELD_NONE &&
+          fc_err.axis == WXA_AXIS_NONE);
+    fc_scans[1].cells[0].y[2] = NAN;
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err) == WXA_E_NONFINITE);
+    CHECK(fc_err.field == WXA_FIELD_SCAN_VERTEX && fc_err.forecast == 2u && fc_err.cell_index == 0u &&
+          fc_err.vertex == 2u && fc_err.axis == 1u);
+    fc_scans[0].cells[0].n_vertices = WXA_MAX_VERTICES + 1u;
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err) == WXA_E_TOO_MANY_VERTICES);
+    CHECK(fc_err.field == WXA_FIELD_SCAN_CELL && fc_err.forecast == 1u && fc_err.value == (double)(WXA_MAX_VERTICES + 1u) &&
+          fc_err.hi == (double)WXA_MAX_VERTICES && fc_err.axis == WXA_AXIS_NONE);
+    fc_scans[0].n_cells = WXA_MAX_CELLS + 1u;
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err) == WXA_E_TOO_MANY_CELLS);
+    CHECK(fc_err.field == WXA_FIELD_SCAN && fc_err.forecast == 1u && fc_err.hi == (double)WXA_MAX_CELLS);
+    fp.n = 0u;
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err) == WXA_E_PARAM_RANGE);
+    CHECK(fc_err.field == WXA_FIELD_FORECAST_N && fc_err.value == 0.0 && fc_err.hi == (double)WXA_MAX_FORECASTS);
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, NULL, &fc_err) == WXA_E_NULL_POINTER && fc_err.field == WXA_FIELD_NONE);
+    CHECK(wxa_forecast(&fc_scans[0], &fc_scans[1], &fp, fc_out, NULL) == WXA_E_NULL_POINTER);
 }
 
 static void test_forecast_outputs_finite(void)
@@ -387,6 +420,11 @@ static void test_forecast_outputs_finite(void)
     CHECK(forecast_case(sub, 100.0, 0.0, INFINITY) == WXA_E_FORECAST_NONFINITE);
     CHECK(forecast_case(sub, 100.0, -100.0, INFINITY) == WXA_E_FORECAST_NONFINITE);
     CHECK(forecast_case(120.0, 1e308, 0.0, 40.0) == WXA_E_FORECAST_NONFINITE);
+    /* WXA-REQ-032: the moved vertex 0 of cell 0 in out[0] overflows first (x: vx > 0) */
+    CHECK(fc_err.field == WXA_FIELD_OUT_VERTEX && fc_err.forecast == 0u && fc_err.cell_index == 0u &&
+          fc_err.vertex == 0u && fc_err.axis == 0u && isinf(fc_err.value));
+    CHECK(forecast_case(sub, 100.0, 0.0, INFINITY) == WXA_E_FORECAST_NONFINITE);
+    CHECK(fc_err.field == WXA_FIELD_VELOCITY && fc_err.cell_index == 0u && fc_err.axis == 0u);
     CHECK(strcmp(wxa_status_name(WXA_E_FORECAST_NONFINITE), "forecast_nonfinite") == 0);
 }
 
@@ -412,11 +450,12 @@ static void test_abi_mismatch(void)
     fp.lead_s = 0.0;
     fp.gate_mps = 40.0;
     fp.n = 1u;
-    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg ^ 1u, sizeof(wxa_weather_t), sizeof fp) == WXA_E_ABI_MISMATCH);
-    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t) - 8u, sizeof fp) == WXA_E_ABI_MISMATCH);
-    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t), sizeof fp + 8u) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err, dg ^ 1u, sizeof(wxa_weather_t), sizeof fp, sizeof fc_err) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err, dg, sizeof(wxa_weather_t) - 8u, sizeof fp, sizeof fc_err) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err, dg, sizeof(wxa_weather_t), sizeof fp + 8u, sizeof fc_err) == WXA_E_ABI_MISMATCH);
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err, dg, sizeof(wxa_weather_t), sizeof fp, sizeof fc_err - 8u) == WXA_E_ABI_MISMATCH);
     CHECK(fc_out[0].n_cells == 0x5A5A5A5Au);
-    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, dg, sizeof(wxa_weather_t), sizeof fp) == WXA_OK &&
+    CHECK(wxa_forecast_abi(&fc_scans[0], &fc_scans[1], &fp, fc_out, &fc_err, dg, sizeof(wxa_weather_t), sizeof fp, sizeof fc_err) == WXA_OK &&
           fc_out[0].n_cells == 1u);
     CHECK(wxa_project_abi(&s, &t, &s, &o, dg ^ 1u, sizeof o) == WXA_E_ABI_MISMATCH);
     CHECK(wxa_project_abi(&s, &t, &s, &o, dg, sizeof o / 2u) == WXA_E_ABI_MISMATCH);
@@ -437,6 +476,7 @@ int main(void)
     test_status_names();
     test_garbage_never_crashes();
     test_forecast_outputs_finite();
+    test_forecast_errors_located();
     test_located_errors();
     test_project();
     test_abi_mismatch();

@@ -62,10 +62,13 @@ class WxaError(ValueError):
 # Fields an input error is located at (WXA-REQ-032): the C core's wxa_error_t.field, index =
 # WXA_FIELD_* code. The parameter names are those of PARAM_RANGES, then the three integer ones
 # (tests/core/test_errors_located.py checks the list against spec.core.params).
+# The last ten are wxa_forecast's (its arguments T_s, dT_s, lead_s, gate_mps, n; scan k = 1, 2 and
+# its cells and vertices; the velocity of a scan-2 cell; vertex i of cell c of output set k).
 FIELD_NAMES: tuple[str, ...] = (
     "none", "source", "target", "active", "previous", "forecasts", "forecast_set", "cell", "vertex", "frame",
     "d_corr_m", "zeta_c", "zeta_t", "w_obstacle", "epsilon", "a_wmin_m2", "speed_mps",
     "n_intent", "obstacle_test", "radar_rule",
+    "t_s", "dt_s", "lead_s", "gate_mps", "forecast_n", "scan", "scan_cell", "scan_vertex", "velocity", "out_vertex",
 )
 FIELD_CODE: dict[str, int] = {name: i for i, name in enumerate(FIELD_NAMES)}
 AXIS_NONE = 2
@@ -85,4 +88,18 @@ def field_text(field: str, k: int = 0, c: int = 0, i: int = 0, axis: int = AXIS_
         return f"forecasts[{k}][{c}].vertex[{i}]{ax}"
     if field == "radar_rule":
         return "params.radar_rule"
-    return f"{field}{ax}"
+    return _FORECAST_TEXT[field](k, c, i, ax) if field in _FORECAST_TEXT else f"{field}{ax}"
+
+
+# wxa_forecast's fields, named as spec.core.forecast.forecast's arguments (k: the scan, 1 or 2, of
+# the scan fields; the output set, 0-based, of out_vertex).
+_FORECAST_TEXT = {
+    "t_s": lambda k, c, i, ax: "T_s",
+    "dt_s": lambda k, c, i, ax: "dT_s",
+    "forecast_n": lambda k, c, i, ax: "n",
+    "scan": lambda k, c, i, ax: f"scan{k}",
+    "scan_cell": lambda k, c, i, ax: f"scan{k}[{c}]",
+    "scan_vertex": lambda k, c, i, ax: f"scan{k}[{c}].vertex[{i}]{ax}",
+    "velocity": lambda k, c, i, ax: f"scan2[{c}].velocity{ax}",
+    "out_vertex": lambda k, c, i, ax: f"out[{k}][{c}].vertex[{i}]{ax}",
+}

@@ -39,19 +39,25 @@ Rules, in the order they are applied:
    forecast N_t holds the cells in scan-2 order, each with scan 2's vertices in
    their order.
 
-Input checks (ValueError naming the argument; in C, status codes), in this
-order: T_s and dT_s finite and > 0; lead_s finite and lead_s + dT_s >= 0;
-gate_mps > 0 (not NaN; +inf disables the gate); n an integer in 1..3; every
-cell of scan 1, then of scan 2, a (k, 2) array with k >= 3 and finite vertices.
-Convexity is not required: the rules hold for any ring.
+Input checks (WxaError, a ValueError, with the status code and the field; in
+C, the same status and wxa_error_t), in this order, each argument checked in
+full before the next: T_s finite and > 0; dT_s finite and > 0; lead_s finite
+and lead_s + dT_s >= 0; gate_mps not NaN and > 0 (+inf disables the gate); n
+an integer in 1..3 (the spec's max_forecasts when a spec is given); then scan
+1, then scan 2: at most max_cells cells (with a spec), then cell by cell: at
+most max_vertices vertices (with a spec), at least 3, every coordinate finite
+(vertex by vertex, x before y). Convexity is not required: the rules hold for
+any ring.
 
 Output check (DESIGN: every forecast output is finite): finite inputs can
 still overflow (a subnormal T_s with the gate off gives an infinite velocity,
 and h = 0 times it, at lead_s = -dT_s, is NaN; a huge dT_s moves a vertex to
 infinity). Every velocity component and every moved vertex is checked, cell
 by cell in scan-2 order, velocity first, then forecast by forecast, vertex by
-vertex: the first non-finite value raises ValueError naming it (in C,
-status forecast_nonfinite, and the output is not to be used).
+vertex, x before y: the first non-finite value raises WxaError
+forecast_nonfinite naming it (`scan2[c].velocity[axis]` or
+`out[k][c].vertex[i][axis]`, k = N_t - 1; in C the same status and location,
+and the output is not to be used).
 """
 
 from __future__ import annotations
@@ -59,9 +65,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from typing import NoReturn
+
 import numpy as np
 
 from spec.core.constants import GATE_MPS
+from spec.core.errors import AXIS_NONE, WxaError, field_text
+from spec.core.params import PlannerSpec
 
 MAX_FORECASTS = 3
 
@@ -123,46 +133,110 @@ def velocities(scan1: Sequence[np.ndarray], scan2: Sequence[np.ndarray], T_s: fl
     return out
 
 
-def _finite_or_raise(i: int, what: str, *values: float) -> None:
-    if not all(math.isfinite(v) for v in values):
-        raise ValueError(f"scan2[{i}]: {what} is not finite (overflow), got {values!r}")
+def forecast_detail(code: str, field: str, value: object, lo: float = 0.0, hi: float = 0.0) -> str:
+    """The message of a located forecast error (both engines word it here): `value` is the
+    offending argument as the caller gave it, or the count or coordinate; [lo, hi] the limits."""
+    if code == "bad_argument":
+        return f"must be a real number, got {value!r}" if field != "scan_cell" else f"must be a (k, 2) array, got {value!r}"
+    if field == "gate_mps":
+        what = "not be NaN" if code == "nonfinite" else "be > 0"
+        return f"must {what} (math.inf disables the gate), got {value!r}"
+    if field in ("velocity", "out_vertex"):
+        return f"is not finite (overflow), got {value!r}"
+    if code == "nonfinite":
+        return f"must be finite, got {value!r}"
+    if field == "lead_s":
+        return f"must be >= -dT_s = {lo!r} (every horizon >= 0), got {value!r}"
+    if field == "forecast_n":
+        return f"must be an integer in 1..{int(hi)}, got {value!r}"
+    if code == "too_many_cells":
+        return f"{value} cells, allowed {int(hi)}"
+    if code == "too_many_vertices":
+        return f"{value} vertices, allowed {int(hi)} (a closing vertex counts)"
+    if code == "cell_degenerate":
+        return f"{value} vertices, at least 3 needed"
+    return f"must be > 0, got {value!r}"
 
 
-def _check(T_s: float, dT_s: float, n: int, lead_s: float, gate_mps: float,
-           scans: tuple[Sequence[np.ndarray], Sequence[np.ndarray]]) -> None:
-    for name, v in (("T_s", T_s), ("dT_s", dT_s)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0.0):
-            raise ValueError(f"{name}: must be a finite number > 0, got {v!r}")
-    if not (isinstance(lead_s, (int, float)) and math.isfinite(lead_s) and lead_s + dT_s >= 0.0):
-        raise ValueError(f"lead_s: must be a finite number >= -dT_s (every horizon >= 0), got {lead_s!r}")
-    if not (isinstance(gate_mps, (int, float)) and not math.isnan(gate_mps) and gate_mps > 0.0):
-        raise ValueError(f"gate_mps: must be > 0 (math.inf disables the gate), got {gate_mps!r}")
-    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_FORECASTS:
-        raise ValueError(f"n: must be an integer in 1..{MAX_FORECASTS}, got {n!r}")
-    for s, scan in enumerate(scans, start=1):
-        for i, ring in enumerate(scan):
-            a = np.asarray(ring)
-            if a.ndim != 2 or a.shape[1] != 2 or a.shape[0] < 3:
-                raise ValueError(f"scan{s}[{i}]: must be a (k, 2) array with k >= 3, got shape {a.shape}")
-            if not np.all(np.isfinite(a)):
-                raise ValueError(f"scan{s}[{i}]: vertices must be finite")
+def _fail(code: str, field: str, value: object, k: int = 0, c: int = 0, i: int = 0, axis: int = AXIS_NONE,
+          lo: float = 0.0, hi: float = 0.0) -> NoReturn:
+    raise WxaError(code, field_text(field, k, c, i, axis), forecast_detail(code, field, value, lo, hi))
+
+
+def _real(v: object) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def check_arguments(T_s: float, dT_s: float, n: int, lead_s: float, gate_mps: float, max_forecasts: int) -> None:
+    """Rule checks of the scalar arguments, field by field in the order T_s, dT_s, lead_s,
+    gate_mps, n; each: a real number, then finite, then in range (WxaError naming it)."""
+    for field, v in (("t_s", T_s), ("dt_s", dT_s), ("lead_s", lead_s), ("gate_mps", gate_mps)):
+        if not _real(v):
+            _fail("bad_argument", field, v)
+        if math.isnan(v) or (field != "gate_mps" and math.isinf(v)):
+            _fail("nonfinite", field, v)
+        if field in ("t_s", "dt_s", "gate_mps") and not v > 0.0:
+            _fail("param_range", field, v)
+        if field == "lead_s" and v + dT_s < 0.0:
+            _fail("param_range", field, v, lo=-float(dT_s))
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= max_forecasts:
+        _fail("param_range", "forecast_n", n, lo=1.0, hi=float(max_forecasts))
+
+
+def as_scan(s: int, scan: Sequence[object]) -> list[np.ndarray]:
+    """Scan `s` (1 or 2) as float64 (k, 2) rings; another shape raises WxaError("bad_argument")."""
+    out = []
+    for c, ring in enumerate(scan):
+        a = np.asarray(ring, dtype=np.float64)
+        if a.ndim != 2 or a.shape[1] != 2:
+            raise WxaError("bad_argument", field_text("scan_cell", s, c), forecast_detail("bad_argument", "scan_cell", a.shape))
+        out.append(a)
+    return out
+
+
+def check_scan(s: int, rings: Sequence[np.ndarray], max_cells: int | None, max_vertices: int | None) -> None:
+    """Scan `s`: at most max_cells cells, then cell by cell: at most max_vertices vertices, at least
+    3, every coordinate finite (vertex by vertex, x before y); None: no capacity limit."""
+    if max_cells is not None and len(rings) > max_cells:
+        _fail("too_many_cells", "scan", len(rings), k=s, hi=float(max_cells))
+    for c, a in enumerate(rings):
+        k = a.shape[0]
+        if max_vertices is not None and k > max_vertices:
+            _fail("too_many_vertices", "scan_cell", k, k=s, c=c, hi=float(max_vertices))
+        if k < 3:
+            _fail("cell_degenerate", "scan_cell", k, k=s, c=c, lo=3.0)
+        bad = np.flatnonzero(~np.isfinite(a))        # row-major: vertex i, then axis
+        if bad.size:
+            i, axis = divmod(int(bad[0]), 2)
+            _fail("nonfinite", "scan_vertex", float(a[i, axis]), k=s, c=c, i=i, axis=axis)
+
+
+def _finite_or_raise(field: str, k: int, c: int, i: int, x: float, y: float) -> None:
+    for axis, v in enumerate((x, y)):
+        if not math.isfinite(v):
+            _fail("forecast_nonfinite", field, v, k=k, c=c, i=i, axis=axis)
 
 
 def forecast(scan1: Sequence[np.ndarray], scan2: Sequence[np.ndarray], T_s: float, dT_s: float,
-             n: int = 3, lead_s: float = 0.0, gate_mps: float = GATE_MPS) -> list[list[np.ndarray]]:
-    """Forecasts for t2 + lead_s + N_t*dT_s, N_t = 1..n, from scans at t2 - T_s and t2."""
-    _check(T_s, dT_s, n, lead_s, gate_mps, (scan1, scan2))
-    rings2 = [np.asarray(r, dtype=np.float64) for r in scan2]
-    vel = velocities([np.asarray(r, dtype=np.float64) for r in scan1], rings2, float(T_s), float(gate_mps))
+             n: int = 3, lead_s: float = 0.0, gate_mps: float = GATE_MPS,
+             spec: PlannerSpec | None = None) -> list[list[np.ndarray]]:
+    """Forecasts for t2 + lead_s + N_t*dT_s, N_t = 1..n, from scans at t2 - T_s and t2.
+    `spec`: the capacity of a generated core (its max_forecasts, max_cells, max_vertices), so that
+    this refuses what that core refuses; None: n up to 3 and any number of cells and vertices."""
+    check_arguments(T_s, dT_s, n, lead_s, gate_mps, MAX_FORECASTS if spec is None else spec.max_forecasts)
+    rings1, rings2 = as_scan(1, scan1), as_scan(2, scan2)
+    for s, rings in ((1, rings1), (2, rings2)):
+        check_scan(s, rings, None if spec is None else spec.max_cells, None if spec is None else spec.max_vertices)
+    vel = velocities(rings1, rings2, float(T_s), float(gate_mps))
     out: list[list[np.ndarray]] = [[] for _ in range(n)]
     for c, (ring, (vx, vy)) in enumerate(zip(rings2, vel)):
-        _finite_or_raise(c, "velocity", vx, vy)
+        _finite_or_raise("velocity", 0, c, 0, vx, vy)
         for nt in range(1, n + 1):
             h = float(lead_s) + float(nt) * float(dT_s)
             moved = np.empty_like(ring)
             for i in range(ring.shape[0]):
                 moved[i, 0] = float(ring[i, 0]) + h * vx
                 moved[i, 1] = float(ring[i, 1]) + h * vy
-                _finite_or_raise(c, f"forecast {nt} vertex {i}", float(moved[i, 0]), float(moved[i, 1]))
+                _finite_or_raise("out_vertex", nt - 1, c, i, float(moved[i, 0]), float(moved[i, 1]))
             out[nt - 1].append(moved)
     return out

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 import pywrap
-from spec.core.errors import STATUS_CODE
+from spec.core.errors import FIELD_CODE, STATUS_CODE
 from spec.core.params import SPECS
 
 MISMATCH = STATUS_CODE["abi_mismatch"]
@@ -29,7 +29,15 @@ def test_wrong_digest_or_size_answers_abi_mismatch_and_writes_nothing(spec):
     assert lib.wxa_problem_init_abi(pb, digest, sizes[0] + 1) == MISMATCH
     w = ffi.new("wxa_weather_t[5]")
     fp = ffi.new("wxa_forecast_params_t *")
-    assert lib.wxa_forecast_abi(w, w + 1, fp, w + 2, digest, ffi.sizeof("wxa_weather_t") - 8,
-                                ffi.sizeof("wxa_forecast_params_t")) == MISMATCH
+    err = ffi.new("wxa_error_t *")
+    err.field = 77
+    fsizes = (ffi.sizeof("wxa_weather_t"), ffi.sizeof("wxa_forecast_params_t"), ffi.sizeof("wxa_error_t"))
+    for bad in range(3):
+        sz = [v - 8 if i == bad else v for i, v in enumerate(fsizes)]
+        assert lib.wxa_forecast_abi(w, w + 1, fp, w + 2, err, digest, *sz) == MISMATCH
+    assert lib.wxa_forecast_abi(w, w + 1, fp, w + 2, err, digest ^ 1, *fsizes) == MISMATCH
+    assert err.field == 77                       # untouched
+    assert lib.wxa_forecast_abi(w, w + 1, fp, w + 2, err, digest, *fsizes) == STATUS_CODE["param_range"]   # runs: t_s = 0
+    assert err.field == FIELD_CODE["t_s"]
     assert lib.wxa_problem_init_abi(pb, digest, sizes[0]) == 0
     assert lib.wxa_plan_abi(pb, ws, res, digest, *sizes) == STATUS_CODE["forecast_count"]   # checked: runs

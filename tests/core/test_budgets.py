@@ -43,6 +43,7 @@ def test_header_states_the_stack_and_expansion_bounds(spec):
 @pytest.mark.req("WXA-REQ-032")
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_field_codes_are_one_list_for_both_engines(spec):
-    assert FIELD_NAMES[10:] == (*PARAM_RANGES, "n_intent", "obstacle_test", "radar_rule")
+    assert FIELD_NAMES[10:20] == (*PARAM_RANGES, "n_intent", "obstacle_test", "radar_rule")
+    assert FIELD_NAMES[20:25] == ("t_s", "dt_s", "lead_s", "gate_mps", "forecast_n")   # wxa_forecast_params_t's
     m = _macros(spec)
     assert [m[f"WXA_FIELD_{f.upper()}"] for f in FIELD_NAMES] == list(range(len(FIELD_NAMES)))

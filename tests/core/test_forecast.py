@@ -12,7 +12,9 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
 import spec.core.forecast as fc
+from spec.core.errors import WxaError
 from spec.core.forecast import centroid, forecast, match, velocities
+from spec.core.params import SPECS
 from tests.support.strategies import convex_cells
 from spec.sim.weather import circle_ring
 
@@ -123,12 +125,18 @@ def test_bad_arguments_name_the_field(kw: dict, field: str) -> None:
 
 def test_bad_cells_name_the_scan() -> None:
     a = circle_ring(0.0, 0.0, 5000.0, 8)
-    with pytest.raises(ValueError, match=r"^scan2\[1\]:"):
+    with pytest.raises(WxaError, match=r"^scan2\[1\]: 2 vertices, at least 3 needed$") as info:
         forecast([a], [a, a[:2]], 60.0, 225.0)
+    assert info.value.code == "cell_degenerate"
     bad = a.copy()
-    bad[3, 0] = math.inf
-    with pytest.raises(ValueError, match=r"^scan1\[0\]:"):
+    bad[3, 1] = math.inf
+    with pytest.raises(WxaError, match=r"^scan1\[0\]\.vertex\[3\]\[1\]: must be finite, got inf$") as info:
         forecast([bad], [a], 60.0, 225.0)
+    assert info.value.code == "nonfinite"
+    small = SPECS["small"]
+    with pytest.raises(WxaError, match=rf"^scan2: 9 cells, allowed {small.max_cells}$"):
+        forecast([a], [a] * 9, 60.0, 225.0, spec=small)
+    assert len(forecast([a], [a] * 9, 60.0, 225.0)[0]) == 9          # no spec: no capacity limit
 
 
 def test_the_spec_uses_plain_float_arithmetic() -> None:
@@ -142,14 +150,14 @@ def test_the_spec_uses_plain_float_arithmetic() -> None:
 
 @pytest.mark.req("WXA-REQ-031")
 @pytest.mark.parametrize("T, dT, lead, gate, what", [
-    (5e-324, 225.0, 0.0, math.inf, "velocity"),             # subnormal T, gate off: v = inf
-    (5e-324, 225.0, -225.0, math.inf, "velocity"),          # lead = -dT: h = 0, 0 * inf = NaN
-    (60.0, 1e308, 0.0, 40.0, "forecast 1 vertex 0"),        # finite v, huge horizon: the vertex overflows
+    (5e-324, 225.0, 0.0, math.inf, r"scan2\[0\]\.velocity\[0\]"),      # subnormal T, gate off: v = inf
+    (5e-324, 225.0, -225.0, math.inf, r"scan2\[0\]\.velocity\[0\]"),   # lead = -dT: h = 0, 0 * inf = NaN
+    (60.0, 1e308, 0.0, 40.0, r"out\[0\]\[0\]\.vertex\[0\]\[0\]"),   # finite v, huge horizon: the vertex overflows
 ])
 def test_overflowing_outputs_are_refused(T: float, dT: float, lead: float, gate: float, what: str) -> None:
     a = circle_ring(0.0, 0.0, 5000.0, 8)
     b = a + np.array([600.0, 0.0])
-    with pytest.raises(ValueError, match=rf"^scan2\[0\]: {what} is not finite"):
+    with pytest.raises(WxaError, match=rf"^{what}: is not finite \(overflow\)"):
         forecast([a], [b], T, dT, lead_s=lead, gate_mps=gate)
 
 

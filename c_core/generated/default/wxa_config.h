@@ -1,4 +1,4 @@
-/* generated from spec 7654af80d9b1597f by codegen 1.0.0+2bef547e — do not edit */
+/* generated from spec 445bb3c0be5749d2 by codegen 1.0.0+e44e3557 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "7654af80d9b1597f"
+#define WXA_SPEC_DIGEST "445bb3c0be5749d2"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */

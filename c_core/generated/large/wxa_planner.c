@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+2bef547e — do not edit */
+/* generated from spec 2d834379a9718d5f by codegen 1.0.0+e44e3557 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -99,14 +99,34 @@ static wxa_status_t check_range_oc(double v, double lo, double hi)
     return st;
 }
 
+/* Implements: WXA-REQ-032 */
+static void clear_error(wxa_error_t *e)
+{
+    e->field = WXA_FIELD_NONE;
+    e->forecast = 0u;
+    e->cell_index = 0u;
+    e->vertex = 0u;
+    e->axis = WXA_AXIS_NONE;
+    e->value = 0.0;
+    e->lo = 0.0;
+    e->hi = 0.0;
+}
+
+/* Implements: WXA-REQ-032
+ * mirrors: spec.core.errors.field_text */
+static void locate_error(wxa_error_t *e, uint32_t field, double value, double lo, double hi)
+{
+    e->field = field;
+    e->value = value;
+    e->lo = lo;
+    e->hi = hi;
+}
+
 /* Implements: WXA-REQ-032
  * mirrors: spec.core.errors.field_text */
 static void locate(wxa_result_t *res, uint32_t field, double value, double lo, double hi)
 {
-    res->err.field = field;
-    res->err.value = value;
-    res->err.lo = lo;
-    res->err.hi = hi;
+    locate_error(&res->err, field, value, lo, hi);
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026, WXA-REQ-032
@@ -1291,14 +1311,7 @@ static void clear_result(wxa_result_t *res)
     res->status = WXA_OK;
     res->err_forecast = 0u;
     res->err_cell = 0u;
-    res->err.field = WXA_FIELD_NONE;
-    res->err.forecast = 0u;
-    res->err.cell_index = 0u;
-    res->err.vertex = 0u;
-    res->err.axis = WXA_AXIS_NONE;
-    res->err.value = 0.0;
-    res->err.lo = 0.0;
-    res->err.hi = 0.0;
+    clear_error(&res->err);
     res->n = 0u;
     res->spacing_m = 0.0;
     res->dt_s = 0.0;
@@ -1461,15 +1474,27 @@ static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
     }
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030
- * mirrors: spec.core.forecast._check */
-static wxa_status_t check_scan(const wxa_weather_t *w)
+/* Implements: WXA-REQ-032
+ * mirrors: spec.core.errors.field_text */
+static void locate_in(wxa_error_t *e, uint32_t k, uint32_t c, uint32_t i, uint32_t axis)
+{
+    e->forecast = k;
+    e->cell_index = c;
+    e->vertex = i;
+    e->axis = axis;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030, WXA-REQ-032
+ * mirrors: spec.core.forecast.check_scan */
+static wxa_status_t check_scan(const wxa_weather_t *w, uint32_t s, wxa_error_t *err)
 {
     wxa_status_t st = WXA_OK;
     uint32_t c;
     uint32_t i;
     if (w->n_cells > WXA_MAX_CELLS) {
         st = WXA_E_TOO_MANY_CELLS;
+        locate_error(err, WXA_FIELD_SCAN, (double)w->n_cells, 0.0, (double)WXA_MAX_CELLS);
+        locate_in(err, s, 0u, 0u, WXA_AXIS_NONE);
     }
     for (c = 0u; (c < cap(w->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
         const wxa_cell_t *cp = &w->cells[c];
@@ -1480,27 +1505,74 @@ static wxa_status_t check_scan(const wxa_weather_t *w)
         } else {
             for (i = 0u; (i < cap(cp->n_vertices, WXA_MAX_VERTICES)) && (st == WXA_OK); i++) {
                 if ((isfinite(cp->x[i]) == 0) || (isfinite(cp->y[i]) == 0)) {
+                    const uint32_t on_y = (isfinite(cp->x[i]) != 0) ? 1u : 0u;
                     st = WXA_E_NONFINITE;
+                    locate_error(err, WXA_FIELD_SCAN_VERTEX, (on_y != 0u) ? cp->y[i] : cp->x[i], 0.0, 0.0);
+                    locate_in(err, s, c, i, on_y);
                 }
             }
+        }
+        if ((st == WXA_E_TOO_MANY_VERTICES) || (st == WXA_E_CELL_DEGENERATE)) {
+            locate_error(err, WXA_FIELD_SCAN_CELL, (double)cp->n_vertices, 3.0, (double)WXA_MAX_VERTICES);
+            locate_in(err, s, c, 0u, WXA_AXIS_NONE);
         }
     }
     return st;
 }
 
-/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030
- * mirrors: spec.core.forecast._check */
-static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp)
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030, WXA-REQ-032
+ * mirrors: spec.core.forecast.check_arguments */
+static wxa_status_t check_positive(double v, uint32_t field, wxa_error_t *err)
 {
     wxa_status_t st = WXA_OK;
-    if ((isfinite(fp->t_s) == 0) || (isfinite(fp->dt_s) == 0) || (isfinite(fp->lead_s) == 0) || (isnan(fp->gate_mps) != 0)) {
+    if (isfinite(v) == 0) {
         st = WXA_E_NONFINITE;
-    } else if ((fp->t_s <= 0.0) || (fp->dt_s <= 0.0) || ((fp->lead_s + fp->dt_s) < 0.0) || (fp->gate_mps <= 0.0)) {
-        st = WXA_E_PARAM_RANGE;
-    } else if ((fp->n < 1u) || (fp->n > WXA_MAX_FORECASTS)) {
-        st = WXA_E_PARAM_RANGE;
+    } else if (v <= 0.0) {
+        st = WXA_E_PARAM_RANGE;     /* range (0, +inf) */
     } else {
         st = WXA_OK;
+    }
+    if (st != WXA_OK) {
+        locate_error(err, field, v, 0.0, HUGE_VAL);
+    }
+    return st;
+}
+
+/* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030, WXA-REQ-032
+ * mirrors: spec.core.forecast.check_arguments */
+static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp, wxa_error_t *err)
+{
+    wxa_status_t st = check_positive(fp->t_s, WXA_FIELD_T_S, err);
+    if (st == WXA_OK) {
+        st = check_positive(fp->dt_s, WXA_FIELD_DT_S, err);
+    }
+    if (st == WXA_OK) {
+        if (isfinite(fp->lead_s) == 0) {
+            st = WXA_E_NONFINITE;
+        } else if ((fp->lead_s + fp->dt_s) < 0.0) {
+            st = WXA_E_PARAM_RANGE;     /* range [-dT, +inf): every horizon >= 0 */
+        } else {
+            st = WXA_OK;
+        }
+        if (st != WXA_OK) {
+            locate_error(err, WXA_FIELD_LEAD_S, fp->lead_s, -fp->dt_s, HUGE_VAL);
+        }
+    }
+    if (st == WXA_OK) {
+        if (isnan(fp->gate_mps) != 0) {
+            st = WXA_E_NONFINITE;       /* +inf is allowed: no gate */
+        } else if (fp->gate_mps <= 0.0) {
+            st = WXA_E_PARAM_RANGE;
+        } else {
+            st = WXA_OK;
+        }
+        if (st != WXA_OK) {
+            locate_error(err, WXA_FIELD_GATE_MPS, fp->gate_mps, 0.0, HUGE_VAL);
+        }
+    }
+    if ((st == WXA_OK) && ((fp->n < 1u) || (fp->n > WXA_MAX_FORECASTS))) {
+        st = WXA_E_PARAM_RANGE;
+        locate_error(err, WXA_FIELD_FORECAST_N, (double)fp->n, 1.0, (double)WXA_MAX_FORECASTS);
     }
     return st;
 }
@@ -1543,17 +1615,29 @@ static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, doub
     }
 }
 
+/* Implements: WXA-REQ-031, WXA-REQ-032
+ * mirrors: spec.core.forecast._finite_or_raise */
+static wxa_status_t finite_or_locate(double x, double y, uint32_t field, uint32_t k, uint32_t c, uint32_t i, wxa_error_t *err)
+{
+    wxa_status_t st = WXA_OK;
+    if ((isfinite(x) == 0) || (isfinite(y) == 0)) {
+        const uint32_t on_y = (isfinite(x) != 0) ? 1u : 0u;
+        st = WXA_E_FORECAST_NONFINITE;
+        locate_error(err, field, (on_y != 0u) ? y : x, 0.0, 0.0);
+        locate_in(err, k, c, i, on_y);
+    }
+    return st;
+}
+
 /* Implements: WXA-REQ-029, WXA-REQ-031
- * mirrors: spec.core.forecast.forecast, spec.core.forecast._finite_or_raise */
-static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t *fp, double vx, double vy, wxa_weather_t *out, uint32_t c)
+ * mirrors: spec.core.forecast.forecast */
+static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t *fp, double vx, double vy,
+                            wxa_weather_t *out, uint32_t c, wxa_error_t *err)
 {
     const uint32_t nv = cap(cp->n_vertices, WXA_MAX_VERTICES);
-    wxa_status_t st = WXA_OK;
+    wxa_status_t st = finite_or_locate(vx, vy, WXA_FIELD_VELOCITY, 0u, c, 0u, err);
     uint32_t k;
     uint32_t i;
-    if ((isfinite(vx) == 0) || (isfinite(vy) == 0)) {
-        st = WXA_E_FORECAST_NONFINITE;
-    }
     for (k = 0u; (k < cap(fp->n, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const uint32_t nt = k + 1u;
         const double h = fp->lead_s + ((double)nt * fp->dt_s);
@@ -1562,27 +1646,29 @@ static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t 
         for (i = 0u; (i < nv) && (st == WXA_OK); i++) {
             dst->x[i] = cp->x[i] + (h * vx);
             dst->y[i] = cp->y[i] + (h * vy);
-            if ((isfinite(dst->x[i]) == 0) || (isfinite(dst->y[i]) == 0)) {
-                st = WXA_E_FORECAST_NONFINITE;
-            }
+            st = finite_or_locate(dst->x[i], dst->y[i], WXA_FIELD_OUT_VERTEX, k, c, i, err);
         }
     }
     return st;
 }
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
-/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030
+/* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030, WXA-REQ-032
  * mirrors: spec.core.forecast.forecast */
-wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params, wxa_weather_t *out)  /* wxa-deviation: DEV-004 (ABI macro name) */
+wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params,
+                          wxa_weather_t *out, wxa_error_t *err)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
-    if ((scan1 != NULL) && (scan2 != NULL) && (params != NULL) && (out != NULL)) {
-        st = check_forecast_params(params);
+    if (err != NULL) {
+        clear_error(err);
+    }
+    if ((scan1 != NULL) && (scan2 != NULL) && (params != NULL) && (out != NULL) && (err != NULL)) {
+        st = check_forecast_params(params, err);
         if (st == WXA_OK) {
-            st = check_scan(scan1);
+            st = check_scan(scan1, 1u, err);
         }
         if (st == WXA_OK) {
-            st = check_scan(scan2);
+            st = check_scan(scan2, 2u, err);
         }
         if (st == WXA_OK) {
             const double g = params->gate_mps * params->t_s;
@@ -1598,7 +1684,7 @@ wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2
                 double vx;
                 double vy;
                 cell_velocity(scan1, cp, params->t_s, g2, &vx, &vy);
-                st = move_cell(cp, params, vx, vy, out, c);
+                st = move_cell(cp, params, vx, vy, out, c, err);
             }
         }
     }
@@ -1751,12 +1837,13 @@ wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspa
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-035 */
 wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
-                              const wxa_forecast_params_t *params, wxa_weather_t *out,
-                              uint32_t digest, size_t size_weather, size_t size_params)
+                              const wxa_forecast_params_t *params, wxa_weather_t *out, wxa_error_t *err,
+                              uint32_t digest, size_t size_weather, size_t size_params, size_t size_error)
 {
     wxa_status_t st = WXA_E_ABI_MISMATCH;
-    if ((abi_ok(digest, size_weather, sizeof(wxa_weather_t)) != 0u) && (size_params == sizeof(wxa_forecast_params_t))) {
-        st = wxa_forecast(scan1, scan2, params, out);
+    if ((abi_ok(digest, size_weather, sizeof(wxa_weather_t)) != 0u) && (size_params == sizeof(wxa_forecast_params_t)) &&
+        (size_error == sizeof(wxa_error_t))) {
+        st = wxa_forecast(scan1, scan2, params, out, err);
     }
     return st;
 }

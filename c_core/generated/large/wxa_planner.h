@@ -1,4 +1,4 @@
-/* generated from spec cb51f15b403e83fc by codegen 1.0.0+2bef547e — do not edit */
+/* generated from spec 2d834379a9718d5f by codegen 1.0.0+e44e3557 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -149,17 +149,28 @@ typedef struct {
 #define WXA_FIELD_N_INTENT 17u
 #define WXA_FIELD_OBSTACLE_TEST 18u
 #define WXA_FIELD_RADAR_RULE 19u
+#define WXA_FIELD_T_S 20u
+#define WXA_FIELD_DT_S 21u
+#define WXA_FIELD_LEAD_S 22u
+#define WXA_FIELD_GATE_MPS 23u
+#define WXA_FIELD_FORECAST_N 24u
+#define WXA_FIELD_SCAN 25u
+#define WXA_FIELD_SCAN_CELL 26u
+#define WXA_FIELD_SCAN_VERTEX 27u
+#define WXA_FIELD_VELOCITY 28u
+#define WXA_FIELD_OUT_VERTEX 29u
 #define WXA_AXIS_NONE 2u  /* wxa_error_t.axis of a field that is not a coordinate */
 
 /** Where an input error lies (WXA-REQ-032); field == WXA_FIELD_NONE: no error, no location. */
 typedef struct {
     uint32_t field;                 /* WXA_FIELD_* */
-    uint32_t forecast;              /* k of forecasts[k], forecasts[k][c] and their vertices, else 0 */
-    uint32_t cell_index;            /* c of forecasts[k][c] and its vertices, else 0 */
-    uint32_t vertex;                /* i of WXA_FIELD_VERTEX, else 0 */
+    uint32_t forecast;              /* k of forecasts[k], forecasts[k][c] and their vertices; wxa_forecast():
+                                     * the scan (1, 2) of FIELD_SCAN*, k of out[k] (FIELD_OUT_VERTEX); else 0 */
+    uint32_t cell_index;            /* c of forecasts[k][c] (scan or out cell) and its vertices, else 0 */
+    uint32_t vertex;                /* i of WXA_FIELD_VERTEX, _SCAN_VERTEX, _OUT_VERTEX, else 0 */
     uint32_t axis;                  /* 0: x / longitude, 1: y / latitude, WXA_AXIS_NONE */
     double value;                   /* the offending value (a count as a double), else 0 */
-    double lo;                      /* the limits applied, [lo, hi] (see the status), else 0 */
+    double lo;                      /* the limits applied, [lo, hi] (see the status; hi = +inf: none), else 0 */
     double hi;
 } wxa_error_t;
 
@@ -283,9 +294,11 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
 
 /** Forecasts for t2 + lead + N_t dT, N_t = 1..n, from scans at t2 - T (scan1) and t2 (scan2).
  *  Scans and output in one planar frame (metres); out points to WXA_MAX_FORECASTS weather sets.
- *  Every output is finite: an overflow gives WXA_E_FORECAST_NONFINITE (out is then not to be used). */
+ *  Every output is finite: an overflow gives WXA_E_FORECAST_NONFINITE (out is then not to be used).
+ *  err (required) locates a bad input or output like wxa_result_t.err (WXA-REQ-032): the field
+ *  (WXA_FIELD_T_S ... _OUT_VERTEX), scan or output set, cell, vertex, axis, value, limits. */
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
-                          const wxa_forecast_params_t *params, wxa_weather_t *out);
+                          const wxa_forecast_params_t *params, wxa_weather_t *out, wxa_error_t *err);
 
 /** The planar frame wxa_plan uses for a geo leg source -> target (azimuthal equidistant at the leg's
  *  great-circle midpoint, metres; WXA-REQ-034): wxa_project maps a lon/lat point (degrees) into it,
@@ -306,14 +319,14 @@ const char *wxa_spec_digest(void);
  * A library built from another spec, or by a compiler with another layout, answers
  * WXA_E_ABI_MISMATCH and touches nothing, instead of writing past the caller's storage. Define
  * WXA_NO_ABI_CHECK before including this header to call the unchecked functions directly. */
-#define WXA_ABI_DIGEST 0xcb51f15bu  /* wxa-deviation: DEV-004 (ABI check macro) */
+#define WXA_ABI_DIGEST 0x2d834379u  /* wxa-deviation: DEV-004 (ABI check macro) */
 wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params);
 wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
 wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
                           uint32_t digest, size_t size_problem, size_t size_workspace, size_t size_result);
 wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
-                              const wxa_forecast_params_t *params, wxa_weather_t *out,
-                              uint32_t digest, size_t size_weather, size_t size_params);
+                              const wxa_forecast_params_t *params, wxa_weather_t *out, wxa_error_t *err,
+                              uint32_t digest, size_t size_weather, size_t size_params, size_t size_error);
 wxa_status_t wxa_project_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat,
                              wxa_point_t *xy, uint32_t digest, size_t size_point);
 wxa_status_t wxa_unproject_abi(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy,
@@ -322,7 +335,7 @@ wxa_status_t wxa_unproject_abi(const wxa_point_t *source, const wxa_point_t *tar
 #define wxa_params_default(p) wxa_params_default_abi((p), WXA_ABI_DIGEST, sizeof(wxa_params_t))  /* wxa-deviation: DEV-004 */
 #define wxa_problem_init(p) wxa_problem_init_abi((p), WXA_ABI_DIGEST, sizeof(wxa_problem_t))  /* wxa-deviation: DEV-004 */
 #define wxa_plan(p, w, r) wxa_plan_abi((p), (w), (r), WXA_ABI_DIGEST, sizeof(wxa_problem_t), sizeof(wxa_workspace_t), sizeof(wxa_result_t))  /* wxa-deviation: DEV-004 */
-#define wxa_forecast(s1, s2, fp, out) wxa_forecast_abi((s1), (s2), (fp), (out), WXA_ABI_DIGEST, sizeof(wxa_weather_t), sizeof(wxa_forecast_params_t))  /* wxa-deviation: DEV-004 */
+#define wxa_forecast(s1, s2, fp, out, err) wxa_forecast_abi((s1), (s2), (fp), (out), (err), WXA_ABI_DIGEST, sizeof(wxa_weather_t), sizeof(wxa_forecast_params_t), sizeof(wxa_error_t))  /* wxa-deviation: DEV-004 */
 #define wxa_project(s, t, p, o) wxa_project_abi((s), (t), (p), (o), WXA_ABI_DIGEST, sizeof(wxa_point_t))  /* wxa-deviation: DEV-004 */
 #define wxa_unproject(s, t, p, o) wxa_unproject_abi((s), (t), (p), (o), WXA_ABI_DIGEST, sizeof(wxa_point_t))  /* wxa-deviation: DEV-004 */
 #endif

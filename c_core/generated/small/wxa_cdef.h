@@ -1,4 +1,4 @@
-/* generated from spec 76e52fdca519d006 by codegen 1.0.0+2bef547e — do not edit */
+/* generated from spec d49e574721da7e5a by codegen 1.0.0+e44e3557 — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -97,12 +97,12 @@ wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target,
 wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
                           uint32_t digest, size_t size_problem, size_t size_workspace, size_t size_result);
 wxa_status_t wxa_forecast_abi(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
-                              const wxa_forecast_params_t *params, wxa_weather_t *out,
-                              uint32_t digest, size_t size_weather, size_t size_params);
+                              const wxa_forecast_params_t *params, wxa_weather_t *out, wxa_error_t *err,
+                              uint32_t digest, size_t size_weather, size_t size_params, size_t size_error);
 wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
 #define WXA_ABI_DIGEST ...
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result);
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2,
-                          const wxa_forecast_params_t *params, wxa_weather_t *out);
+                          const wxa_forecast_params_t *params, wxa_weather_t *out, wxa_error_t *err);
 const char *wxa_status_name(wxa_status_t status);
 const char *wxa_spec_digest(void);
