@@ -4,11 +4,14 @@
  *        against the generated headers of one spec: c_core/generated/small
  *        or c_core/generated/default). Not part of the product.
  *
- * EVA_CELLS (preprocessor, default WXA_MAX_CELLS): the most cells per weather
- * set the drivers build. The small spec's runs take every count; the default
- * spec's runs (64 cells x 40 vertices x 3 sets) take up to EVA_CELLS cells of
- * any vertex count, plus the count WXA_MAX_CELLS + 1 (too_many_cells), since
- * the unrolled cell loops would otherwise take hours.
+ * EVA_CELLS, EVA_VERTICES (preprocessor, default WXA_MAX_CELLS and
+ * WXA_MAX_VERTICES): the most cells per weather set and vertices per cell the
+ * drivers build. The small spec's runs take every count, the counts one over
+ * the spec's limits included (too_many_cells, too_many_vertices); the default
+ * spec's runs (64 cells x 40 vertices x 3 sets) take 0 .. EVA_CELLS cells of
+ * 0 .. EVA_VERTICES vertices, since the unrolled cell loops and the hull's
+ * sort of 40 abstract vertices would take days; the code they run is the
+ * default spec's, every array at its size.
  *
  * Each entry point (frama-c -eva -main <entry>) builds one problem whose
  * fields are abstract values over the stated ranges, then calls wxa_plan
@@ -51,6 +54,9 @@
 #ifndef EVA_CELLS
 #define EVA_CELLS WXA_MAX_CELLS
 #endif
+#ifndef EVA_VERTICES
+#define EVA_VERTICES WXA_MAX_VERTICES
+#endif
 
 static wxa_problem_t pb;
 static wxa_workspace_t ws;
@@ -66,14 +72,12 @@ static uint32_t any_count(uint32_t max)
     return Frama_C_unsigned_int_interval(0u, max + 1u);
 }
 
-/* 0 .. EVA_CELLS, or WXA_MAX_CELLS + 1 (one over the spec's limit) */
-static uint32_t any_cell_count(void)
+/* 0 .. max + 1 when most == max; else 0 .. most (no count over the limit: a count the
+ * validation refuses would still reach the capped loops of the later steps in Eva's
+ * non-relational state, which then run to max) */
+static uint32_t any_count_upto(uint32_t most, uint32_t max)
 {
-    uint32_t n = Frama_C_unsigned_int_interval(0u, EVA_CELLS + 1u);
-    if (n > EVA_CELLS) {
-        n = WXA_MAX_CELLS + 1u;
-    }
-    return n;
+    return Frama_C_unsigned_int_interval(0u, (most < max) ? most : (max + 1u));
 }
 
 static void any_params(wxa_params_t *p)
@@ -116,13 +120,13 @@ static void any_problem(uint32_t frame, double xlim, double ylim)
      * imprecise cell pointer would smear doubles over the count fields) */
     /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
-        pb.forecasts[k].n_cells = any_cell_count();
+        pb.forecasts[k].n_cells = any_count_upto(EVA_CELLS, WXA_MAX_CELLS);
         /*@ loop unroll EVA_CELLS; */
         for (c = 0u; c < EVA_CELLS; c++) {
             wxa_cell_t *cp = &pb.forecasts[k].cells[c];
-            cp->n_vertices = any_count(WXA_MAX_VERTICES);
-            /*@ loop unroll WXA_MAX_VERTICES; */
-            for (i = 0u; i < WXA_MAX_VERTICES; i++) {
+            cp->n_vertices = any_count_upto(EVA_VERTICES, WXA_MAX_VERTICES);
+            /*@ loop unroll EVA_VERTICES; */
+            for (i = 0u; i < EVA_VERTICES; i++) {
                 cp->x[i] = any_between(-xlim, xlim);
                 cp->y[i] = any_between(-ylim, ylim);
             }

@@ -9,10 +9,12 @@ diagnostic counts, compiler warnings included), and both still report every
 seeded defect of c_core/evidence/sa_canary.c (so a clean report cannot come
 from a tool that stopped looking).
 
-Frama-C Eva (sound abstract interpretation): the drivers of
-c_core/evidence/eva_main.c on the small spec, 0 alarms required while
-EVA_IN_GATE is True (it is: both drivers reach 0 alarms); set it False only
-with the reason in the commit, and the alarms are still reported.
+Frama-C Eva (sound abstract interpretation): the two drivers of
+c_core/evidence/eva_main.c on both shipped specs (small: every input count;
+default: up to EVA_CELLS_DEFAULT cells of up to EVA_VERTICES_DEFAULT vertices
+per weather set, see the driver), 0 alarms
+required while EVA_IN_GATE is True (it is: every run reaches 0 alarms); set it
+False only with the reason in the commit, and the alarms are still reported.
 """
 
 from __future__ import annotations
@@ -38,14 +40,23 @@ CLANG_CHECKERS = ",".join([
 GCC_LEVELS = ("-O0", "-O2")     # the analyzer sees different GIMPLE at each level; the canary needs both
 CANARY = ROOT / "c_core" / "evidence" / "sa_canary.c"
 EVA_DRIVER = ROOT / "c_core" / "evidence" / "eva_main.c"
-EVA_SPEC = "small"
-# (entry point, -eva-precision): see eva_main.c for the input ranges of each entry. Precision 3 is the
-# lowest at which the drivers' own loops stay precise; plevel 2000 keeps every cell vertex of the small
-# problem a separate location (576 doubles). The two runs go in parallel, each bounded by EVA_TIMEOUT_S.
-EVA_RUNS = (("eva_local_y", 3), ("eva_leg", 3))
+# (spec, entry point, -eva-precision, driver defines): see eva_main.c for the input ranges of each entry.
+# Precision 3 is the lowest at which the drivers' own loops stay precise; plevel 2000 keeps every cell
+# vertex of the problem a separate location. The default spec's drivers build up to EVA_CELLS_DEFAULT
+# cells of up to EVA_VERTICES_DEFAULT vertices per weather set (the counts over the limits are the small
+# runs'; the hull's sort of 40 abstract vertices takes minutes per cell, and 64 x 3 cells would take days). EVA_JOBS runs at a
+# time in this order, each bounded by EVA_TIMEOUT_S from its own start.
+EVA_CELLS_DEFAULT = 2
+EVA_VERTICES_DEFAULT = 12
+_EVA_DEFAULT_DEFINES = (f"-DEVA_CELLS={EVA_CELLS_DEFAULT}", f"-DEVA_VERTICES={EVA_VERTICES_DEFAULT}")
+# Longest first (measured with two runs at a time, 2026-12-15: default eva_leg 1539 s, small eva_local_y
+# 1534 s, small eva_leg 1122 s, default eva_local_y 1017 s): about 2700 s wall on 2 cores.
+EVA_RUNS = (("default", "eva_leg", 3, _EVA_DEFAULT_DEFINES), ("small", "eva_local_y", 3, ()),
+            ("small", "eva_leg", 3, ()), ("default", "eva_local_y", 3, _EVA_DEFAULT_DEFINES))
 EVA_OPTS = ["-eva-plevel", "2000"]
-EVA_TIMEOUT_S = 2400.0   # s per run: measured 1122 s and 1534 s at load average 3-5 on 2 cores (2026-12-15)
-EVA_IN_GATE = True      # 0 alarms on both drivers since 2026-12-15
+EVA_JOBS = 2             # the machine's cores: each run is single-threaded
+EVA_TIMEOUT_S = 2400.0   # s per run: small measured 1122 s and 1534 s at load average 3-5 on 2 cores (2026-12-15)
+EVA_IN_GATE = True      # 0 alarms on every run: small since 2026-12-15, default since 2026-12-15
 
 _DIAG = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):(?P<col>\d+): (?P<kind>warning|error): (?P<msg>.*)$")
 
@@ -140,10 +151,10 @@ _SUMMARY_KIND = re.compile(r"^\s+(\d+) (.+)$")
 _COVERAGE = re.compile(r"(\d+) functions analyzed \(out of (\d+)\)|(\d+) statements reached \(out of (\d+)\)")
 
 
-def eva_cmd(entry: str, precision: int) -> list[str]:
-    inc = rel(gen_dir(EVA_SPEC))
-    return ["frama-c", "-machdep", "x86_64", f"-cpp-extra-args=-I{inc}",
-            rel(core_source(EVA_SPEC)), rel(EVA_DRIVER), "-main", entry,
+def eva_cmd(spec: str, entry: str, precision: int, defines: tuple[str, ...]) -> list[str]:
+    inc = rel(gen_dir(spec))
+    return ["frama-c", "-machdep", "x86_64", f"-cpp-extra-args={' '.join((f'-I{inc}', *defines))}",
+            rel(core_source(spec)), rel(EVA_DRIVER), "-main", entry,
             "-eva", "-eva-precision", str(precision), *EVA_OPTS, "-eva-no-show-progress", "-eva-print-callstacks"]
 
 
@@ -171,40 +182,44 @@ def parse_eva(text: str) -> dict:
 
 
 def run_eva(out: Path) -> dict:
-    """The Eva runs in parallel (each is single-threaded), each with its own timeout."""
+    """The Eva runs, EVA_JOBS at a time in EVA_RUNS order (each is single-threaded), each with its
+    own timeout from its start."""
     if shutil.which("frama-c") is None:
         return {"available": False, "runs": []}
-    procs = []
-    for entry, precision in EVA_RUNS:
-        cmd = eva_cmd(entry, precision)
-        log = out / f"eva_{entry}.txt"
-        fh = log.open("w")
-        procs.append((entry, precision, cmd, log, fh, time.monotonic(),
-                      subprocess.Popen(cmd, cwd=ROOT, stdout=fh, stderr=subprocess.STDOUT, text=True)))
-    ends: dict[str, tuple[int, float]] = {}
-    while len(ends) < len(procs):
-        for entry, _, _, _, _, t0, p in procs:
-            if entry in ends:
-                continue
+    pending = list(EVA_RUNS)
+    start = time.monotonic()
+    active: list[tuple[tuple, list[str], Path, object, float, subprocess.Popen]] = []
+    runs = []
+    while pending or active:
+        while pending and len(active) < EVA_JOBS:
+            spec, entry, precision, defines = job = pending.pop(0)
+            cmd = eva_cmd(spec, entry, precision, defines)
+            log = out / f"eva_{spec}_{entry}.txt"
+            fh = log.open("w")
+            active.append((job, cmd, log, fh, time.monotonic(),
+                           subprocess.Popen(cmd, cwd=ROOT, stdout=fh, stderr=subprocess.STDOUT, text=True)))
+        for item in list(active):
+            (spec, entry, precision, _), cmd, log, fh, t0, p = item
             rc = p.poll()
             if rc is None and time.monotonic() - t0 > EVA_TIMEOUT_S:
                 p.kill()
                 p.wait()
                 rc = -9
-            if rc is not None:
-                ends[entry] = (rc, time.monotonic() - t0)
+            if rc is None:
+                continue
+            dt = time.monotonic() - t0
+            active.remove(item)
+            fh.close()
+            text = log.read_text()
+            log.write_text(f"$ {' '.join(cmd)}\n# exit {rc}, {dt:.1f} s\n{text}")
+            r = parse_eva(text)
+            r.update({"spec": spec, "entry": entry, "precision": precision, "cmd": cmd, "rc": rc,
+                      "seconds": round(dt, 1), "timed_out": rc == -9})
+            runs.append(r)
         time.sleep(0.5)
-    runs = []
-    for entry, precision, cmd, log, fh, _, _ in procs:
-        rc, dt = ends[entry]
-        fh.close()
-        text = log.read_text()
-        log.write_text(f"$ {' '.join(cmd)}\n# exit {rc}, {dt:.1f} s\n{text}")
-        r = parse_eva(text)
-        r.update({"entry": entry, "precision": precision, "cmd": cmd, "rc": rc, "seconds": round(dt, 1),
-                  "timed_out": rc == -9})
-        runs.append(r)
-    return {"available": True, "runs": runs}
+    order = [(s, e) for s, e, _, _ in EVA_RUNS]
+    runs.sort(key=lambda r: order.index((r["spec"], r["entry"])))
+    return {"available": True, "runs": runs, "wall_s": round(time.monotonic() - start, 1)}
 
 
 def eva_canary(out: Path) -> tuple[bool, list[int]]:
@@ -304,7 +319,7 @@ def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int 
     if not eva["available"]:
         body.append("frama-c not found: not run.")
         return body
-    failed = [r["entry"] for r in eva["runs"] if r["rc"] != 0 or not r["finished"] or r["alarms"] is None]
+    failed = [f"{r['spec']}/{r['entry']}" for r in eva["runs"] if r["rc"] != 0 or not r["finished"] or r["alarms"] is None]
     if eva_ok:
         status = "**met**: 0 alarms"
     elif failed:
@@ -312,12 +327,14 @@ def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int 
     else:
         status = f"**not met**: {eva_alarms} alarm(s)"
     body += [
-        f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `{EVA_SPEC}` spec "
-        f"(input ranges in the driver's header comment). {status}; runs in parallel, {eva_seconds} s wall. "
+        f"`{versions['frama-c']}`, driver `{rel(EVA_DRIVER)}` on the `small` spec (every input count) and the "
+        f"`default` spec (0 to {EVA_CELLS_DEFAULT} cells of 0 to {EVA_VERTICES_DEFAULT} vertices per weather set, "
+        "with the default spec's code and array sizes; "
+        f"input ranges in the driver's header comment). {status}; {EVA_JOBS} runs at a time, {eva_seconds} s wall. "
         + ("Part of the gate." if EVA_IN_GATE else "Not part of the gate (EVA_IN_GATE is False)."),
         "",
-        md_table(["entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
-                 [[r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],
+        md_table(["spec", "entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
+                 [[r["spec"], r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],
                    ", ".join(f"{v} {k}" for k, v in r["kinds"].items()) or "-",
                    "; ".join(r["coverage"]) or "-", r["seconds"], r["rc"]] for r in eva["runs"]]),
         "",
@@ -329,7 +346,7 @@ def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int 
         f"{eva_canary_lines or 'none'} of {sorted(canary_lines())}: "
         + ("all reported." if eva_canary_ok else "**missed**."),
     ]
-    listed = [f"- {r['entry']}: {a}" for r in eva["runs"] for a in r["listed"]]
+    listed = [f"- {r['spec']}/{r['entry']}: {a}" for r in eva["runs"] for a in r["listed"]]
     if listed:
         body += ["", "Alarms:", "", *listed[:60]]
     return body
@@ -353,7 +370,7 @@ def run(ctx: Context) -> Check:
     eva_canary_ok, eva_canary_lines = eva_canary(out)
     eva_ok = eva_clean(eva) and eva_canary_ok
     eva_alarms = sum((r["alarms"] or 0) for r in eva["runs"]) if eva["available"] else None
-    eva_seconds = max((r["seconds"] for r in eva["runs"]), default=None) if eva["available"] else None
+    eva_seconds = eva.get("wall_s") if eva["available"] else None
 
     passed = res["clang"] == 0 and res["gcc"] == 0 and canary_ok and not res["problems"]
     if EVA_IN_GATE:

@@ -52,6 +52,10 @@ def test_trace_finds_functions_and_tags(tmp_path):
     c = tmp_path / "x.c"
     c.write_text("/* Implements: WXA-REQ-001 */\nstatic int f(void)\n{\n}\nstatic int g(int a)\n{\n}\n")
     assert trace.c_functions(c) == {"f": ["WXA-REQ-001"], "g": []}
+    c.write_text("/* Implements: WXA-REQ-002\n * mirrors: x */\nstatic int h(int a,\n             int b)  /* note */\n{\n}\n"
+                 "int k(int a,\n/* broken */ int b)\n{\n}\n")
+    assert trace.c_functions(c) == {"h": ["WXA-REQ-002"]}        # a signature over two lines is read whole
+    assert trace.unparsed_bodies(c) == [9]                        # k's is not: its body is reported
     tags = trace.pytest_tags(ROOT / "tests")
     assert "tests/core/test_boundaries.py::test_null_pointers_answer_null_pointer_and_touch_nothing" in tags["WXA-REQ-001"]
 

@@ -26,16 +26,43 @@ def trace_comment(lines: list[str], i: int) -> str:
     return "\n".join(lines[j:i]) if lines[j].startswith("/*") else ""
 
 
+SIG_START = re.compile(r"^(?:static )?[a-z_][a-z0-9_ *]*?\b[a-z_][a-z0-9_]*\(")
+
+
+def signature(lines: list[str], i: int) -> tuple[int, str] | None:
+    """(first line, the signature joined into one line) of the function whose body opens with the
+    lone "{" of line i (the generator's style: continuation lines are indented); None when the
+    lines above do not read as one signature."""
+    j = i - 1
+    while j >= 0 and not SIG_START.match(lines[j]):
+        if not lines[j].startswith(" ") or lines[j].lstrip().startswith(("*", "/*")):
+            return None
+        j -= 1
+    if j < 0:
+        return None
+    joined = " ".join(line.strip() for line in lines[j:i])
+    return (j, joined) if FUNC.match(joined) else None
+
+
 def c_functions(path: Path) -> dict[str, list[str]]:
-    """Function name -> requirement IDs of the trace comment right above it."""
+    """Function name -> requirement IDs of the trace comment right above its signature."""
     lines = path.read_text().splitlines()
     out: dict[str, list[str]] = {}
     for i, line in enumerate(lines):
-        m = FUNC.match(line)
-        if m and i + 1 < len(lines) and lines[i + 1] == "{":
-            prev = trace_comment(lines, i)
+        sig = signature(lines, i) if line == "{" else None
+        if sig is not None:
+            m = FUNC.match(sig[1])
+            assert m is not None
+            prev = trace_comment(lines, sig[0])
             out[m.group(1)] = RID.findall(prev) if prev.startswith("/* Implements:") else []
     return out
+
+
+def unparsed_bodies(path: Path) -> list[int]:
+    """Lines (1-based) that open a function body (a lone "{") under lines that do not read as one
+    signature: a function the trace would otherwise not see."""
+    lines = path.read_text().splitlines()
+    return [i + 1 for i, line in enumerate(lines) if line == "{" and signature(lines, i) is None]
 
 
 def pytest_tags(tests_dir: Path) -> dict[str, list[str]]:
@@ -86,16 +113,19 @@ def run(ctx: Context) -> Check:
             missing.append(r.rid)
         rows.append([r.rid, r.text[:80] + ("…" if len(r.text) > 80 else ""), ", ".join(c) or "**NONE**",
                      f"{len(t)}: " + ", ".join(x.split("::")[-1] for x in t[:4]) + (" …" if len(t) > 4 else "") if t else "**NONE**"])
-    passed = not missing and not untraced and not unknown and same
+    unparsed = unparsed_bodies(core_source("default"))
+    passed = not missing and not untraced and not unknown and same and not unparsed
     body = [f"{len(REQUIREMENTS)} requirements (spec/requirements.py), {len(funcs)} C functions in the generated core, "
             f"{sum(len(set(v)) for v in tests.values())} requirement-test links.", "",
             f"- requirements without code or test: {', '.join(missing) or 'none'}",
             f"- C functions without a trace: {', '.join(untraced) or 'none'}",
+            f"- function bodies under a signature the trace cannot read (lines): {unparsed or 'none'}",
             f"- unknown IDs cited: {', '.join(unknown) or 'none'}",
             f"- both specs' sources trace identically: {same}", "",
             md_table(["requirement", "text", "C functions", "tests"], rows)]
     return Check("Traceability (requirements -> code -> tests)", passed,
-                 {"requirements": len(REQUIREMENTS), "functions": len(funcs), "missing": len(missing), "untraced": len(untraced)},
+                 {"requirements": len(REQUIREMENTS), "functions": len(funcs), "missing": len(missing), "untraced": len(untraced),
+                  "unparsed": len(unparsed)},
                  "\n".join(body))
 
 

@@ -1,4 +1,4 @@
-/* generated from spec 445bb3c0be5749d2 by codegen 1.0.0+e44e3557 — do not edit */
+/* generated from spec 445bb3c0be5749d2 by codegen 1.0.0+15c626ca — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -244,6 +244,8 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
     if ((st == WXA_OK) && (pb->has_previous != 0u)) {
         st = check_point(pb->previous, geo, WXA_FIELD_PREVIOUS, res);
     }
+    /* (ACSL) unrolled by the Eva analysis: one precise cell per iteration, not a merged cell pointer */
+    /*@ loop unroll WXA_MAX_FORECASTS; */
     for (k = 0u; (k < cap(pb->n_forecasts, WXA_MAX_FORECASTS)) && (st == WXA_OK); k++) {
         const wxa_weather_t *ws = &pb->forecasts[k];
         if (ws->n_cells > WXA_MAX_CELLS) {
@@ -252,6 +254,7 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
             locate(res, WXA_FIELD_FORECAST_SET, (double)ws->n_cells, 0.0, (double)WXA_MAX_CELLS);
             res->err.forecast = k;
         }
+        /*@ loop unroll WXA_MAX_CELLS; */
         for (c = 0u; (c < cap(ws->n_cells, WXA_MAX_CELLS)) && (st == WXA_OK); c++) {
             const wxa_cell_t *cp = &ws->cells[c];
             if (cp->n_vertices > WXA_MAX_VERTICES) {
@@ -906,7 +909,7 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
             for (c = 0u; (c < cap(ws->n_cells[k], WXA_MAX_CELLS)); c++) {
                 const wxa_pcell_t *cp = &ws->cells[k][c];
                 if ((!(cp->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cp->ymin)) && (!(y0 > cp->ymax))) {
-                    ws->cand[k][col][m] = (uint16_t)c;
+                    ws->cand[k][col][cap(m, WXA_MAX_CELLS - 1u)] = (uint16_t)c;   /* m <= c: never bites */
                     m++;
                 }
             }
