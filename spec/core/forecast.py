@@ -41,7 +41,8 @@ Rules, in the order they are applied:
 
 Input checks (WxaError, a ValueError, with the status code and the field; in
 C, the same status and wxa_error_t), in this order, each argument checked in
-full before the next: T_s finite and > 0; dT_s finite and > 0; lead_s finite
+full before the next: every ring of scan 1, then of scan 2, a (k, 2) array
+(bad_argument: structure, which the C types fix); T_s finite and > 0; dT_s finite and > 0; lead_s finite
 and lead_s + dT_s >= 0; gate_mps not NaN and > 0 (+inf disables the gate); n
 an integer in 1..3 (the spec's max_forecasts when a spec is given); then scan
 1, then scan 2: at most max_cells cells (with a spec), then cell by cell: at
@@ -223,8 +224,8 @@ def forecast(scan1: Sequence[np.ndarray], scan2: Sequence[np.ndarray], T_s: floa
     """Forecasts for t2 + lead_s + N_t*dT_s, N_t = 1..n, from scans at t2 - T_s and t2.
     `spec`: the capacity of a generated core (its max_forecasts, max_cells, max_vertices), so that
     this refuses what that core refuses; None: n up to 3 and any number of cells and vertices."""
-    check_arguments(T_s, dT_s, n, lead_s, gate_mps, MAX_FORECASTS if spec is None else spec.max_forecasts)
     rings1, rings2 = as_scan(1, scan1), as_scan(2, scan2)
+    check_arguments(T_s, dT_s, n, lead_s, gate_mps, MAX_FORECASTS if spec is None else spec.max_forecasts)
     for s, rings in ((1, rings1), (2, rings2)):
         check_scan(s, rings, None if spec is None else spec.max_cells, None if spec is None else spec.max_vertices)
     vel = velocities(rings1, rings2, float(T_s), float(gate_mps))

@@ -114,6 +114,7 @@ def test_c_forecast_rejects_bad_cells_and_counts(name):
     bad = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, math.inf], [math.nan, 1.0]])[: min(4, spec.max_vertices)]
     assert _same_error([ok, ok], [ok, bad], 60.0, 100.0, spec=name)[1] == "scan2[1].vertex[2][1]"
     assert _same_error([ok], [np.zeros((3, 3))], 60.0, 100.0, spec=name)[:2] == ("bad_argument", "scan2[0]")
+    assert _same_error([ok], [np.zeros((3, 3))], -1.0, 100.0, spec=name)[:2] == ("bad_argument", "scan2[0]")  # structure first
 
 
 @pytest.mark.req("WXA-REQ-001")
