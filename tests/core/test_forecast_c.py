@@ -202,6 +202,8 @@ def test_c_and_python_refuse_any_bad_input_alike(spec, s1, s2, data):
         c = data.draw(st.integers(0, len(scans[s]) - 1), label="cell")
         ring = scans[s][c].copy()
         how = data.draw(st.sampled_from(["vertex", "short", "long"]), label="how")
+        if not len(ring):                          # shortened to nothing before: nothing left to corrupt
+            continue
         if how == "vertex":
             ring[data.draw(st.integers(0, len(ring) - 1)), data.draw(st.integers(0, 1))] = data.draw(bad_real)
         elif how == "short":

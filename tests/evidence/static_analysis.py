@@ -49,13 +49,13 @@ EVA_DRIVER = ROOT / "c_core" / "evidence" / "eva_main.c"
 EVA_CELLS_DEFAULT = 2
 EVA_VERTICES_DEFAULT = 12
 _EVA_DEFAULT_DEFINES = (f"-DEVA_CELLS={EVA_CELLS_DEFAULT}", f"-DEVA_VERTICES={EVA_VERTICES_DEFAULT}")
-# Longest first (measured with two runs at a time, 2026-12-15: default eva_leg 1539 s, small eva_local_y
-# 1534 s, small eva_leg 1122 s, default eva_local_y 1017 s): about 2700 s wall on 2 cores.
-EVA_RUNS = (("default", "eva_leg", 3, _EVA_DEFAULT_DEFINES), ("small", "eva_local_y", 3, ()),
-            ("small", "eva_leg", 3, ()), ("default", "eva_local_y", 3, _EVA_DEFAULT_DEFINES))
+# Longest first (make evidence, two runs at a time, 2026-12-15: default eva_leg 1475 s, default
+# eva_local_y 1093 s, small eva_local_y 460 s, small eva_leg 364 s): about 1850 s wall on 2 cores.
+EVA_RUNS = (("default", "eva_leg", 3, _EVA_DEFAULT_DEFINES), ("default", "eva_local_y", 3, _EVA_DEFAULT_DEFINES),
+            ("small", "eva_local_y", 3, ()), ("small", "eva_leg", 3, ()))
 EVA_OPTS = ["-eva-plevel", "2000"]
 EVA_JOBS = 2             # the machine's cores: each run is single-threaded
-EVA_TIMEOUT_S = 2400.0   # s per run: small measured 1122 s and 1534 s at load average 3-5 on 2 cores (2026-12-15)
+EVA_TIMEOUT_S = 2400.0   # s per run: the longest measured 1539 s, two runs at a time on 2 cores (2026-12-15)
 EVA_IN_GATE = True      # 0 alarms on every run: small since 2026-12-15, default since 2026-12-15
 
 _DIAG = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):(?P<col>\d+): (?P<kind>warning|error): (?P<msg>.*)$")
