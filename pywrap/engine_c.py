@@ -369,8 +369,9 @@ class CEngine:
                     params: dict[str, Any] | None = None, speed_kt: Any = None,
                     n_forecasts: Any = None) -> dict[str, np.ndarray]:
         """B legs with shared params, arrays in and out (pywrap.plan_arrays documents the layout):
-        per leg one scatter of its numbers into the problem struct, wxa_plan, one copy of the result
-        struct; the outputs are decoded for the whole batch at the end. Shapes are checked here, values
+        params and frame are set once, then the wrapper's C loop (ffi_build.BATCH_C) scatters each leg
+        into the problem struct and runs wxa_plan into that leg's result struct, with no Python per
+        leg; the outputs are decoded for the whole batch at the end. Shapes are checked here, values
         by the core (a leg's `status` is its C status code, 0 = ok; nothing is raised for it)."""
         src = np.ascontiguousarray(source, dtype=np.float64)
         dst = np.ascontiguousarray(target, dtype=np.float64)
@@ -401,42 +402,28 @@ class CEngine:
         if speed_kt is not None:
             doc["speed_kt"] = speed_kt
         _, reals, words = self._fast_params(doc)
-        idx, u_idx, vals, u_vals = self._batch_layout(src, dst, xy, nf, nc, nv)
         pd, pu, o = self._pd_np, self._pu_np, self._o
         pd[o["params"] // 8:o["params"] // 8 + 7] = reals
         pu[self._o_pn // 4:self._o_pn // 4 + 3] = words
         pu[o["frame"] // 4] = self._frame_geo if frame == "geo" else self._frame_local
         pu[o["has_active"] // 4] = 0
         pu[o["has_previous"] // 4] = 0
-        ru8 = np.frombuffer(self.mod.ffi.buffer(self.result), dtype=np.uint8)
-        raw = np.empty((b_n, ru8.size), dtype=np.uint8)
+        ffi = self.mod.ffi
+        raw = np.empty((b_n, ffi.sizeof("wxa_result_t")), dtype=np.uint8)
         status = np.empty(b_n, dtype=np.int32)
-        plan, pb, ws, res = self.mod.lib.wxa_plan, self.problem, self.workspace, self.result
-        for b in range(b_n):
-            pd[idx] = vals[b]
-            pu[u_idx] = u_vals[b]
-            status[b] = plan(pb, ws, res)
-            raw[b] = ru8
-        return self._decode(raw, status)
+        if b_n:
+            # ffi.from_buffer does not check dtypes: every array is made with its C type here
+            def buf(ctype: str, a: np.ndarray, dtype: Any) -> Any:
+                return ffi.from_buffer(ctype, np.ascontiguousarray(a, dtype=dtype))
 
-    def _batch_layout(self, src: np.ndarray, dst: np.ndarray, xy: np.ndarray, nf: np.ndarray, nc: np.ndarray,
-                      nv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """plan_arrays' float64 slots (source, target, every x, every y) with each leg's values in
-        that order, and its uint32 slots (n_forecasts, every n_cells, every n_vertices) with values."""
-        b_n, f_n, c_n, v_n, _ = xy.shape
-        o, ox, oy = self._o, self._o_cx, self._o_cy
-        head = [o[f] // 8 + i for f in ("source", "target") for i in (0, 1)]
-        cell_off = np.asarray([[self._o_cell[k][c] for c in range(c_n)] for k in range(f_n)], dtype=np.intp)
-        xs = ((cell_off + ox) // 8)[:, :, None] + np.arange(v_n)
-        ys = ((cell_off + oy) // 8)[:, :, None] + np.arange(v_n)
-        idx = np.concatenate([np.asarray(head, dtype=np.intp), xs.ravel(), ys.ravel()])
-        vals = np.concatenate([src, dst, xy[..., 0].reshape(b_n, -1), xy[..., 1].reshape(b_n, -1)], axis=1)
-        u_idx = np.concatenate([[o["n_forecasts"] // 4], self._o_ncells, (cell_off // 4).ravel()]).astype(np.intp)
-        n_cells = np.zeros((b_n, self.max_f), dtype=np.uint32)
-        n_cells[:, :f_n] = np.where(np.arange(f_n)[None, :] < nf[:, None], nc, 0)
-        u_vals = np.concatenate([nf.astype(np.uint32)[:, None], n_cells,
-                                 nv.reshape(b_n, -1).astype(np.uint32)], axis=1)
-        return idx, u_idx, vals, u_vals
+            rc = self.mod.lib.pywrap_plan_batch(
+                self.problem, self.workspace, ffi.from_buffer("wxa_result_t[]", raw),
+                ffi.from_buffer("int32_t[]", status), b_n, buf("double[]", src, np.float64),
+                buf("double[]", dst, np.float64), buf("double[]", xy, np.float64), f_n, c_n, v_n,
+                buf("uint32_t[]", nf, np.uint32), buf("uint32_t[]", nc, np.uint32), buf("uint32_t[]", nv, np.uint32))
+            if rc != 0:
+                raise WxaError("bad_argument", "cells", f"(F, C, V) = {(f_n, c_n, v_n)} beyond the core's arrays")
+        return self._decode(raw, status)
 
     def _decode(self, raw: np.ndarray, status: np.ndarray) -> dict[str, np.ndarray]:
         """The result structs copied by plan_arrays -> the output arrays (zero where not planned)."""

@@ -36,20 +36,72 @@ def flags_mk(name: str, path: Path = ROOT / "c_core" / "flags.mk") -> list[str]:
     return values[name].split()
 
 
+# The wrapper's own C (not part of the core, never linked into an FMS): plan_arrays' batch loop. Leg b
+# is scattered into the one problem struct (source, target, n_forecasts, n_cells of every set (0 from
+# set n_forecasts[b] on), then n_vertices, x and y of every cell slot of the F x C x V block), wxa_plan
+# runs, and its result goes to out[b]. Returns -1, planning
+# nothing, when the block exceeds the core's arrays (pywrap checks every shape and count before).
+BATCH_CDEF = """
+int32_t pywrap_plan_batch(wxa_problem_t *pb, wxa_workspace_t *ws, wxa_result_t *out, int32_t *status,
+                          uint32_t b_n, const double *src, const double *dst, const double *xy,
+                          uint32_t f_n, uint32_t c_n, uint32_t v_n,
+                          const uint32_t *nf, const uint32_t *nc, const uint32_t *nv);
+"""
+BATCH_C = """
+static int32_t pywrap_plan_batch(wxa_problem_t *pb, wxa_workspace_t *ws, wxa_result_t *out, int32_t *status,
+                                 uint32_t b_n, const double *src, const double *dst, const double *xy,
+                                 uint32_t f_n, uint32_t c_n, uint32_t v_n,
+                                 const uint32_t *nf, const uint32_t *nc, const uint32_t *nv)
+{
+    size_t b;
+    size_t k;
+    size_t c;
+    size_t i;
+    if ((f_n > WXA_MAX_FORECASTS) || (c_n > WXA_MAX_CELLS) || (v_n > WXA_MAX_VERTICES)) {
+        return -1;
+    }
+    for (b = 0u; b < b_n; b++) {
+        pb->source.x = src[2u * b];
+        pb->source.y = src[(2u * b) + 1u];
+        pb->target.x = dst[2u * b];
+        pb->target.y = dst[(2u * b) + 1u];
+        pb->n_forecasts = nf[b];
+        for (k = 0u; k < WXA_MAX_FORECASTS; k++) {
+            pb->forecasts[k].n_cells = ((k < f_n) && (k < nf[b])) ? nc[(b * f_n) + k] : 0u;
+        }
+        for (k = 0u; k < f_n; k++) {
+            for (c = 0u; c < c_n; c++) {
+                const size_t slot = (((b * f_n) + k) * c_n) + c;
+                const double *p = &xy[slot * v_n * 2u];
+                wxa_cell_t *cell = &pb->forecasts[k].cells[c];
+                cell->n_vertices = nv[slot];
+                for (i = 0u; i < v_n; i++) {
+                    cell->x[i] = p[2u * i];
+                    cell->y[i] = p[(2u * i) + 1u];
+                }
+            }
+        }
+        status[b] = (int32_t)wxa_plan(pb, ws, &out[b]);
+    }
+    return 0;
+}
+"""
+
+
 def cdef_and_preamble(gen: Path) -> tuple[str, str]:
-    """The cdef and the C preamble of a generated core. A spec with another C prefix than wxa_
-    (spec file key `prefix`) is bound under the wxa_ names: the cdef is read back to wxa_, and the
-    preamble aliases every wxa_ name to the prefixed one (types by typedef, the rest by #define),
-    so pywrap's engine is prefix-independent."""
+    """The cdef and the C preamble of a generated core, with the wrapper's batch loop (BATCH_C).
+    A spec with another C prefix than wxa_ (spec file key `prefix`) is bound under the wxa_ names:
+    the cdef is read back to wxa_, and the preamble aliases every wxa_ name to the prefixed one
+    (types by typedef, the rest by #define), so pywrap's engine is prefix-independent."""
     cdef = (gen / "wxa_cdef.h").read_text()
     m = re.search(r"^#define ([A-Z][A-Z0-9]*_)SPEC_NAME ", (gen / "wxa_config.h").read_text(), re.M)
     upper = m.group(1) if m else "WXA_"
     lower = upper.lower()
     preamble = '#include "wxa_planner.h"\n'
-    if upper == "WXA_":
-        return cdef, preamble
-    cdef = re.sub(rf"\b{lower}", "wxa_", re.sub(rf"\b{upper}", "WXA_", cdef))
-    return cdef, preamble + alias_lines(gen, upper)
+    if upper != "WXA_":
+        cdef = re.sub(rf"\b{lower}", "wxa_", re.sub(rf"\b{upper}", "WXA_", cdef))
+        preamble += alias_lines(gen, upper)
+    return cdef + BATCH_CDEF, preamble + BATCH_C
 
 
 def alias_lines(gen: Path, upper: str) -> str:

@@ -4,6 +4,8 @@ were made on callgrind instruction counts).
  1. Peer table: the C core (spec large) against pyastar2d and tcod A* (solve only, the N x N weight
     grid made beforehand) on the same grid, N = 21, 65, 129, 255, two layouts (five cells, 30 cells);
     the Python reference where it is quick enough; larcfm reRouteWx when build/larcfm/bench exists.
+    larcfm: NASA's ACCoRD library (github:nasa/icarous Modules/ACCoRD, `make larcfm-src bench-larcfm`), bench only;
+    whether its route intrudes a cell, and how deep, is checked by the harness's own geometry, not larcfm's.
  2. The §4.11 default scenario (bench_scenario(): the §4.11 leg, 10 octagonal cells of 8 vertices near
     it, 3 forecasts, cells drifting 50 km/h, lon/lat): Python reference / C core, pywrap.plan(engine="c")
     end to end / C core, pywrap.plan_many and pywrap.plan_arrays throughput (plans/s on one core);
@@ -170,8 +172,9 @@ def peers() -> dict[str, Callable[[np.ndarray, int], Callable[[], Any]]]:
     return out
 
 
-def larcfm(cells: list, n: int) -> tuple[float, bool] | None:
-    """build/larcfm/bench (tests/studies/peers/larcfm_bench.cpp): (s per reroute, route intrudes a cell)."""
+def larcfm(cells: list, n: int) -> tuple[float, bool, float] | None:
+    """build/larcfm/bench (tests/studies/peers/larcfm_bench.cpp): (s per reroute, route intrudes a cell, deepest
+    intrusion in m), intrusion measured by the harness's own geometry."""
     exe = ROOT / "build" / "larcfm" / "bench"
     if not exe.is_file():
         return None
@@ -183,16 +186,17 @@ def larcfm(cells: list, n: int) -> tuple[float, bool] | None:
     if out.returncode != 0:
         return None
     r = json.loads(out.stdout)
-    return float(r["s_per_reroute"]), bool(r["intrudes"])
+    return float(r["s_per_reroute"]), bool(r["intrudes"]), float(r.get("max_depth_m", 0.0))
 
 
 def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
+    """Markdown rows; "C through weather": the C route has a move costing the weather factor W (yes/no)."""
     eng = pywrap.c_engine("large")
     rows, fits = [], {}
     ps = peers()
     have_larc = (ROOT / "build" / "larcfm" / "bench").is_file()
-    head = "| layout | N | C core | " + " | ".join(ps) + (" | larcfm reRouteWx |" if have_larc else " |") + \
-        " Python ref | states expanded | ns/state |"
+    head = "| layout | N | C core | C through weather | " + " | ".join(ps) + \
+        (" | larcfm reRouteWx |" if have_larc else " |") + " Python ref | states expanded | ns/state |"
     rows += [head, "|" + " --- |" * (head.count("|") - 1)]
     for name, cells in layouts.LAYOUTS.items():
         fits[name] = []
@@ -201,6 +205,7 @@ def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
             eng.fill(parse_scenario(doc, SPECS["large"]))
             assert eng.run() == 0 and int(eng.result.n) == n
             e = int(eng.result.expanded)
+            thru = "yes" if int(eng.result.through_weather) else "no"
             t_c = median_time(eng.run)
             w = layouts.weight_grid(cells, n)
             t_peers = [median_time(mk(w, n)) for mk in ps.values()]
@@ -209,8 +214,9 @@ def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
             cols = [f"{t * 1e6:.1f} µs" for t in t_peers]
             if have_larc:
                 lr = larcfm(cells, n) if n <= 129 else None
-                cols.append("–" if lr is None else f"{lr[0] * 1e6:.0f} µs{' (intrudes)' if lr[1] else ''}")
-            rows.append(f"| {name} | {n} | {t_c * 1e6:.1f} µs | " + " | ".join(cols) +
+                cols.append("–" if lr is None else
+                            f"{lr[0] * 1e6:,.0f} µs" + (f" (intrudes {lr[2]:,.0f} m)" if lr[1] else " (no intrusion)"))
+            rows.append(f"| {name} | {n} | {t_c * 1e6:.1f} µs | {thru} | " + " | ".join(cols) +
                         f" | {'–' if t_py is None else f'{t_py * 1e3:.2f} ms'} | {e:,} | {t_c * 1e9 / e:.0f} |")
             fits[name].append((e, t_c))
     return rows, fits

@@ -1,4 +1,4 @@
-/* generated from spec 2d834379a9718d5f by codegen 1.0.0+15c626ca — do not edit */
+/* generated from spec 2d834379a9718d5f by codegen 1.0.0+f6c444ad — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -50,11 +50,15 @@ typedef struct {
     const wxa_params_t *params;
 } search_t;
 
-/** The state being expanded: its id and node. */
+/** The state being expanded: its id and node, and what its moves share. */
 typedef struct {
     uint32_t u;                   /* state id */
     uint32_t col;
     uint32_t row;
+    uint32_t heading;             /* incoming heading of u */
+    double g;                     /* m, g of u */
+    uint32_t v_base;              /* state id of (col + 1, row) with heading 0 */
+    uint32_t mv_base;             /* move id of (col, row) with row change -1 */
     uint32_t heap_size;           /* entries in OPEN, updated by relax */
 } expansion_t;
 
@@ -1137,40 +1141,46 @@ static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *d
     *dhi = ((hi - r) < 1) ? (hi - r) : 1;
 }
 
+/* The forward moves of the state being expanded whose row change dr lies in
+ * [dlo, dhi] (move_range), in the order dr = -1, 0, +1 (WXA-REQ-021): one call
+ * per expansion, the three moves in one loop (what they share computed once). */
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
-static void relax(const search_t *s, wxa_workspace_t *ws, expansion_t *x, int32_t dr)
+static void relax(const search_t *s, wxa_workspace_t *ws, expansion_t *x, int32_t dlo, int32_t dhi)
 {
-    uint32_t *heap_size = &x->heap_size;   /* few arguments, none on the stack: a static frame */
-    const uint32_t u = x->u;
-    const uint32_t col = x->col;
-    const uint32_t row = x->row;
     /* move (col, row) -> (col + 1, row + dr): move_range keeps it on the grid; every
      * index is also capped at its array (visible to the analyser; never bites) */
-    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
-    const uint32_t heading = u % 4u;
-    const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
-    const int32_t head_s = dr + 1;
+    const uint32_t heading = x->heading;
+    const uint32_t col = x->col;
+    const uint32_t row = x->row;
     const uint32_t c1 = cap(col + 1u, WXA_MAX_GRID_SIDE - 1u);
-    const uint32_t brow = cap((uint32_t)brow_s, WXA_MAX_GRID_SIDE - 1u);
-    const uint32_t head = cap((uint32_t)head_s, 2u);
-    const uint32_t v = cap((((c1 * n) + brow) * 4u) + head, WXA_MAX_STATES - 1u);
-    const uint32_t mv = cap((((col * n) + row) * 3u) + head, WXA_MAX_MOVES - 1u);
-    if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
-        double cost;
-        if (ws->weather[mv] == MOVE_UNKNOWN) {
-            ws->weather[mv] = (weather_on_move(s, ws, col, row, brow) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
-        }
-        cost = ws->g[u] + move_cost(s, ws, c1, brow, heading, head, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
-        if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
-            const double f = cost + heuristic(ws, c1, brow);
-            ws->g[v] = cost;
-            ws->parent[v] = (uint8_t)heading;
-            if ((ws->flags[v] & FLAG_OPEN) == 0u) {
-                ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
-                *heap_size = *heap_size + 1u;
-                heap_sift_up(ws, *heap_size - 1u, f, v);
-            } else {
-                heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
+    uint32_t head;
+    for (head = 0u; head < 3u; head++) {
+        const int32_t dr = (int32_t)head - 1;   /* heading of the move = dr + 1 */
+        if ((dr >= dlo) && (dr <= dhi)) {
+            const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
+            const uint32_t brow = cap((uint32_t)brow_s, WXA_MAX_GRID_SIDE - 1u);
+            /* (col + 1, row + dr) with heading head: v_base + 4 dr + head = v_base + 5 head - 4;
+             * dr = -1 only from row >= 1, where v_base >= 4: no wrap */
+            const uint32_t v = cap((x->v_base + (5u * head)) - 4u, WXA_MAX_STATES - 1u);
+            const uint32_t mv = cap(x->mv_base + head, WXA_MAX_MOVES - 1u);
+            if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
+                double cost;
+                if (ws->weather[mv] == MOVE_UNKNOWN) {
+                    ws->weather[mv] = (weather_on_move(s, ws, col, row, brow) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
+                }
+                cost = x->g + move_cost(s, ws, c1, brow, heading, head, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
+                if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
+                    const double f = cost + heuristic(ws, c1, brow);
+                    ws->g[v] = cost;
+                    ws->parent[v] = (uint8_t)heading;
+                    if ((ws->flags[v] & FLAG_OPEN) == 0u) {
+                        ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
+                        x->heap_size = x->heap_size + 1u;
+                        heap_sift_up(ws, x->heap_size - 1u, f, v);
+                    } else {
+                        heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
+                    }
+                }
             }
         }
     }
@@ -1233,18 +1243,13 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
                 x.heap_size = heap_size;
                 x.col = cap(node / n, n - 1u);
                 x.row = node % n;
+                x.heading = u % 4u;
+                x.g = ws->g[u];
+                x.v_base = (((x.col + 1u) * n) + x.row) * 4u;
+                x.mv_base = ((x.col * n) + x.row) * 3u;
                 *expanded = *expanded + 1u;
                 move_range(s, x.col, x.row, &dlo, &dhi);
-                /* row changes -1, 0, +1 in this order (WXA-REQ-021), unrolled */
-                if (dlo <= -1) {
-                    relax(s, ws, &x, -1);
-                }
-                if ((dlo <= 0) && (dhi >= 0)) {
-                    relax(s, ws, &x, 0);
-                }
-                if (dhi >= 1) {
-                    relax(s, ws, &x, 1);
-                }
+                relax(s, ws, &x, dlo, dhi);
                 heap_size = x.heap_size;
             }
         }
