@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, field_text
+from spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, count_message, field_text
 from spec.core.forecast import forecast_detail
 from spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
 from spec.core.scenario import Scenario
@@ -20,9 +20,9 @@ def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -
     simple: dict[str, Any] = {   # lazy: only the status's own message is formatted
         "nonfinite": lambda: f"must be finite, got {v!r}",
         "coordinate_range": lambda: f"{v!r} outside [{lo!r}, {hi!r}]",
-        "forecast_count": lambda: f"{int(v)} weather sets, allowed 1..{int(hi)}",
-        "too_many_cells": lambda: f"{int(v)} cells, allowed {int(hi)}",
-        "too_many_vertices": lambda: f"{int(v)} vertices, allowed {int(hi)} (a closing vertex counts)",
+        "forecast_count": lambda: count_message(name, int(v), int(hi)),
+        "too_many_cells": lambda: count_message(name, int(v), int(hi)),
+        "too_many_vertices": lambda: count_message(name, int(v), int(hi)),
         "cell_degenerate": lambda: "is degenerate",
         "cell_nonconvex": lambda: "is not convex",
         "degenerate_leg": lambda: "coincides with source",

@@ -74,6 +74,16 @@ FIELD_CODE: dict[str, int] = {name: i for i, name in enumerate(FIELD_NAMES)}
 AXIS_NONE = 2
 
 
+def count_message(code: str, count: object, limit: int) -> str:
+    """The message of a count over its limit (forecast_count, too_many_cells, too_many_vertices),
+    worded once for the plan and the forecast, either engine."""
+    if code == "forecast_count":
+        return f"{count} weather sets, allowed 1..{limit}"
+    if code == "too_many_cells":
+        return f"{count} cells, allowed {limit}"
+    return f"{count} vertices, allowed {limit} (a closing vertex counts)"
+
+
 def field_text(field: str, k: int = 0, c: int = 0, i: int = 0, axis: int = AXIS_NONE) -> str:
     """The field string of a located error, as the Python engine names it: `source[0]`,
     `forecasts[1]`, `forecasts[1][2]`, `forecasts[1][2].vertex[3][0]`, `params.radar_rule`, ..."""

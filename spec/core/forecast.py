@@ -71,7 +71,7 @@ from typing import NoReturn
 import numpy as np
 
 from spec.core.constants import GATE_MPS
-from spec.core.errors import AXIS_NONE, WxaError, field_text
+from spec.core.errors import AXIS_NONE, WxaError, count_message, field_text
 from spec.core.params import PlannerSpec
 
 MAX_FORECASTS = 3
@@ -150,10 +150,8 @@ def forecast_detail(code: str, field: str, value: object, lo: float = 0.0, hi: f
         return f"must be >= -dT_s = {lo!r} (every horizon >= 0), got {value!r}"
     if field == "forecast_n":
         return f"must be an integer in 1..{int(hi)}, got {value!r}"
-    if code == "too_many_cells":
-        return f"{value} cells, allowed {int(hi)}"
-    if code == "too_many_vertices":
-        return f"{value} vertices, allowed {int(hi)} (a closing vertex counts)"
+    if code in ("too_many_cells", "too_many_vertices"):
+        return count_message(code, value, int(hi))
     if code == "cell_degenerate":
         return f"{value} vertices, at least 3 needed"
     return f"must be > 0, got {value!r}"

@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 
 from spec.core.cells import Cell, drop_closing_vertex, make_cell
-from spec.core.errors import WxaError
+from spec.core.errors import WxaError, count_message
 from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import LOCAL_COORD_LIMIT_M, Params, PlannerSpec
 from spec.core.scenario import Scenario, parse_scenario
@@ -80,7 +80,7 @@ def validate_inputs(scn: Scenario, spec: PlannerSpec) -> Params:
     """Parameters, weather-set count, leg points, cell counts and coordinates, in the C's order."""
     params = scn.params.validated()
     if not 1 <= len(scn.forecasts) <= spec.max_forecasts:
-        raise WxaError("forecast_count", "forecasts", f"{len(scn.forecasts)} weather sets, allowed 1..{spec.max_forecasts}")
+        raise WxaError("forecast_count", "forecasts", count_message("forecast_count", len(scn.forecasts), spec.max_forecasts))
     geo = scn.frame == "geo"
     _check_point("source", scn.source, geo)
     _check_point("target", scn.target, geo)
@@ -90,11 +90,11 @@ def validate_inputs(scn: Scenario, spec: PlannerSpec) -> Params:
         _check_point("previous", scn.previous, geo)
     for k, ws in enumerate(scn.forecasts):
         if len(ws) > spec.max_cells:
-            raise WxaError("too_many_cells", f"forecasts[{k}]", f"{len(ws)} cells, allowed {spec.max_cells}")
+            raise WxaError("too_many_cells", f"forecasts[{k}]", count_message("too_many_cells", len(ws), spec.max_cells))
         for c, ring in enumerate(ws):
             if len(ring) > spec.max_vertices:
                 raise WxaError("too_many_vertices", f"forecasts[{k}][{c}]",
-                               f"{len(ring)} vertices, allowed {spec.max_vertices} (a closing vertex counts)")
+                               count_message("too_many_vertices", len(ring), spec.max_vertices))
             for i in range(len(ring)):
                 _check_point(f"forecasts[{k}][{c}].vertex[{i}]", (float(ring[i, 0]), float(ring[i, 1])), geo)
     return params
