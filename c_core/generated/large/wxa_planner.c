@@ -1,4 +1,4 @@
-/* generated from spec 2d834379a9718d5f by codegen 1.0.0+f6c444ad — do not edit */
+/* generated from spec 2d834379a9718d5f by codegen 1.0.0+2cc88f8f — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -902,15 +902,20 @@ static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, ui
 /* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018 */
 static void index_cells(const search_t *s, wxa_workspace_t *ws)
 {
+    /* the loop bounds in locals: the stores into ws below cannot change them; the set count capped in
+     * line, so that an analyser that does not follow cap() here still sees k < MAX_FORECASTS */
+    const uint32_t n_sets = (ws->n_forecasts < WXA_MAX_FORECASTS) ? ws->n_forecasts : WXA_MAX_FORECASTS;
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
     uint32_t k;
     uint32_t col;
     uint32_t c;
-    for (k = 0u; (k < cap(ws->n_forecasts, WXA_MAX_FORECASTS)); k++) {
-        for (col = 0u; (col + 1u) < cap(s->n, WXA_MAX_GRID_SIDE); col++) {
+    for (k = 0u; k < n_sets; k++) {
+        const uint32_t n_cells = cap(ws->n_cells[k], WXA_MAX_CELLS);
+        for (col = 0u; (col + 1u) < n; col++) {
             const double y0 = node_y(s, col);
             const double y1 = node_y(s, col + 1u);
             uint16_t m = 0u;
-            for (c = 0u; (c < cap(ws->n_cells[k], WXA_MAX_CELLS)); c++) {
+            for (c = 0u; c < n_cells; c++) {
                 const wxa_pcell_t *cp = &ws->cells[k][c];
                 if ((!(cp->area_m2 < s->params->a_wmin_m2)) && (!(y1 < cp->ymin)) && (!(y0 > cp->ymax))) {
                     ws->cand[k][col][cap(m, WXA_MAX_CELLS - 1u)] = (uint16_t)c;   /* m <= c: never bites */
