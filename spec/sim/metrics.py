@@ -20,9 +20,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from spec.core.frame import LegFrame
 from spec.sim.weather import MovingCell, segment_interval
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 @dataclass
