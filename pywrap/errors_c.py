@@ -20,9 +20,6 @@ def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -
     simple: dict[str, Any] = {   # lazy: only the status's own message is formatted
         "nonfinite": lambda: f"must be finite, got {v!r}",
         "coordinate_range": lambda: f"{v!r} outside [{lo!r}, {hi!r}]",
-        "forecast_count": lambda: count_message(name, int(v), int(hi)),
-        "too_many_cells": lambda: count_message(name, int(v), int(hi)),
-        "too_many_vertices": lambda: count_message(name, int(v), int(hi)),
         "cell_degenerate": lambda: "is degenerate",
         "cell_nonconvex": lambda: "is not convex",
         "degenerate_leg": lambda: "coincides with source",
@@ -32,6 +29,8 @@ def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -
     }
     if name in simple:
         return simple[name]()
+    if name in ("forecast_count", "too_many_cells", "too_many_vertices"):
+        return count_message(name, int(v), int(hi))
     if name == "param_range" and field in PARAM_RANGES:
         return f"{v!r} outside {PARAM_RANGES[field].text()}"
     if name == "param_range" and field == "n_intent":

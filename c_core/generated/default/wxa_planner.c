@@ -1,4 +1,4 @@
-/* generated from spec 445bb3c0be5749d2 by codegen 1.0.0+2cc88f8f — do not edit */
+/* generated from spec 445bb3c0be5749d2 by codegen 1.0.0+767532a9 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
@@ -50,13 +50,12 @@ typedef struct {
     const wxa_params_t *params;
 } search_t;
 
-/** The state being expanded: its id and node, and what its moves share. */
+/** The state being expanded: its node, and what its moves share. */
 typedef struct {
-    uint32_t u;                   /* state id */
     uint32_t col;
     uint32_t row;
-    uint32_t heading;             /* incoming heading of u */
-    double g;                     /* m, g of u */
+    uint32_t heading;             /* incoming heading of the state */
+    double g;                     /* m, g of the state */
     uint32_t v_base;              /* state id of (col + 1, row) with heading 0 */
     uint32_t mv_base;             /* move id of (col, row) with row change -1 */
     uint32_t heap_size;           /* entries in OPEN, updated by relax */
@@ -1244,7 +1243,6 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
                 expansion_t x;
                 int32_t dlo;
                 int32_t dhi;
-                x.u = u;
                 x.heap_size = heap_size;
                 x.col = cap(node / n, n - 1u);
                 x.row = node % n;
