@@ -231,16 +231,19 @@ $(BENCH_STAMP): requirements-bench.txt $(STAMP)
 	touch $@
 # larcfm (NASA ACCoRD, as in github:nasa/icarous Modules/ACCoRD) for the reRouteWx peer: bench only, never linked
 # into the product; LARCFM = a checkout of Modules/ACCoRD (inc/, src/). With network access, `make larcfm-src
-# bench-larcfm` fetches it (a sparse clone of icarous at LARCFM_COMMIT into build/larcfm) and builds the harness;
-# larcfm-src does nothing when $(LARCFM)/inc already exists.
-LARCFM ?= $(BUILD)/larcfm/Modules/ACCoRD
+# bench-larcfm` fetches it (a sparse clone of icarous at LARCFM_COMMIT into build/larcfm/icarous, a clone left
+# half done by a failed run is removed first) and builds the harness; larcfm-src does nothing when $(LARCFM)/inc
+# already exists.
+LARCFM_CLONE := $(BUILD)/larcfm/icarous
+LARCFM ?= $(LARCFM_CLONE)/Modules/ACCoRD
 LARCFM_COMMIT := fc8dbc4d2d8e3a9ebd6d0f6fda3b5d216f1456a6
 .PHONY: larcfm-src
 larcfm-src:
 	@if [ -d $(LARCFM)/inc ]; then echo "larcfm sources present: $(LARCFM)"; else \
-	  git clone --filter=blob:none --sparse https://github.com/nasa/icarous.git $(BUILD)/larcfm && \
-	  git -C $(BUILD)/larcfm sparse-checkout set Modules/ACCoRD && \
-	  git -C $(BUILD)/larcfm checkout $(LARCFM_COMMIT); fi
+	  rm -rf $(LARCFM_CLONE) && mkdir -p $(BUILD)/larcfm && \
+	  git clone --filter=blob:none --sparse https://github.com/nasa/icarous.git $(LARCFM_CLONE) && \
+	  git -C $(LARCFM_CLONE) sparse-checkout set Modules/ACCoRD && \
+	  git -C $(LARCFM_CLONE) checkout $(LARCFM_COMMIT); fi
 $(BUILD)/larcfm/liblarcfm.a:
 	mkdir -p $(BUILD)/larcfm/obj
 	ls $(LARCFM)/src/*.cpp | xargs -P 2 -I{} sh -c 'o=$(BUILD)/larcfm/obj/$$(basename {} .cpp).o; [ -f $$o ] || g++ -O2 -std=c++11 -w -I$(LARCFM)/inc -c {} -o $$o'

@@ -10,6 +10,7 @@ were made on callgrind instruction counts).
     it, 3 forecasts, cells drifting 50 km/h, lon/lat): Python reference / C core, pywrap.plan(engine="c")
     end to end / C core, pywrap.plan_many and pywrap.plan_arrays throughput (plans/s on one core);
     then the same ratios on examples/thesis_4_11.json (the §4.11 leg with its one cell).
+    Each ratio is paired (paired_times): the median of ratios taken within rounds, with their range.
  3. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
 
 `python -m tests.studies.bench ratios` prints part 2 only. Peers come from requirements-bench.txt
@@ -101,34 +102,66 @@ def machine() -> str:
 
 def scenario_ratios(title: str, doc: dict[str, Any], batch_size: int = 2000) -> bool:
     """Print the C core, Python reference / core, end to end / core and the batch throughputs for
-    one scenario; True when the C and Python results are equal."""
+    one scenario; True when the C and Python results are equal. Each ratio is the median of ratios
+    taken within rounds (paired_times), with their range."""
     eng = pywrap.c_engine("default")
     eng.fill(parse_scenario(doc, SPECS["default"]))
     assert eng.run() == 0
     expanded = int(eng.result.expanded)
     same = pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
-    t_core = median_time(eng.run)
-    t_py = median_time(lambda: pywrap.plan(doc, engine="python"), budget_s=1.0)
-    t_api = median_time(lambda: pywrap.plan(doc, engine="c"))
-    t_nw = median_time(lambda: pywrap.plan(doc, engine="c", warnings=False))
+    t = paired_times({"core": eng.run, "py": lambda: pywrap.plan(doc, engine="python"),
+                      "api": lambda: pywrap.plan(doc, engine="c"),
+                      "nw": lambda: pywrap.plan(doc, engine="c", warnings=False)}, rounds=31, budget_s=0.02)
     batch = [doc] * batch_size
-    t_many = median_time(lambda: pywrap.plan_many(batch), budget_s=2.0, repeat=5) / batch_size
-    print(f"{title}, {expanded} expanded, C == Python: {same}")
-    print(f"  C core wxa_plan()                 : {t_core * 1e6:8.2f} µs")
-    print(f"  Python reference                  : {t_py * 1e6:8.1f} µs   ratio {t_py / t_core:6.1f}x")
-    print(f"  pywrap.plan(engine='c')           : {t_api * 1e6:8.2f} µs   end to end / core {t_api / t_core:5.2f}x")
-    print(f"  pywrap.plan(..., warnings=False)  : {t_nw * 1e6:8.2f} µs   end to end / core {t_nw / t_core:5.2f}x")
-    print(f"  {f'pywrap.plan_many ({batch_size})':34s}: {t_many * 1e6:8.2f} µs/plan = {1.0 / t_many:,.0f} plans/s")
+    fns: dict[str, Callable[[], Any]] = {"core": eng.run, "many": lambda: pywrap.plan_many(batch)}
+    arrays = None
     if "active" not in doc and "previous" not in doc:
         arrays = as_arrays(batch)
         out = pywrap.plan_arrays(**arrays)
         one = pywrap.plan(doc, engine="c", warnings=False)
         same_arrays = bool((out["status"] == 0).all()) and out["path"][0, :out["n_path"][0]].tolist() == one["path"]
-        t_arr = median_time(lambda: pywrap.plan_arrays(**arrays), budget_s=2.0, repeat=5) / batch_size
-        print(f"  {f'pywrap.plan_arrays ({batch_size})':34s}: {t_arr * 1e6:8.2f} µs/plan = {1.0 / t_arr:,.0f} plans/s"
-              f"   (same plans: {same_arrays})")
+        fns["arrays"] = lambda: pywrap.plan_arrays(**arrays)
         same = same and same_arrays
+    tb = paired_times(fns, rounds=5, budget_s=0.2)
+    core = statistics.median(t["core"])
+    print(f"{title}, {expanded} expanded, C == Python: {same}")
+    print(f"  C core wxa_plan()                 : {core * 1e6:8.2f} µs")
+    print(f"  Python reference                  : {statistics.median(t['py']) * 1e6:8.1f} µs   "
+          f"ratio {paired_ratio(t['py'], t['core'])}")
+    print(f"  pywrap.plan(engine='c')           : {statistics.median(t['api']) * 1e6:8.2f} µs   "
+          f"end to end / core {paired_ratio(t['api'], t['core'])}")
+    print(f"  pywrap.plan(..., warnings=False)  : {statistics.median(t['nw']) * 1e6:8.2f} µs   "
+          f"end to end / core {paired_ratio(t['nw'], t['core'])}")
+    for name, label in (("many", "plan_many"), ("arrays", "plan_arrays")):
+        if name in tb:
+            per = [x / batch_size for x in tb[name]]
+            m = statistics.median(per)
+            print(f"  {f'pywrap.{label} ({batch_size})':34s}: {m * 1e6:8.2f} µs/plan = {1.0 / m:,.0f} plans/s"
+                  f" (rounds {1.0 / max(per):,.0f}–{1.0 / min(per):,.0f}); per plan / core "
+                  f"{paired_ratio(per, tb['core'])}" + (f"   (same plans: {same_arrays})" if name == "arrays" else ""))
     return same
+
+
+def paired_times(fns: dict[str, Callable[[], Any]], rounds: int = 7, budget_s: float = 0.08) -> dict[str, list[float]]:
+    """One call's time of each function in each of `rounds` rounds, the functions measured in turn
+    within a round (a batch of about budget_s each): a ratio taken within a round compares calls
+    made at one machine speed (this VM's speed drifts by tens of per cent from minute to minute)."""
+    numbers = {}
+    for name, fn in fns.items():
+        t0 = time.perf_counter()
+        fn()
+        numbers[name] = max(1, int(budget_s / max(time.perf_counter() - t0, 1e-7)))
+    out: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(rounds):
+        for name, fn in fns.items():
+            out[name].append(timeit.timeit(fn, number=numbers[name]) / numbers[name])
+    return out
+
+
+def paired_ratio(num: list[float], den: list[float]) -> str:
+    """The median of the per-round ratios num[i] / den[i], and their range."""
+    r = [a / b for a, b in zip(num, den)]
+    return f"{statistics.median(r):6.2f}x (rounds {min(r):.2f}–{max(r):.2f})"
 
 
 def ratios() -> bool:
