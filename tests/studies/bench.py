@@ -114,31 +114,29 @@ def scenario_ratios(title: str, doc: dict[str, Any], batch_size: int = 2000) -> 
                       "nw": lambda: pywrap.plan(doc, engine="c", warnings=False)}, rounds=31, budget_s=0.02)
     batch = [doc] * batch_size
     fns: dict[str, Callable[[], Any]] = {"core": eng.run, "many": lambda: pywrap.plan_many(batch)}
-    arrays = None
+    suffix = {"many": ""}
     if "active" not in doc and "previous" not in doc:
         arrays = as_arrays(batch)
         out = pywrap.plan_arrays(**arrays)
         one = pywrap.plan(doc, engine="c", warnings=False)
         same_arrays = bool((out["status"] == 0).all()) and out["path"][0, :out["n_path"][0]].tolist() == one["path"]
         fns["arrays"] = lambda: pywrap.plan_arrays(**arrays)
+        suffix["arrays"] = f"   (same plans: {same_arrays})"
         same = same and same_arrays
     tb = paired_times(fns, rounds=5, budget_s=0.2)
     core = statistics.median(t["core"])
     print(f"{title}, {expanded} expanded, C == Python: {same}")
     print(f"  C core wxa_plan()                 : {core * 1e6:8.2f} µs")
-    print(f"  Python reference                  : {statistics.median(t['py']) * 1e6:8.1f} µs   "
-          f"ratio {paired_ratio(t['py'], t['core'])}")
-    print(f"  pywrap.plan(engine='c')           : {statistics.median(t['api']) * 1e6:8.2f} µs   "
-          f"end to end / core {paired_ratio(t['api'], t['core'])}")
-    print(f"  pywrap.plan(..., warnings=False)  : {statistics.median(t['nw']) * 1e6:8.2f} µs   "
-          f"end to end / core {paired_ratio(t['nw'], t['core'])}")
-    for name, label in (("many", "plan_many"), ("arrays", "plan_arrays")):
-        if name in tb:
-            per = [x / batch_size for x in tb[name]]
-            m = statistics.median(per)
-            print(f"  {f'pywrap.{label} ({batch_size})':34s}: {m * 1e6:8.2f} µs/plan = {1.0 / m:,.0f} plans/s"
-                  f" (rounds {1.0 / max(per):,.0f}–{1.0 / min(per):,.0f}); per plan / core "
-                  f"{paired_ratio(per, tb['core'])}" + (f"   (same plans: {same_arrays})" if name == "arrays" else ""))
+    for name, label, what in (("py", "Python reference", "ratio"), ("api", "pywrap.plan(engine='c')", "end to end / core"),
+                              ("nw", "pywrap.plan(..., warnings=False)", "end to end / core")):
+        print(f"  {label:34s}: {statistics.median(t[name]) * 1e6:8.2f} µs   {what} {paired_ratio(t[name], t['core'])}")
+    for name in suffix:
+        per = [x / batch_size for x in tb[name]]
+        m = statistics.median(per)
+        label = f"pywrap.plan_{name} ({batch_size})"
+        print(f"  {label:34s}: {m * 1e6:8.2f} µs/plan = {1.0 / m:,.0f} plans/s"
+              f" (rounds {1.0 / max(per):,.0f}–{1.0 / min(per):,.0f}); per plan / core "
+              f"{paired_ratio(per, tb['core'])}{suffix[name]}")
     return same
 
 
@@ -146,11 +144,7 @@ def paired_times(fns: dict[str, Callable[[], Any]], rounds: int = 7, budget_s: f
     """One call's time of each function in each of `rounds` rounds, the functions measured in turn
     within a round (a batch of about budget_s each): a ratio taken within a round compares calls
     made at one machine speed (this VM's speed drifts by tens of per cent from minute to minute)."""
-    numbers = {}
-    for name, fn in fns.items():
-        t0 = time.perf_counter()
-        fn()
-        numbers[name] = max(1, int(budget_s / max(time.perf_counter() - t0, 1e-7)))
+    numbers = {name: batch_number(fn, budget_s) for name, fn in fns.items()}
     out: dict[str, list[float]] = {name: [] for name in fns}
     for _ in range(rounds):
         for name, fn in fns.items():
@@ -172,12 +166,16 @@ def ratios() -> bool:
     return scenario_ratios("§4.11 leg of examples/thesis_4_11.json (1 cell, 1 weather set)", doc) and same
 
 
-def median_time(fn: Callable[[], Any], budget_s: float = 0.4, repeat: int = 7) -> float:
-    """Median over `repeat` batches of one call's time; the batch size fills budget_s / repeat."""
+def batch_number(fn: Callable[[], Any], budget_s: float) -> int:
+    """How many calls of fn fill about budget_s (at least one), from one timed call."""
     t0 = time.perf_counter()
     fn()
-    one = max(time.perf_counter() - t0, 1e-7)
-    number = max(1, int(budget_s / repeat / one))
+    return max(1, int(budget_s / max(time.perf_counter() - t0, 1e-7)))
+
+
+def median_time(fn: Callable[[], Any], budget_s: float = 0.4, repeat: int = 7) -> float:
+    """Median over `repeat` batches of one call's time; the batch size fills budget_s / repeat."""
+    number = batch_number(fn, budget_s / repeat)
     return statistics.median(timeit.repeat(fn, number=number, repeat=repeat)) / number
 
 
