@@ -12,7 +12,7 @@ import sys
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
 SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners", "pywrap.cli.simulate",
                                         "pywrap.cli.campaign", "pywrap.cli.fly", "pywrap.cli.weather",
-                                        "pywrap.cli.figures")
+                                        "pywrap.cli.figures", "pywrap.cli.replay")
 EXIT_BROKEN_PIPE = 141          # 128 + SIGPIPE, what a C tool killed by SIGPIPE reports
 
 

@@ -16,7 +16,7 @@ import sys
 import time
 from typing import Any
 
-from pywrap.cli.weather import add_plan_options, apply_weather, write_route
+from pywrap.cli.weather import add_plan_options, apply_weather, plan_from_scans, weather_time_warnings, write_route
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings, ticking
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
@@ -63,9 +63,17 @@ def _print_waypoints(res: dict[str, Any], frame: str) -> None:
 
 def _plan(a: argparse.Namespace) -> int:
     try:
-        scenario = apply_weather(_read(a.scenario), a.weather)
+        if a.scans and a.weather:
+            raise WxaError("bad_argument", "--scans", "give --scans or --weather, not both")
         t0 = time.perf_counter()
-        res = _run(a, scenario)
+        if a.scans:
+            res, wp = plan_from_scans(a, _read(a.scenario), lambda doc: _run(a, doc))
+            scenario = wp.scenario
+        else:
+            scenario = apply_weather(_read(a.scenario), a.weather)
+            res = _run(a, scenario)
+            if a.weather:
+                res["warnings"] = res["warnings"] + weather_time_warnings(a, scenario, res)
         elapsed = time.perf_counter() - t0
     except WxaError as exc:
         return print_error(exc.code, str(exc))

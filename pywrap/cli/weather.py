@@ -2,7 +2,7 @@
 
     wxavoid cells INPUT... --out CELLS.geojson [--format odim|nexrad2|nexrad3] [--threshold-dbz 40]
                   [--min-area-km2 X] [--site ICAO] [--bbox lon0,lat0,lon1,lat1 | --leg SCENARIO.json
-                  [--margin-km 20]] [--max-cells N] [--max-vertices N]
+                  [--margin-km 20]] [--max-cells N] [--max-vertices N] [--nodata gap|unknown]
     wxavoid forecast SCAN1.geojson SCAN2.geojson --lead-s L --dt-s DT [--n 3] [--engine c|python]
                      --out FC.geojson
     wxavoid plan SCENARIO.json --weather FC.geojson|CELLS.geojson [--geojson ROUTE.geojson] [--plot ROUTE.png]
@@ -51,25 +51,49 @@ def _options(a: argparse.Namespace) -> Any:
 
 
 def _cells(a: argparse.Namespace) -> int:
-    from spec.ingest import IngestError, cells_from_grid, read_grid
-    from spec.ingest.geojson import cells_collection, dump
+    import dataclasses
+
+    from spec.ingest import IngestError, read_grid
+    from spec.ingest.cells_from_grid import grid_cells, nodata_cells, select_cells
+    from spec.ingest.geojson import cell_feature, dump, gap_feature, iso_utc
 
     try:
-        opt = _options(a)
-        feats, times = [], []
+        opt = _options(a)             # validates the leg file when given
+        leg = None
+        if a.leg:
+            doc = _read_json(a.leg, "leg")
+            leg = (tuple(map(float, doc["source"])), tuple(map(float, doc["target"])))
+        opt = dataclasses.replace(opt, nodata=a.nodata, leg=leg)
+        found, gaps, times = [], [], []      # (cell, time, source) of every input
         for path in a.inputs:
             grid = read_grid(path, a.format, a.site)
-            fc = cells_collection(cells_from_grid(grid, opt), grid.time, opt.threshold_dbz, grid.source)
-            feats.extend(fc["features"])
-            times.append(fc["features"][0]["properties"]["time"])
+            found += [(c, grid.time, grid.source) for c in grid_cells(grid, opt)]
+            if opt.nodata == "gap":
+                gaps += [(c, grid.time, grid.source) for c in nodata_cells(grid, opt)]
+            times.append(iso_utc(grid.time))
+        kept, report = select_cells([c for c, _, _ in found], opt.max_cells, opt.leg)
     except IngestError as exc:
         return _fail(exc.code, str(exc))
-    feats.sort(key=lambda f: -f["properties"]["area_km2"])
-    feats = feats[:opt.max_cells]
-    for i, f in enumerate(feats, start=1):
-        f["properties"]["id"] = i
-    dump({"type": "FeatureCollection", "features": feats}, a.out)
-    print(json.dumps({"status": "ok", "cells": len(feats), "times": sorted(set(times)), "out": a.out}))
+    meta = {id(c): (t, src) for c, t, src in found}
+    feats = [cell_feature(c, i, meta[id(c)][0], opt.threshold_dbz, meta[id(c)][1]) for i, c in enumerate(kept, 1)]
+    feats += [gap_feature(c, i, t, src) for i, (c, t, src) in enumerate(gaps, 1)]
+    try:
+        dump({"type": "FeatureCollection", "features": feats}, a.out)
+    except OSError as exc:
+        return _fail("bad_argument", f"out: {a.out}: {exc.strerror}")
+    summary: dict[str, Any] = {"status": "ok", "cells": len(kept), "times": sorted(set(times)), "out": a.out,
+                               "dropped": report}
+    if opt.nodata == "gap":
+        summary["coverage_gaps"] = {"count": len(gaps), "area_km2": round(sum(c.area_km2 for c, _, _ in gaps), 3)}
+    else:
+        summary["unknown_cells"] = sum(1 for c in kept if c.unknown)
+    if report["dropped"]:
+        near = "" if report["nearest_dropped_km"] is None else \
+            f", the nearest {report['nearest_dropped_km']} km from the leg"
+        print(f"wxavoid: warning: cells_dropped: max_cells: kept {report['kept']} of "
+              f"{report['kept'] + report['dropped']} cells; dropped {report['dropped']} "
+              f"({report['dropped_area_km2']} km^2{near})", file=sys.stderr)
+    print(json.dumps(summary))
     return 0
 
 
@@ -120,9 +144,66 @@ def write_route(a: argparse.Namespace, res: dict[str, Any], doc: Any) -> None:
         plot_route(a.plot, res, doc)
 
 
+def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[dict[str, Any], Any]:
+    """`wxavoid plan LEG.json --scans FILE...`: radar files or cell GeoJSON straight to a route
+    (spec.ingest.leg_plan: one time rule, the grid chosen for the cells, nothing silent)."""
+    import pywrap
+    from spec.core.params import SPECS
+    from spec.ingest import IngestError
+    from spec.ingest.crop import leg_bbox
+    from spec.ingest.leg_plan import Leg, plan_from_scans as run
+    from spec.ingest.scans import parse_start, read_scans
+
+    spec = SPECS[a.spec]
+
+    def forecaster(s1: Any, s2: Any, t_s: float, dt_s: float, n: int = 3, lead_s: float = 0.0) -> Any:
+        return pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=a.engine, spec=a.spec)
+
+    try:
+        leg = Leg.of(leg_doc, spec)
+        scans = read_scans(a.scans, leg_bbox(leg_doc, margin_m=1000.0 * a.margin_km, spec=spec),
+                           a.threshold_dbz, a.site)
+        start = parse_start(a.start) if a.start else None
+        spacing = 1000.0 * a.spacing_km if a.spacing_km is not None else None
+        return run(leg, scans, start, spacing, forecaster, plan_fn, spec, a.latency_s, a.horizon_s)
+    except IngestError as exc:
+        raise WxaError(exc.code, exc.field, exc.detail) from None
+
+
+def weather_time_warnings(a: argparse.Namespace, scenario: dict[str, Any], res: dict[str, Any]) -> list[Any]:
+    """`plan --weather`: the given sets' times against the columns' ETAs (spec.ingest.leg_plan)."""
+    from spec.core.params import KT_TO_MPS, SPECS
+    from spec.ingest.geojson import load
+    from spec.ingest.leg_plan import given_sets_warnings
+    from spec.ingest.scans import parse_start
+
+    try:
+        speed = float(scenario.get("speed_kt", SPECS[a.spec].speed_mps / KT_TO_MPS)) * KT_TO_MPS
+        return given_sets_warnings(load(a.weather), res, parse_start(a.start) if a.start else None, speed)
+    except ValueError as exc:
+        raise WxaError(getattr(exc, "code", "bad_geojson"), getattr(exc, "field", "weather"), str(exc)) from None
+
+
 def add_plan_options(p: argparse.ArgumentParser) -> None:
     """The weather options of `wxavoid plan`."""
+    from spec.core.timing import HORIZON_S
+
     p.add_argument("--weather", help="cells or forecast GeoJSON: replaces the scenario's forecasts (sets by `set`)")
+    w = p.add_argument_group("planning from observed scans (--scans)")
+    w.add_argument("--scans", nargs="+", metavar="FILE",
+                   help="radar files (ODIM, NEXRAD) or cell GeoJSON, any order: the newest two give the motion "
+                        "(Alg. 7), every weather set made for the columns it judges")
+    w.add_argument("--start", metavar="ISO", help="when the aircraft is at the source (default: newest scan's "
+                                                  "time + --latency-s)")
+    w.add_argument("--latency-s", type=float, default=0.0, help="s from the newest scan to the start (default 0)")
+    w.add_argument("--spacing-km", type=float, default=None,
+                   help="grid spacing, km (default: chosen for the cells at hand, reported in weather.grid)")
+    w.add_argument("--horizon-s", type=float, default=HORIZON_S,
+                   help=f"s after the data beyond which a column is reported unjudged (default {HORIZON_S:.0f})")
+    w.add_argument("--margin-km", type=float, default=50.0,
+                   help="km around the leg's grid in which cells are read (moving cells enter; default 50)")
+    w.add_argument("--threshold-dbz", type=float, default=40.0, help="weather threshold, dBZ (default 40)")
+    w.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--geojson", help="write the route, turn points and cells as GeoJSON")
     p.add_argument("--plot", help="write a picture of cells, leg, corridor and route (PNG)")
 
@@ -142,7 +223,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     area.add_argument("--bbox", help="keep cells meeting lon0,lat0,lon1,lat1")
     area.add_argument("--leg", help="keep cells meeting this scenario leg's grid plus --margin-km")
     c.add_argument("--margin-km", type=float, default=20.0)
-    c.add_argument("--max-cells", type=int, default=DEFAULT_SPEC.max_cells, help="keep the largest N")
+    c.add_argument("--max-cells", type=int, default=DEFAULT_SPEC.max_cells,
+                   help="keep N cells: the nearest to --leg first, else the largest (the rest is reported)")
+    c.add_argument("--nodata", choices=("gap", "unknown"), default="gap",
+                   help="ODIM pixels without coverage: gap = reported (summary and coverage_gap features), "
+                        "unknown = conservative cells planned as weather")
     c.add_argument("--max-vertices", type=int, default=DEFAULT_SPEC.max_vertices - 1,
                    help="distinct vertices per cell (the default spec's limit counts a closing vertex)")
     c.set_defaults(func=_cells)

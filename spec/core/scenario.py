@@ -11,6 +11,7 @@ numpy arrays (numpy scalars count as numbers), and a cell may be given as a
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -22,6 +23,27 @@ from spec.core.params import KT_TO_MPS, Params, PlannerSpec
 FRAMES = ("geo", "local_m")
 _KNOWN_KEYS = {"source", "target", "forecasts", "active", "previous", "speed_kt", "params", "frame"}
 _REAL_PARAMS = ("d_corr_m", "zeta_c", "zeta_t", "w_obstacle", "epsilon", "a_wmin_m2")
+SPACING_KEY = "spacing_m"
+SPACING_RANGE_M = (100.0, 200000.0)
+
+
+def spacing_request(over: Any, spec: PlannerSpec) -> float:
+    """The length the grid rule divides the leg by (WXA-REQ-010's d_corr): `params.spacing_m` when a
+    scenario gives it, else `params.d_corr_m`, else the spec's default. One function for every caller
+    that needs a leg's grid before planning (crop, simulator)."""
+    over = over if isinstance(over, dict) else {}
+    return float(over.get(SPACING_KEY, over.get("d_corr_m", spec.d_corr_m)))
+
+
+def with_spacing(params: Params, spacing_m: float) -> Params:
+    """A plan's own grid spacing, on a core that knows only d_corr (docs/design.md §3): the grid is
+    built at d_corr := spacing_m and the corridor weight rescaled, zeta_c' = zeta_c * spacing_m / d_corr,
+    so that zeta_c' * |x| / spacing_m is the corridor term zeta_c * |x| / d_corr of the 10 NM corridor
+    (equal up to rounding; both engines receive the same two numbers)."""
+    lo, hi = SPACING_RANGE_M
+    if not (math.isfinite(spacing_m) and lo <= spacing_m <= hi):
+        raise bad(f"params.{SPACING_KEY}", f"{spacing_m!r} outside [{lo:g}, {hi:g}] m")
+    return params.with_overrides(d_corr_m=spacing_m, zeta_c=params.zeta_c * (spacing_m / params.d_corr_m))
 
 
 @dataclass(frozen=True)
@@ -125,7 +147,7 @@ def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
     typed: dict[str, Any] = {}
     for name, v in over.items():
         fld = f"params.{name}"
-        if name in _REAL_PARAMS:
+        if name in _REAL_PARAMS or name == SPACING_KEY:
             typed[name] = number(fld, v)
         elif name == "n_intent":
             if isinstance(v, bool) or not isinstance(v, int):
@@ -140,9 +162,12 @@ def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
                 raise bad(fld, "must be true or false")
             typed[name] = v
         else:
-            known = ", ".join(_REAL_PARAMS + ("n_intent", "obstacle_test", "radar_rule"))
+            known = ", ".join(_REAL_PARAMS + (SPACING_KEY, "n_intent", "obstacle_test", "radar_rule"))
             raise bad(fld, f"unknown parameter (known: {known})")
+    spacing = typed.pop(SPACING_KEY, None)
     params = params.with_overrides(**typed)
+    if spacing is not None:
+        params = with_spacing(params.validated(), spacing)
     return Scenario(
         frame=frame,
         source=point("source", doc["source"]),

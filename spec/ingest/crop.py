@@ -18,6 +18,7 @@ from spec.core.frame import Aeqd, LegFrame
 from spec.ingest.errors import BadArgumentError
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
 from spec.core.problem import grid_side
+from spec.core.scenario import spacing_request
 
 Bbox = tuple[float, float, float, float]
 MARGIN_M = 20000.0
@@ -51,7 +52,7 @@ def leg_bbox(doc: dict[str, Any], margin_m: float = MARGIN_M, spec: PlannerSpec 
     if doc.get("frame", "geo") != "geo":
         raise BadArgumentError("leg.frame", "a leg for cropping must be in lon/lat (frame geo)")
     src, dst = _leg_point(doc, "source"), _leg_point(doc, "target")
-    d_corr = float(doc.get("params", {}).get("d_corr_m", spec.d_corr_m))
+    d_corr = spacing_request(doc.get("params", {}), spec)
     aeqd = Aeqd.at_midpoint(src, dst, spec.earth_radius_m)
     leg = LegFrame.between(aeqd.forward(*src), aeqd.forward(*dst))
     n = grid_side(leg.length, d_corr, spec) if leg.length > 0.0 else None

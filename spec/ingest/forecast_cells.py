@@ -71,6 +71,6 @@ def forecast_collection(scan1: Sequence[CellFeature], scan2: Sequence[CellFeatur
         for c, ring, v in zip(scan2, cells, vel):
             lon, lat = to_lonlat(aeqd, ring)
             props = {key: c.props[key] for key in ("id", "threshold_dbz", "max_dbz", "area_km2", "source") if key in c.props}
-            props.update({"time": when, "set": k, "velocity_mps": [v[0], v[1]]})
+            props.update({"time": when, "data_time": iso_utc(t2), "set": k, "velocity_mps": [v[0], v[1]]})
             feats.append(polygon_feature(lon, lat, props))
     return collection(feats)

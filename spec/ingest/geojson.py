@@ -5,7 +5,11 @@ clockwise, [lon, lat], closed; properties `id`, `time` (ISO 8601 UTC),
 `threshold_dbz`, `max_dbz`, `area_km2`, `source`, and for forecasts `set`
 (1..n) and `velocity_mps` [east, north]. Reading groups features by `set`
 (default 1) into the scenario's `forecasts`: a list of sets, each a list of
-`{"lon": [...], "lat": [...]}` without the closing vertex."""
+`{"lon": [...], "lat": [...]}` without the closing vertex. Cells of regions
+without radar coverage (`--nodata unknown`) carry `"unknown": true` and
+`max_dbz` null. Features of kind `coverage_gap` (`--nodata gap`) describe
+no-coverage regions and are not cells: readers skip them. Files above
+MAX_FILE_BYTES, not UTF-8, not JSON or nested too deeply are GeoJSONErrors."""
 
 from __future__ import annotations
 
@@ -20,6 +24,10 @@ import numpy as np
 
 from spec.ingest.errors import GeoJSONError
 
+MAX_FILE_BYTES = 64 * 1024 * 1024
+NOT_CELL_KINDS = ("coverage_gap",)     # features that describe the data, not weather
+YEARS = (1900, 2200)                   # plausible data times (later arithmetic must not overflow)
+
 
 def iso_utc(t: datetime) -> str:
     """ISO 8601 UTC with a Z suffix (seconds, or milliseconds when not whole)."""
@@ -32,9 +40,12 @@ def parse_time(text: str, field: str) -> datetime:
     """Inverse of iso_utc (any ISO 8601 with an offset; none means UTC)."""
     try:
         t = datetime.fromisoformat(str(text).replace("Z", "+00:00"))
-    except ValueError:
+    except (ValueError, OverflowError):
         raise GeoJSONError(field, f"{text!r} is not an ISO 8601 time") from None
-    return t.replace(tzinfo=timezone.utc) if t.tzinfo is None else t.astimezone(timezone.utc)
+    t = t.replace(tzinfo=timezone.utc) if t.tzinfo is None else t.astimezone(timezone.utc)
+    if not YEARS[0] <= t.year <= YEARS[1]:
+        raise GeoJSONError(field, f"{text!r} is not a time in the years {YEARS[0]}..{YEARS[1]}")
+    return t
 
 
 def ccw_ring(lon: Any, lat: Any) -> list[list[float]]:
@@ -109,6 +120,8 @@ def read_features(doc: Any, name: str = "geojson") -> list[CellFeature]:
         props = f.get("properties") or {}
         if not isinstance(props, dict):
             raise GeoJSONError(f"{field}.properties", "must be an object or null")
+        if props.get("kind") in NOT_CELL_KINDS:
+            continue
         s = props.get("set", 1)
         if isinstance(s, bool) or not isinstance(s, int) or s < 1:
             raise GeoJSONError(f"{field}.properties.set", f"must be an integer >= 1, got {s!r}")
@@ -123,6 +136,11 @@ def weather_sets(cells: list[CellFeature], name: str = "geojson") -> list[list[d
     if not cells:
         raise GeoJSONError(f"{name}.features", "holds no cell")
     n = max(c.set for c in cells)
+    if n > len(cells):      # some set is empty: name the first ones without allocating n sets
+        present, top = {c.set for c in cells}, len(cells) + 1
+        missing = [k for k in range(1, top + 1) if k not in present]
+        raise GeoJSONError(f"{name}.features", f"sets {missing}{' ...' if n > top else ''} are empty "
+                           f"(sets must run 1..{n})")
     sets: list[list[dict[str, list[float]]]] = [[] for _ in range(n)]
     for c in cells:
         sets[c.set - 1].append({"lon": list(c.lon), "lat": list(c.lat)})
@@ -133,15 +151,29 @@ def weather_sets(cells: list[CellFeature], name: str = "geojson") -> list[list[d
 
 
 def load(path: str | Path) -> list[CellFeature]:
-    """Read a cell GeoJSON file."""
+    """Read a cell GeoJSON file (coverage gaps skipped)."""
+    return read_features(read_json(path), str(path))
+
+
+def read_json(path: str | Path) -> Any:
+    """A JSON document from a file; anything unreadable, too large, not UTF-8 or too deep is a GeoJSONError."""
     p = str(path)
     try:
-        doc = json.loads(Path(p).read_text())
+        size = Path(p).stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise GeoJSONError(p, f"is {size} bytes, more than {MAX_FILE_BYTES}")
+        text = Path(p).read_bytes().decode("utf-8")
+        return json.loads(text)
     except OSError as exc:
         raise GeoJSONError(p, f"cannot be read ({exc.strerror})") from None
     except json.JSONDecodeError as exc:
         raise GeoJSONError(p, f"not JSON: line {exc.lineno} column {exc.colno}: {exc.msg}") from None
-    return read_features(doc, p)
+    except UnicodeDecodeError as exc:
+        raise GeoJSONError(p, f"not UTF-8 text (byte {exc.start})") from None
+    except RecursionError:
+        raise GeoJSONError(p, "not JSON that can be read: nested too deeply") from None
+    except ValueError as exc:           # e.g. an integer of more than 4300 digits
+        raise GeoJSONError(p, f"not JSON that can be read ({exc})") from None
 
 
 def dump(doc: dict[str, Any], path: str | Path) -> None:
@@ -150,10 +182,23 @@ def dump(doc: dict[str, Any], path: str | Path) -> None:
 
 def cells_collection(cells: list[Any], time: datetime, threshold_dbz: float, source: str) -> dict[str, Any]:
     """FeatureCollection of RadarCells (ids 1.. in the given order)."""
-    feats = [polygon_feature(c.lon, c.lat, {
-        "id": i, "time": iso_utc(time), "threshold_dbz": float(threshold_dbz), "max_dbz": round(float(c.max_dbz), 2),
-        "area_km2": round(float(c.area_km2), 3), "source": source}) for i, c in enumerate(cells, start=1)]
-    return collection(feats)
+    return collection([cell_feature(c, i, time, threshold_dbz, source) for i, c in enumerate(cells, start=1)])
+
+
+def cell_feature(c: Any, i: int, time: datetime, threshold_dbz: float, source: str) -> dict[str, Any]:
+    """One RadarCell as a Feature; an unknown (no-coverage) cell has `unknown` true and `max_dbz` null."""
+    props: dict[str, Any] = {"id": i, "time": iso_utc(time), "threshold_dbz": float(threshold_dbz),
+                             "max_dbz": round(float(c.max_dbz), 2) if math.isfinite(c.max_dbz) else None,
+                             "area_km2": round(float(c.area_km2), 3), "source": source}
+    if getattr(c, "unknown", False):
+        props["unknown"] = True
+    return polygon_feature(c.lon, c.lat, props)
+
+
+def gap_feature(c: Any, i: int, time: datetime, source: str) -> dict[str, Any]:
+    """A no-coverage region (its convex hull) as a `coverage_gap` Feature: not a cell, readers skip it."""
+    return polygon_feature(c.lon, c.lat, {"kind": "coverage_gap", "id": i, "time": iso_utc(time),
+                                          "area_km2": round(float(c.area_km2), 3), "source": source})
 
 
 def route_geojson(result: dict[str, Any], scenario: dict[str, Any]) -> dict[str, Any]:

@@ -3,7 +3,13 @@
 Pixel (r, c) is an area. `corners(rows, cols)` gives, for pixel index arrays
 of length m, the lon/lat of a polygon (m, 4) that contains each pixel (a ring,
 in order); `centres(rows, cols)` the pixel centres (m,). Readers build these
-from the file's georeferencing."""
+from the file's georeferencing.
+
+`dbz` is NaN where nothing was measured above the noise (ODIM `undetect`:
+clear air) and where there was no measurement at all; `nodata` (optional, the
+dbz array's shape) marks the latter: pixels outside every radar's coverage,
+whose weather is unknown (ODIM `nodata`). NEXRAD grids carry none: gates with
+no data within the radar's range are measured clear."""
 
 from __future__ import annotations
 
@@ -29,6 +35,17 @@ class ReflectivityGrid:
     time: datetime                 # data time, timezone-aware UTC
     source: str                    # what the grid came from, for the `source` property
     periodic_rows: bool = False    # rows wrap around (azimuths of a full polar scan)
+    nodata: np.ndarray | None = None   # bool, True: no radar coverage (weather unknown); None: none
+
+    def __post_init__(self) -> None:
+        if self.nodata is not None and np.shape(self.nodata) != np.shape(self.dbz):
+            raise ValueError(f"nodata: shape {np.shape(self.nodata)} differs from dbz {np.shape(self.dbz)}")
+
+    def nodata_mask(self) -> np.ndarray:
+        """Pixels without radar coverage (all False when the reader marks none)."""
+        if self.nodata is None:
+            return np.zeros(np.shape(self.dbz), dtype=bool)
+        return np.asarray(self.nodata, dtype=bool)
 
 
 def corners_from_edges(edge_map: EdgeMap) -> PixelMap:

@@ -10,16 +10,18 @@ Py-ART is imported lazily (slow, prints a banner unless PYART_QUIET is set)."""
 
 from __future__ import annotations
 
+import math
 import os
+import re
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from spec.ingest.errors import BadArgumentError, CorruptFileError
+from spec.ingest.errors import BadArgumentError, CorruptFileError, IngestError
 from spec.ingest.grid import LonLat, ReflectivityGrid
-from spec.ingest.sites import site_position
+from spec.ingest.sites import clean_icao, site_position, site_table
 
 EARTH_RADIUS_M = 6371008.8
 K_EFFECTIVE = 4.0 / 3.0
@@ -35,6 +37,7 @@ def _pyart() -> Any:
 
 def _read(path: str, level: int) -> Any:
     pyart = _pyart()
+    site_table()          # copied before Py-ART's get_nexrad_location can alter its table (sites.py)
     reader = pyart.io.read_nexrad_archive if level == 2 else pyart.io.read_nexrad_level3
     try:
         return reader(path)
@@ -61,15 +64,34 @@ def _lowest_reflectivity_sweep(radar: Any, path: str) -> tuple[int, np.ndarray]:
     return i, z
 
 
+def _site_name(radar: Any, path: str) -> str | None:
+    """The radar's ICAO: the volume header's (Py-ART's instrument_name), else an NCEI file name's ("KLBB20160601_...")."""
+    icao = clean_icao(radar.metadata.get("instrument_name"))
+    if icao is None:
+        m = re.match(r"([A-Z]{4})[0-9]{8}_[0-9]{6}", Path(path).name)
+        icao = m.group(1) if m else None
+    return icao
+
+
 def _site(radar: Any, site: str | None, path: str) -> tuple[float, float, float]:
-    """(lat, lon, alt) from --site, else from the file; a file without one needs --site."""
+    """(lat, lon, alt): --site if given, else the file's position, else its ICAO looked up in the site table."""
     lat, lon = float(radar.latitude["data"][0]), float(radar.longitude["data"][0])
     alt = float(radar.altitude["data"][0])
     in_file = not (lat == 0.0 and lon == 0.0)
+    if in_file and not (abs(lat) <= 90.0 and abs(lon) <= 180.0 and math.isfinite(alt)):
+        raise CorruptFileError(f"{path}:latitude", f"site position ({lat!r}, {lon!r}, {alt!r} m) is not a position")
     if site is None:
-        if not in_file:
-            raise BadArgumentError("site", f"{path} carries no site position: give --site ICAO")
-        return lat, lon, alt
+        if in_file:
+            return lat, lon, alt
+        icao = _site_name(radar, path)
+        if icao is None:
+            raise BadArgumentError("site", f"{path} carries no site position and no ICAO (volume header or file "
+                                   "name): give --site ICAO")
+        try:
+            return site_position(icao)
+        except BadArgumentError as exc:
+            raise BadArgumentError("site", f"{path} carries no site position; its ICAO: {exc.detail}; "
+                                   "give --site ICAO") from None
     pos = site_position(site)
     if in_file:
         from pyproj import Geod
@@ -99,8 +121,6 @@ def _sweep_time(radar: Any, sweep: int) -> datetime:
 
 def _wmo_site(path: str) -> str | None:
     """CCCC of a Level III WMO heading ("SDUS54 KBMX ..."), if any."""
-    import re
-
     with open(path, "rb") as f:
         m = re.search(rb"[A-Z]{4}[0-9]{2} ([A-Z]{4}) [0-9]{6}", f.read(64))
     return m.group(1).decode() if m else None
@@ -152,21 +172,40 @@ def azimuth_gap(az_deg: np.ndarray) -> float:
     return float(np.max(np.diff(np.append(a, a[0] + 360.0))))
 
 
+# What Py-ART's structures raise when a damaged file decoded into nonsense (NaN angles, empty sweeps, bad units).
+CONTENT_ERRORS = (ValueError, TypeError, IndexError, KeyError, AttributeError, OverflowError, ZeroDivisionError,
+                  MemoryError)
+
+
 def read_nexrad(path: str | Path, level: int, site: str | None = None) -> ReflectivityGrid:
     """Lowest reflectivity sweep of a NEXRAD Level II (level=2) or Level III (level=3) file."""
     p = str(path)
     radar = _read(p, level)
+    try:
+        return _grid(radar, p, level, site)
+    except IngestError:
+        raise
+    except CONTENT_ERRORS as exc:
+        raise CorruptFileError(p, f"damaged NEXRAD Level {'II' if level == 2 else 'III'} content "
+                               f"({type(exc).__name__}: {exc})") from None
+
+
+def _grid(radar: Any, p: str, level: int, site: str | None) -> ReflectivityGrid:
     sweep, dbz = _lowest_reflectivity_sweep(radar, p)
     pos = _site(radar, site, p)
     sl = radar.get_slice(sweep)
     az = np.asarray(radar.azimuth["data"][sl], dtype=np.float64)
     el = np.asarray(radar.elevation["data"][sl], dtype=np.float64)
     rng = np.asarray(radar.range["data"], dtype=np.float64)
+    if not (np.all(np.isfinite(az)) and np.all(np.isfinite(el)) and np.all(np.isfinite(rng)) and rng.size
+            and np.all(np.abs(el) <= 90.0) and az.size == dbz.shape[0]):
+        raise CorruptFileError(f"{p}:sweep {sweep}", "azimuths, elevations or gate ranges are not finite angles "
+                               "and distances")
     corners, centres, periodic = polar_maps(az, el, rng, pos)
     if not periodic:     # WSR-88D sweeps are full circles: fewer rays means a cut-off file
         raise CorruptFileError(p, f"truncated: the lowest sweep has {az.size} rays and a "
                                f"{azimuth_gap(az):.0f} deg gap (a NEXRAD sweep is a full circle)")
-    name = str(radar.metadata.get("instrument_name") or "").strip() or site or _wmo_site(p) or "?"
+    name = _site_name(radar, p) or site or _wmo_site(p) or "?"
     src = f"NEXRAD Level {'II' if level == 2 else 'III'} {name} {Path(p).name} sweep {sweep} " \
           f"({float(radar.fixed_angle['data'][sweep]):.1f} deg)"
     return ReflectivityGrid(dbz, corners, centres, _sweep_time(radar, sweep), src, periodic)

@@ -67,6 +67,7 @@ import numpy as np
 from spec.core.frame import LegFrame
 from spec.core.params import SPECS
 from spec.core.problem import grid_side
+from spec.core.scenario import spacing_request
 from spec.core.result import column_time
 from spec.sim.sensors import Scan, make_sensor, radar_of
 from spec.sim.tracking import Motion, Tracks, observe
@@ -158,8 +159,7 @@ def leg_grid(scn: SimScenario) -> dict[str, Any]:
     """The planner's grid for the scenario's leg: n, spacing d, column time ΔT (DESIGN §3, §7)."""
     spec = SPECS[scn.config.spec]
     leg = LegFrame.between(scn.source, scn.target)
-    d_corr = float(scn.params.get("d_corr_m", spec.d_corr_m))
-    n = grid_side(leg.length, d_corr, spec)
+    n = grid_side(leg.length, spacing_request(scn.params, spec), spec)
     if n is None:
         raise ValueError(f"target: the leg of {leg.length:.0f} m needs a grid larger than spec {spec.name!r} allows")
     d = leg.length / float(n - 1)
@@ -191,7 +191,8 @@ class _Loop:
         self.leg = LegFrame.between(scn.source, scn.target)
         self.sensor = make_sensor(self.cfg.sensor, scn.cells, radar_range_m=self.cfg.radar_range_km * 1000.0,
                                   radar_half_angle_deg=self.cfg.radar_half_angle_deg,
-                                  ground_period_s=self.cfg.ground_period_s, ground_phase_s=self.cfg.ground_phase_s)
+                                  ground_period_s=self.cfg.ground_period_s, ground_phase_s=self.cfg.ground_phase_s,
+                                  ground_latency_s=self.cfg.ground_latency_s)
         self.radar = radar_of(self.sensor)
         self.radar_rule = self.radar is not None and self.cfg.radar_rule
         self.tracks = Tracks()          # radar velocities kept between plans

@@ -35,7 +35,8 @@ from spec.core.scenario import check_keys, number, point
 from spec.core.frame import Aeqd
 from spec.core.params import KT_TO_MPS, SPECS
 from spec.sim.sensors import SENSORS
-from spec.sim.weather import MovingCell, circle_ring, make_moving_cell
+from spec.core.cells import make_cell
+from spec.sim.weather import MovingCell, circle_ring, convex_clean, make_moving_cell
 from spec.sim.weather_xml import read_weather_xml
 
 _TOP_KEYS = {"source", "target", "speed_kt", "frame", "params", "weather", "weather_xml", "forecasts", "sim",
@@ -57,6 +58,7 @@ class SimConfig:
     radar_rule: bool = True          # the half-plane rule, with radar data only
     ground_period_s: float = 900.0
     ground_phase_s: float = 0.0
+    ground_latency_s: float = 0.0    # s from a ground snapshot's data time to its delivery
     sweep: bool = True               # forecast k covers the cell's motion during the move into column k
     gate_kmh: float = GATE_MPS / KMH_TO_MPS  # forecast matching gate, km/h (144)
     max_time_s: float | None = None  # default: 3 x direct-leg time + 1 h
@@ -76,7 +78,8 @@ class SimConfig:
         if self.step_s is not None:
             _real("sim.step_s", self.step_s, 0.1, 600.0)
         checks = {"radar_range_km": (1.0, 1000.0), "radar_half_angle_deg": (1.0, 90.0),
-                  "ground_period_s": (1.0, 86400.0), "ground_phase_s": (-86400.0, 86400.0), "gate_kmh": (1.0, 1.0e4)}
+                  "ground_period_s": (1.0, 86400.0), "ground_phase_s": (-86400.0, 86400.0),
+                  "ground_latency_s": (0.0, 86400.0), "gate_kmh": (1.0, 1.0e4)}
         for name, (lo, hi) in checks.items():
             _real(f"sim.{name}", getattr(self, name), lo, hi)
         _real("sim.gain_k", self.gain_k, 2.0, 100.0)
@@ -125,6 +128,19 @@ def _pair(fld: str, v: Any) -> tuple[float, float]:
     return (_real(f"{fld}[0]", x), _real(f"{fld}[1]", y))
 
 
+def _geo_hull(fld: str, given: list[tuple[float, float]], ring: np.ndarray) -> np.ndarray:
+    """A lon/lat cell: convex judged in lon/lat, simulated as the hull of its projected vertices
+    (DESIGN §2a: projected, long edges bend, so a ring convex in lon/lat need not be in metres)."""
+    pts = given[:-1] if len(given) > 3 and given[0] == given[-1] else given
+    if len(pts) < 3:
+        return ring
+    shape = make_cell([p[0] for p in pts], [p[1] for p in pts])
+    if isinstance(shape, str):
+        raise _bad(fld, "is degenerate" if shape == "cell_degenerate" else "is not convex (in lon/lat)")
+    hull = convex_clean(ring)
+    return ring if hull is None else hull
+
+
 def _cell(fld: str, c: Any, geo: bool, project: Any) -> MovingCell:
     if not isinstance(c, dict):
         raise _bad(fld, "must be an object")
@@ -148,8 +164,11 @@ def _cell(fld: str, c: Any, geo: bool, project: Any) -> MovingCell:
         xs, ys = c[keys[0]], c[keys[1]]
         if not isinstance(xs, list) or not isinstance(ys, list) or len(xs) != len(ys):
             raise _bad(fld, f"{keys[0]!r} and {keys[1]!r} must be lists of equal length")
-        ring = np.array([project((_real(f"{fld}.{keys[0]}[{i}]", a), _real(f"{fld}.{keys[1]}[{i}]", b)))
-                         for i, (a, b) in enumerate(zip(xs, ys))], dtype=np.float64).reshape(-1, 2)
+        given = [(_real(f"{fld}.{keys[0]}[{i}]", a), _real(f"{fld}.{keys[1]}[{i}]", b))
+                 for i, (a, b) in enumerate(zip(xs, ys))]
+        ring = np.array([project(p) for p in given], dtype=np.float64).reshape(-1, 2)
+        if geo:
+            ring = _geo_hull(fld, given, ring)
     vel = (0.0, 0.0)
     if "velocity_kmh" in c:
         ve, vn = _pair(f"{fld}.velocity_kmh", c["velocity_kmh"])

@@ -5,8 +5,9 @@ reports (convex CCW rings, local frame, metres) and `data_time_s`, the time
 those cells describe (the forecast measures velocities over data times).
 
 - truth:  every existing cell at t (reference runs).
-- ground: the whole area, but only as the latest snapshot, issued every
-          `period_s` (15 min, OPERA): the cells as they were at that issue time.
+- ground: the whole area, but only as the latest snapshot, taken every
+          `period_s` (15 min, OPERA) and delivered `latency_s` later: the cells
+          as they were when it was taken.
 - radar:  real time, but only inside the radar's coverage: range `range_m`
           (60 km) and an azimuth sector of ±`half_angle_deg` about the heading.
           Default ±60°: it holds every standard manoeuvre's next waypoint
@@ -78,19 +79,22 @@ class Truth:
 class GroundService:
     cells: tuple[MovingCell, ...]
     period_s: float = 900.0
-    phase_s: float = 0.0          # a snapshot is issued at phase_s + k*period_s
+    phase_s: float = 0.0          # a snapshot is taken at phase_s + k*period_s
+    latency_s: float = 0.0        # and delivered latency_s later
     name: str = "ground"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.period_s) and self.period_s > 0.0):
             raise ValueError(f"ground_period_s: must be > 0, got {self.period_s!r}")
+        if not (math.isfinite(self.latency_s) and self.latency_s >= 0.0):
+            raise ValueError(f"ground_latency_s: must be >= 0, got {self.latency_s!r}")
 
     def issue_time(self, t: float) -> float:
         """The latest issue time at or before t."""
         return self.phase_s + math.floor((t - self.phase_s) / self.period_s) * self.period_s
 
     def scan(self, t: float, pos: tuple[float, float], heading: float) -> Scan:
-        ti = self.issue_time(t)
+        ti = self.issue_time(t - self.latency_s)
         before = ti - self.period_s
         earlier = Scan(t, before, tuple(snapshot(self.cells, before)))
         return Scan(t, ti, tuple(snapshot(self.cells, ti)), earlier=earlier)
@@ -169,14 +173,14 @@ def radar_of(sensor: Sensor) -> Radar | None:
 
 def make_sensor(name: str, cells: tuple[MovingCell, ...], *, radar_range_m: float = 60000.0,
                 radar_half_angle_deg: float = 60.0, ground_period_s: float = 900.0,
-                ground_phase_s: float = 0.0) -> Sensor:
+                ground_phase_s: float = 0.0, ground_latency_s: float = 0.0) -> Sensor:
     if name == "truth":
         return Truth(cells)
     if name == "ground":
-        return GroundService(cells, ground_period_s, ground_phase_s)
+        return GroundService(cells, ground_period_s, ground_phase_s, ground_latency_s)
     if name == "radar":
         return Radar(cells, radar_range_m, radar_half_angle_deg)
     if name == "radar+ground":
         return RadarGround(Radar(cells, radar_range_m, radar_half_angle_deg),
-                           GroundService(cells, ground_period_s, ground_phase_s))
+                           GroundService(cells, ground_period_s, ground_phase_s, ground_latency_s))
     raise ValueError(f"sensor: {name!r} not one of {SENSORS}")

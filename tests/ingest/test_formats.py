@@ -70,16 +70,53 @@ def test_nexrad_level3_bundled_kbmx() -> None:
     assert cells and all(c.polygon().distance(centre) < 2.5 for c in cells)   # within 230 km of the site
 
 
-def test_nexrad_level2_message1_needs_site() -> None:
+def msg1_with_icao(icao: bytes, dst: Path) -> Path:
+    """Py-ART's message-1 sample (its volume header's ICAO is blank) with `icao` written into the header."""
+    import bz2
+
+    raw = bytearray(bz2.decompress(Path(pyart_file("NEXRAD_ARCHIVE_MSG1_FILE")).read_bytes()))
+    assert raw[:9] == b"ARCHIVE2." and raw[20:24] == b"\0\0\0\0"
+    raw[20:24] = icao
+    dst.write_bytes(bz2.compress(bytes(raw)))
+    return dst
+
+
+def test_nexrad_level2_message1_site_from_the_table(tmp_path: Path) -> None:
+    from pyart.io.nexrad_common import NEXRAD_LOCATIONS
+
     path = pyart_file("NEXRAD_ARCHIVE_MSG1_FILE")
     assert detect_format(path) == "nexrad2"                 # bzip2-compressed "ARCHIVE2." volume
-    with pytest.raises(BadArgumentError, match="site: .* carries no site position: give --site ICAO"):
-        read_grid(path)
-    g = read_grid(path, site="KLBB")                         # the mechanism; the sample's real site is not recorded
+    with pytest.raises(BadArgumentError, match="site: .* carries no site position and no ICAO"):
+        read_grid(path)                                      # the sample's header leaves the ICAO blank
+    for icao in ("KLBB", "KTLX", "PHKI"):                    # the header's ICAO, looked up in Py-ART's table
+        g = read_grid(msg1_with_icao(icao.encode(), tmp_path / "v.bz2"))
+        site = NEXRAD_LOCATIONS[icao]
+        lon, lat = g.centres(np.array([0]), np.array([0]))  # first gate: within 2 km of the site
+        assert abs(lon[0] - site["lon"]) < 0.03 and abs(lat[0] - site["lat"]) < 0.03 and icao in g.source
+    named = tmp_path / "KAMA20030102_153000"                 # NCEI file name: the ICAO when the header has none
+    named.write_bytes(Path(path).read_bytes())
+    lon, lat = read_grid(named).centres(np.array([0]), np.array([0]))
+    assert abs(lon[0] - NEXRAD_LOCATIONS["KAMA"]["lon"]) < 0.03
+    g = read_grid(msg1_with_icao(b"KLBB", tmp_path / "v.bz2"), site="KAMA")      # --site overrides the header
     lon, lat = g.centres(np.array([0]), np.array([0]))
-    assert abs(lon[0] + 101.814) < 0.05 and abs(lat[0] - 33.654) < 0.05
-    with pytest.raises(BadArgumentError, match="'KXYZ' not in the site table"):
+    assert abs(lon[0] - NEXRAD_LOCATIONS["KAMA"]["lon"]) < 0.03
+    with pytest.raises(BadArgumentError, match="site: .* its ICAO: 'KXYZ' not in the NEXRAD site table"):
+        read_grid(msg1_with_icao(b"KXYZ", tmp_path / "v.bz2"))
+    with pytest.raises(BadArgumentError, match="site: 'KXYZ' not in the NEXRAD site table"):
         read_grid(path, site="KXYZ")
+
+
+def test_site_table_is_pyarts_in_metres_and_stable() -> None:
+    from pyart.io.nexrad_common import NEXRAD_LOCATIONS
+    from spec.ingest.sites import site_position, site_table
+
+    assert len(site_table()) >= len(NEXRAD_LOCATIONS) > 150
+    before = site_position("KLBB")
+    assert before == pytest.approx((33.65417, -101.81361, 3259 * 0.3048))
+    from pyart.io.nexrad_common import get_nexrad_location
+
+    get_nexrad_location("KLBB")                               # Py-ART converts its entry in place ...
+    assert site_position("klbb") == before                   # ... our copy does not change
 
 
 def test_nexrad_level2_message31_without_echo_and_wrong_site() -> None:

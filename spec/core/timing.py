@@ -1,0 +1,50 @@
+"""When each weather set is flown: the time rule between the weather and the planner (docs/design.md §7).
+
+The planner judges the move into column j (j = 1 .. J columns ahead of the
+active node) against weather set min(j, F) (WXA-REQ-018). Every move advances
+one column and is d (0°) or √2·d (±45°) long, so at speed v the move into
+column j is flown, counted from the active node, no earlier than (j−1)·d/v
+and no later than j·√2·d/v. A set is therefore valid over an interval, not at
+an instant:
+
+    set k < F:  [(k−1)·d/v,  k·√2·d/v]      (column k)
+    set F:      [(F−1)·d/v,  J·√2·d/v]      (columns F .. J)
+
+and the forecaster makes set k as the cells' hull over that whole interval
+(the cell at both ends, which for a cell moving at a constant velocity holds
+it at every moment between). Columns are then judged against weather valid
+at every ETA they can have, not at one of them; F = min(max_forecasts, J).
+The caller adds the plan's own offset (data age, time to the active node)."""
+
+from __future__ import annotations
+
+import math
+
+from spec.core.constants import SQRT2
+
+HORIZON_S = 3600.0      # s: how far after its data time an Alg. 7 extrapolation of 15-min composites is trusted
+MARGIN_BASE_M = 2000.0  # m: margin of a forecast cell at lead 0 (one 2 km composite pixel)
+MARGIN_GROWTH_MPS = 2.0  # m/s: added per second of lead (7.2 km/h: Alg. 7 misses growth and new cells)
+
+
+def margin_m(lead_s: float, base_m: float = MARGIN_BASE_M, growth_mps: float = MARGIN_GROWTH_MPS) -> float:
+    """How far a forecast cell is grown for a lead of `lead_s` after its data time (docs/design.md §7)."""
+    return base_m + growth_mps * max(lead_s, 0.0)
+
+
+def set_windows(columns_ahead: int, spacing_m: float, speed_mps: float, max_sets: int) -> list[tuple[float, float]]:
+    """[(t_from_s, t_to_s)] of sets 1..F, seconds after the active node (module docstring)."""
+    if columns_ahead < 1:
+        raise ValueError(f"columns_ahead: must be >= 1, got {columns_ahead}")
+    if not (math.isfinite(spacing_m) and spacing_m > 0.0 and math.isfinite(speed_mps) and speed_mps > 0.0):
+        raise ValueError(f"spacing_m, speed_mps: must be finite and > 0, got {spacing_m!r}, {speed_mps!r}")
+    f = min(max_sets, columns_ahead)
+    straight, diagonal = spacing_m / speed_mps, SQRT2 * spacing_m / speed_mps
+    out = [(float(k - 1) * straight, float(k) * diagonal) for k in range(1, f)]
+    out.append((float(f - 1) * straight, float(columns_ahead) * diagonal))
+    return out
+
+
+def set_of_column(column: int, n_sets: int) -> int:
+    """The 1-based weather set that judges the move into `column` (>= 1) ahead: min(column, F)."""
+    return min(column, n_sets)
