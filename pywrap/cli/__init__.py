@@ -14,6 +14,9 @@ SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners",
                                         "pywrap.cli.campaign", "pywrap.cli.fly", "pywrap.cli.weather",
                                         "pywrap.cli.figures", "pywrap.cli.replay")
 EXIT_BROKEN_PIPE = 141          # 128 + SIGPIPE, what a C tool killed by SIGPIPE reports
+# An optional dependency's top-level module -> the extra that installs it (pyproject.toml).
+EXTRAS = {"shapely": "ingest", "h5py": "ingest", "pyproj": "ingest", "pyart": "ingest",
+          "dask": "campaign", "distributed": "campaign", "pyarrow": "campaign", "jsbsim": "flight"}
 
 
 def _version() -> str:
@@ -39,6 +42,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         code = int(a.func(a))
         sys.stdout.flush()
+    except ModuleNotFoundError as exc:      # an optional dependency of this subcommand is not installed
+        extra = EXTRAS.get((exc.name or "").split(".")[0])
+        if extra is None:
+            raise
+        from pywrap.cli.progress import print_error
+
+        return print_error("missing_extra", f"wxavoid {a.cmd} needs {exc.name}: pip install 'wxavoid[{extra}]'")
     except BrokenPipeError:                 # `wxavoid ... | head`: the reader left; stop quietly
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())

@@ -104,6 +104,35 @@ def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
     cli = subprocess.run([str(venv / "bin" / "wxavoid"), "plan", "leg.json"], cwd=work, check=True,
                          capture_output=True, text=True)
     assert json.loads(cli.stdout)["provenance"]["engine"] == "c"
+    _extras_in_the_installed_cli(venv, site, work)
+
+
+INGEST_MODULES = ("shapely", "h5py", "pyproj", "pyart")
+SCANS = [ROOT / "tests" / "ingest" / "fixtures" / f"opera_20180824{t}_crop.h5" for t in ("183000", "184500")]
+
+
+def _extras_in_the_installed_cli(venv: Path, site: Path, work: Path) -> None:
+    """With the [ingest] modules, `plan --scans` plans from another directory; without them (hidden by an
+    import hook, as in a base install) --help, replay --help and a JSON plan still work and `plan --scans`
+    names the extra to install, exit 2, no traceback."""
+    wx = str(venv / "bin" / "wxavoid")
+    (work / "leg.json").write_text(json.dumps({"source": [20.8, 51.1], "target": [23.2, 51.1], "speed_kt": 180}))
+    scans = subprocess.run([wx, "plan", "leg.json", "--scans", *map(str, SCANS), "--quiet"], cwd=work,
+                           capture_output=True, text=True)
+    assert scans.returncode == 0, scans.stderr
+    assert json.loads(scans.stdout)["weather"]["scans"][-1]["time"] == "2018-08-24T18:45:00Z"
+    hook = ("import sys\nclass _NoExtra:\n    def find_spec(self, name, path=None, target=None):\n"
+            f"        if name.split('.')[0] in {INGEST_MODULES!r}:\n"
+            "            raise ModuleNotFoundError(f'No module named {name!r}', name=name)\n"
+            "sys.meta_path.insert(0, _NoExtra())\n")
+    (site / "_no_ingest.py").write_text(hook)
+    (site / "_no_ingest.pth").write_text("import _no_ingest\n")
+    for args in (["--help"], ["replay", "--help"], ["plan", "leg.json", "--help"]):
+        assert subprocess.run([wx, *args], cwd=work, capture_output=True, text=True).returncode == 0, args
+    missing = subprocess.run([wx, "plan", "leg.json", "--scans", *map(str, SCANS)], cwd=work,
+                             capture_output=True, text=True)
+    assert missing.returncode == 2 and "wxavoid[ingest]" in missing.stderr, missing.stderr
+    assert "Traceback" not in missing.stderr
 
 
 def test_install_build_compiles_with_the_makefiles_cflags_base() -> None:
