@@ -81,7 +81,7 @@ def replay_scenario(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], star
         cells, report = near_cells(s, leg, ps.max_cells)
         kept.append(cells)
         dropped.append({"time": iso_utc(s.time), **report})
-    grid = choose_grid(leg, any(cells_near_grid(leg, c, ps) for c in kept), spacing_m, ps)
+    grid = choose_grid(leg, any(cells_near_grid(leg, c) for c in kept), spacing_m, ps)
     weather = []
     for s, cells, (t_on, t_off) in zip(scans, kept, nearest_windows(scans, start)):
         for c in cells:

@@ -16,7 +16,7 @@ import sys
 import time
 from typing import Any
 
-from pywrap.cli.weather import add_plan_options, apply_weather, plan_from_scans, weather_time_warnings, write_route
+from pywrap.cli.weather import add_plan_options, plan_from_scans, plan_with_weather, write_route
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings, ticking
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
@@ -67,13 +67,12 @@ def _plan(a: argparse.Namespace) -> int:
             raise WxaError("bad_argument", "--scans", "give --scans or --weather, not both")
         t0 = time.perf_counter()
         if a.scans:
-            res, wp = plan_from_scans(a, _read(a.scenario), lambda doc: _run(a, doc))
-            scenario = wp.scenario
+            res, scenario = plan_from_scans(a, _read(a.scenario), lambda doc: _run(a, doc))
+        elif a.weather:
+            res, scenario = plan_with_weather(a, _read(a.scenario), lambda doc: _run(a, doc))
         else:
-            scenario = apply_weather(_read(a.scenario), a.weather)
+            scenario = _read(a.scenario)
             res = _run(a, scenario)
-            if a.weather:
-                res["warnings"] = res["warnings"] + weather_time_warnings(a, scenario, res)
         elapsed = time.perf_counter() - t0
     except WxaError as exc:
         return print_error(exc.code, str(exc))

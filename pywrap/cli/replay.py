@@ -17,6 +17,7 @@ import json
 from typing import Any
 
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
+from pywrap.cli.simulate import _report
 from spec.core.errors import WxaError
 
 
@@ -61,13 +62,12 @@ def _replay(a: argparse.Namespace) -> int:
         from spec.sim.plot import plot_run
 
         plot_run(run.run, a.plot, title=f"replay from {doc['replay']['start']} ({s['sensor']})")
-    print(f"status           {s['status']}  (sensor {s['sensor']}, {len(run.scans)} scans from "
-          f"{doc['replay']['scans'][0]['time']} to {doc['replay']['scans'][-1]['time']}, start {doc['replay']['start']})")
-    print(f"flight time      {s['flight_time_s'] / 60.0:.1f} min, {s['plans']} plans, grid {s['grid']['n']}x"
+    print(_report(s, False))
+    print(f"scans            {len(run.scans)} from {doc['replay']['scans'][0]['time']} to "
+          f"{doc['replay']['scans'][-1]['time']}, start {doc['replay']['start']}, grid {s['grid']['n']}x"
           f"{s['grid']['n']} at {s['grid']['spacing_m'] / 1000.0:.3f} km")
-    print(f"in weather       {s['time_in_weather_s']:.0f} s (the loop's count), {judged.time_in_weather_s:.0f} s "
-          f"(judged every 20 s against the scan nearest in time), {len(judged.entries)} entries")
-    print(f"path             {s['path_length_m'] / 1000.0:.1f} km = {s['path_ratio']:.4f} × direct")
+    print(f"judged           {judged.time_in_weather_s:.0f} s in observed weather (every 20 s against the scan "
+          f"nearest in time), {len(judged.entries)} entries")
     return 0
 
 

@@ -117,19 +117,30 @@ def _forecast(a: argparse.Namespace) -> int:
     return 0
 
 
-def apply_weather(doc: Any, path: str | None) -> Any:
-    """The scenario with `forecasts` taken from a cell/forecast GeoJSON (grouped by `set`)."""
-    if path is None:
-        return doc
+def plan_with_weather(a: argparse.Namespace, doc: Any, plan_fn: Any) -> tuple[dict[str, Any], dict[str, Any]]:
+    """`wxavoid plan SCENARIO --weather FILE`: the scenario with `forecasts` from a cell/forecast GeoJSON
+    (grouped by `set`), planned; each set's time checked against its columns' ETAs (read once)."""
+    from spec.core.params import KT_TO_MPS, SPECS
     from spec.ingest import IngestError
     from spec.ingest.geojson import load, weather_sets
+    from spec.ingest.leg_plan import given_sets_warnings
+    from spec.ingest.scans import parse_start
 
     if not isinstance(doc, dict):
         raise WxaError("bad_scenario", "scenario", "must be a JSON object")
     try:
-        return {**doc, "forecasts": weather_sets(load(path), path)}
+        cells = load(a.weather)
+        scenario = {**doc, "forecasts": weather_sets(cells, a.weather)}
+        start = parse_start(a.start) if a.start else None
     except IngestError as exc:
         raise WxaError(exc.code, exc.field, exc.detail) from None
+    res = plan_fn(scenario)
+    speed = float(scenario.get("speed_kt", SPECS[a.spec].speed_mps / KT_TO_MPS)) * KT_TO_MPS
+    try:
+        res["warnings"] = res["warnings"] + given_sets_warnings(cells, res, start, speed)
+    except IngestError as exc:
+        raise WxaError(exc.code, exc.field, exc.detail) from None
+    return res, scenario
 
 
 def write_route(a: argparse.Namespace, res: dict[str, Any], doc: Any) -> None:
@@ -144,7 +155,7 @@ def write_route(a: argparse.Namespace, res: dict[str, Any], doc: Any) -> None:
         plot_route(a.plot, res, doc)
 
 
-def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[dict[str, Any], Any]:
+def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[dict[str, Any], dict[str, Any]]:
     """`wxavoid plan LEG.json --scans FILE...`: radar files or cell GeoJSON straight to a route
     (spec.ingest.leg_plan: one time rule, the grid chosen for the cells, nothing silent)."""
     import pywrap
@@ -165,23 +176,10 @@ def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[
                            a.threshold_dbz, a.site)
         start = parse_start(a.start) if a.start else None
         spacing = 1000.0 * a.spacing_km if a.spacing_km is not None else None
-        return run(leg, scans, start, spacing, forecaster, plan_fn, spec, a.latency_s, a.horizon_s)
+        res, wp = run(leg, scans, start, spacing, forecaster, plan_fn, spec, a.latency_s, a.horizon_s)
+        return res, wp.scenario
     except IngestError as exc:
         raise WxaError(exc.code, exc.field, exc.detail) from None
-
-
-def weather_time_warnings(a: argparse.Namespace, scenario: dict[str, Any], res: dict[str, Any]) -> list[Any]:
-    """`plan --weather`: the given sets' times against the columns' ETAs (spec.ingest.leg_plan)."""
-    from spec.core.params import KT_TO_MPS, SPECS
-    from spec.ingest.geojson import load
-    from spec.ingest.leg_plan import given_sets_warnings
-    from spec.ingest.scans import parse_start
-
-    try:
-        speed = float(scenario.get("speed_kt", SPECS[a.spec].speed_mps / KT_TO_MPS)) * KT_TO_MPS
-        return given_sets_warnings(load(a.weather), res, parse_start(a.start) if a.start else None, speed)
-    except ValueError as exc:
-        raise WxaError(getattr(exc, "code", "bad_geojson"), getattr(exc, "field", "weather"), str(exc)) from None
 
 
 def add_plan_options(p: argparse.ArgumentParser) -> None:

@@ -32,6 +32,12 @@ def margin_m(lead_s: float, base_m: float = MARGIN_BASE_M, growth_mps: float = M
     return base_m + growth_mps * max(lead_s, 0.0)
 
 
+def move_window(first: int, last: int, spacing_m: float, speed_mps: float) -> tuple[float, float]:
+    """(earliest, latest) s after the active node at which the moves into columns first..last ahead are
+    flown: no earlier than (first-1)·d/v (every move before straight), no later than last·√2·d/v."""
+    return float(first - 1) * (spacing_m / speed_mps), float(last) * (SQRT2 * spacing_m / speed_mps)
+
+
 def set_windows(columns_ahead: int, spacing_m: float, speed_mps: float, max_sets: int) -> list[tuple[float, float]]:
     """[(t_from_s, t_to_s)] of sets 1..F, seconds after the active node (module docstring)."""
     if columns_ahead < 1:
@@ -39,9 +45,8 @@ def set_windows(columns_ahead: int, spacing_m: float, speed_mps: float, max_sets
     if not (math.isfinite(spacing_m) and spacing_m > 0.0 and math.isfinite(speed_mps) and speed_mps > 0.0):
         raise ValueError(f"spacing_m, speed_mps: must be finite and > 0, got {spacing_m!r}, {speed_mps!r}")
     f = min(max_sets, columns_ahead)
-    straight, diagonal = spacing_m / speed_mps, SQRT2 * spacing_m / speed_mps
-    out = [(float(k - 1) * straight, float(k) * diagonal) for k in range(1, f)]
-    out.append((float(f - 1) * straight, float(columns_ahead) * diagonal))
+    out = [move_window(k, k, spacing_m, speed_mps) for k in range(1, f)]
+    out.append(move_window(f, columns_ahead, spacing_m, speed_mps))
     return out
 
 

@@ -31,12 +31,12 @@ from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import KT_TO_MPS, PlannerSpec
 from spec.core.problem import grid_side
 from spec.core.scenario import SPACING_KEY, spacing_request
-from spec.core.timing import HORIZON_S, margin_m, set_of_column, set_windows
-from spec.ingest.cells_from_grid import RadarCell, geodesic_area_km2, select_cells
+from spec.core.timing import HORIZON_S, margin_m, move_window, set_of_column, set_windows
+from spec.ingest.cells_from_grid import RadarCell, select_cells
 from spec.ingest.errors import BadArgumentError
 from spec.ingest.geojson import CellFeature, iso_utc
 from spec.ingest.reduce import reduce_outward
-from spec.ingest.scans import ObservedScan
+from spec.ingest.scans import ObservedScan, cell_dbz
 
 AUTO_MIN_SPACING_M = 5000.0     # m: about 2.5 OPERA pixels; a 45° turn at 180 kt and 3°/s needs ~1.4 km
 SCAN_INTERVAL_FALLBACK_S = 900.0
@@ -112,7 +112,7 @@ def choose_grid(leg: Leg, cells_near: bool, spacing_m: float | None, spec: Plann
 
 def _radar_cells(cells: Sequence[CellFeature]) -> list[RadarCell]:
     return [RadarCell(np.asarray(c.lon, dtype=np.float64), np.asarray(c.lat, dtype=np.float64),
-                      float(c.props.get("max_dbz", float("nan"))), float(c.props.get("area_km2", 0.0)))
+                      cell_dbz(c), float(c.props.get("area_km2") or 0.0), bool(c.props.get("unknown", False)))
             for c in cells]
 
 
@@ -132,25 +132,6 @@ def _metres(leg: Leg, cells: Sequence[CellFeature], max_vertices: int) -> list[n
             ring = reduce_outward(ring, max_vertices)
         out.append(np.array([leg.aeqd.forward(float(a), float(b)) for a, b in ring]))
     return out
-
-
-def _grown(ring: np.ndarray, by_m: float) -> np.ndarray:
-    """The ring's vertices grown outward by `by_m` (a polygon of the buffer, inside it: convex, outward)."""
-    if by_m <= 0.0:
-        return ring
-    return np.asarray(shapely.Polygon(ring).buffer(by_m, quad_segs=2).exterior.coords)[:-1]
-
-
-def _hull_lonlat(leg: Leg, rings: Sequence[np.ndarray], margins: Sequence[float],
-                 max_vertices: int) -> np.ndarray | None:
-    """Convex hull in lon/lat (the frame the core judges convexity in) of rings given in metres,
-    each grown by its margin."""
-    pts = [leg.aeqd.inverse(float(x), float(y)) for r, m in zip(rings, margins) for x, y in _grown(r, m)]
-    hull = shapely.MultiPoint(pts).convex_hull
-    if not isinstance(hull, shapely.Polygon) or hull.area <= 0.0:
-        return None
-    ring = np.asarray(shapely.geometry.polygon.orient(hull, 1.0).exterior.coords)[:-1]
-    return reduce_outward(ring, max_vertices) if len(ring) > max_vertices else ring
 
 
 @dataclass
@@ -189,6 +170,13 @@ class WeatherPlan:
                 "sets": sets, "dropped": self.dropped}
 
 
+def _grown(ring: np.ndarray, by_m: float) -> np.ndarray:
+    """The ring's vertices grown outward by `by_m` (a polygon of the buffer, inside it: convex, outward)."""
+    if by_m <= 0.0:
+        return ring
+    return np.asarray(shapely.Polygon(ring).buffer(by_m, quad_segs=2).exterior.coords)[:-1]
+
+
 def _positions(forecaster: Forecaster, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float,
                t0: float, t1: float) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """Alg. 7: every latest cell at t0 and at t1 s after its data time (t1 > t0 >= 0)."""
@@ -202,59 +190,59 @@ def _swept(r0: np.ndarray, r1: np.ndarray, t0: float, t1: float) -> shapely.Poly
 
 
 def _lonlat_ring(leg: Leg, poly: Any, max_vertices: int) -> np.ndarray | None:
-    """A polygon in metres as a convex lon/lat ring holding it (hull in lon/lat, grown outward to the limit)."""
+    """A polygon in metres as a convex lon/lat ring holding it: the hull in lon/lat (the frame the core
+    judges convexity in), grown outward to the vertex limit; None for less than an area."""
     if not isinstance(poly, shapely.Polygon) or poly.is_empty or poly.area <= 0.0:
         return None
-    return _hull_lonlat(leg, [np.asarray(poly.exterior.coords)[:-1]], [0.0], max_vertices)
+    pts = [leg.aeqd.inverse(float(x), float(y)) for x, y in np.asarray(poly.exterior.coords)[:-1]]
+    hull = shapely.MultiPoint(pts).convex_hull
+    if not isinstance(hull, shapely.Polygon) or hull.area <= 0.0:
+        return None
+    ring = np.asarray(shapely.geometry.polygon.orient(hull, 1.0).exterior.coords)[:-1]
+    return reduce_outward(ring, max_vertices) if len(ring) > max_vertices else ring
 
 
-def _band(leg: Leg, y0: float, y1: float) -> shapely.Polygon:
+def _strip(leg: Leg, y0: float, y1: float) -> shapely.Polygon:
     """The strip y0 <= y <= y1 of the leg frame (x over ±L), in the projection's metres."""
     w = leg.frame.length
     return shapely.Polygon([leg.frame.from_leg(x, y) for x, y in ((-w, y0), (w, y0), (w, y1), (-w, y1))])
 
 
-def column_groups(columns: int, first: int, pieces: Callable[[int], int], max_cells: int) -> int:
-    """The fewest columns per group (from 1) for which the last set's pieces fit max_cells."""
-    for g in range(1, columns - first + 2):
-        if pieces(g) <= max_cells:
-            return g
-    return columns - first + 1
+def column_groups(first: int, last: int, size: int) -> list[tuple[int, int]]:
+    """Columns first..last in consecutive groups of `size` (the last group may be shorter)."""
+    return [(a, min(a + size - 1, last)) for a in range(first, last + 1, size)]
+
+
+def _pieces(leg: Leg, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float, grid: Grid, age_s: float,
+            forecaster: Forecaster, groups: list[tuple[int, int]]) -> list[tuple[int, Any]]:
+    """(latest cell index, polygon in metres): per column group [a, b], each cell swept over the
+    group's move window and clipped to the group's strip of the leg, (a-1)·d <= y <= b·d."""
+    d, out = grid.spacing_m, []
+    for a, b in groups:
+        w0, w1 = move_window(a, b, d, leg.speed_mps)
+        r0, r1 = _positions(forecaster, earlier, latest, T_s, age_s + w0, age_s + w1)
+        strip = _strip(leg, (a - 1) * d, b * d)
+        out += [(i, piece) for i, (p, q) in enumerate(zip(r0, r1))
+                if not (piece := _swept(p, q, age_s + w0, age_s + w1).intersection(strip)).is_empty]
+    return out
 
 
 def _forecast_sets(leg: Leg, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float, grid: Grid,
-                   windows: list[tuple[float, float]], age_s: float, forecaster: Forecaster,
-                   max_cells: int, max_vertices: int) -> list[list[tuple[int, np.ndarray]]]:
+                   n_sets: int, age_s: float, forecaster: Forecaster, max_cells: int,
+                   max_vertices: int) -> list[list[tuple[int, np.ndarray]]]:
     """Per set, (latest cell index, lon/lat ring) of every cell it holds (docs/design.md §7):
-
-    sets 1 .. F-1 judge one column each: the cell swept over that column's window. The last set
-    judges columns F .. J: there each column group [a, b] gets the cell swept over the group's own
-    window [(a-1)·d/v, b·√2·d/v], clipped to the group's strip of the leg ((a-1)·d <= y <= b·d), so
-    that a column is judged against the weather valid at its own ETAs, not at the whole flight's."""
-    out: list[list[tuple[int, np.ndarray]]] = []
-    for a, b in windows[:-1]:
-        r0, r1 = _positions(forecaster, earlier, latest, T_s, age_s + a, age_s + b)
-        out.append([(i, ring) for i, (p, q) in enumerate(zip(r0, r1))
-                    if (ring := _lonlat_ring(leg, _swept(p, q, age_s + a, age_s + b), max_vertices)) is not None])
-    f, cols, d, v = len(windows), grid.n - 1, grid.spacing_m, leg.speed_mps
-
-    def pieces(g: int) -> list[tuple[int, Any]]:
-        found = []
-        for a in range(f, cols + 1, g):
-            b = min(a + g - 1, cols)
-            t0, t1 = age_s + (a - 1) * d / v, age_s + b * math.sqrt(2.0) * d / v
-            r0, r1 = _positions(forecaster, earlier, latest, T_s, t0, t1)
-            band = _band(leg, (a - 1) * d, b * d)
-            found += [(i, piece) for i, (p, q) in enumerate(zip(r0, r1))
-                      if not (piece := _swept(p, q, t0, t1).intersection(band)).is_empty]
-        return found
-
-    counts: dict[int, list[tuple[int, Any]]] = {}
-    g = column_groups(cols, f, lambda g: len(counts.setdefault(g, pieces(g))), max_cells)
-    last = [(i, ring) for i, poly in counts.get(g) or pieces(g)
-            if (ring := _lonlat_ring(leg, poly, max_vertices)) is not None]
-    out.append(last)
-    return out
+    set k < F judges column k alone (one group); the last set judges columns F .. J in groups of the
+    fewest columns for which its pieces fit max_cells, so that every column is judged against the
+    weather valid at its own ETAs, not at the whole flight's."""
+    cols = grid.n - 1
+    sets = [_pieces(leg, earlier, latest, T_s, grid, age_s, forecaster, [(k, k)]) for k in range(1, n_sets)]
+    for size in range(1, cols - n_sets + 2):
+        last = _pieces(leg, earlier, latest, T_s, grid, age_s, forecaster, column_groups(n_sets, cols, size))
+        if len(last) <= max_cells:
+            break
+    sets.append(last)
+    return [[(i, ring) for i, poly in s if (ring := _lonlat_ring(leg, poly, max_vertices)) is not None]
+            for s in sets]
 
 
 def weather_plan(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None, spacing_m: float | None,
@@ -273,24 +261,24 @@ def weather_plan(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None
     if motion:
         earlier, _ = near_cells(scans[-2], leg, spec.max_cells)
         T_s = (newest.time - scans[-2].time).total_seconds()
-    grid = choose_grid(leg, cells_near_grid(leg, latest, spec), spacing_m, spec)
+    grid = choose_grid(leg, cells_near_grid(leg, latest), spacing_m, spec)
     windows = set_windows(grid.n - 1, grid.spacing_m, leg.speed_mps, spec.max_forecasts)
     lim = spec.max_vertices - 1
     m2 = _metres(leg, latest, lim)
-    rings = _forecast_sets(leg, _metres(leg, earlier, lim), m2, T_s, grid, windows,
+    rings = _forecast_sets(leg, _metres(leg, earlier, lim), m2, T_s, grid, len(windows),
                            (start - newest.time).total_seconds(), forecaster, spec.max_cells, lim) \
         if m2 else [[] for _ in windows]
     sets = [[CellFeature([float(v) for v in h[:, 0]], [float(v) for v in h[:, 1]], {**latest[i].props, "set": k})
              for i, h in hs] for k, hs in enumerate(rings, start=1)]
     params = dict(leg.doc.get("params", {}))
     params[SPACING_KEY] = grid.request_m
-    scenario = {key: v for key, v in leg.doc.items() if key in ("source", "target", "speed_kt", "active", "previous")}
+    scenario = {key: v for key, v in leg.doc.items() if key in ("source", "target", "speed_kt", "previous")}
     scenario["params"] = params
     scenario["forecasts"] = [[{"lon": c.lon, "lat": c.lat} for c in s] for s in sets]
     return WeatherPlan(scenario, leg, spec, start, newest.time, grid, windows, sets, list(scans), dropped, motion)
 
 
-def cells_near_grid(leg: Leg, cells: Sequence[CellFeature], spec: PlannerSpec) -> bool:
+def cells_near_grid(leg: Leg, cells: Sequence[CellFeature]) -> bool:
     """Does any cell meet the leg's square (at the thesis's spacing: the grid is ±L/2 wide at any spacing)?"""
     half, length = 0.5 * leg.frame.length, leg.frame.length
     box = shapely.box(-half, 0.0, half, length)
@@ -315,17 +303,16 @@ def route_exposure(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any]:
                 continue
             hit.add((k, j))
             seconds += inter.length / leg.speed_mps
-            d = float(c.props.get("max_dbz", float("nan")))
-            top = d if top is None or d > top else top
+            d = cell_dbz(c)
+            top = d if top is None else float(np.fmax(top, d))
     return {"cells": len(hit), "seconds": seconds, "max_dbz": top}
 
 
 def horizon_columns(wp: WeatherPlan, horizon_s: float) -> tuple[int, float] | None:
     """(first column, latest ETA after the data) of the columns whose latest ETA lies beyond the horizon."""
-    d, v = wp.grid.spacing_m, wp.leg.speed_mps
-    cols = wp.grid.n - 1
-    late = [j for j in range(1, cols + 1) if wp.age_s + j * math.sqrt(2.0) * d / v > horizon_s]
-    return (late[0], wp.age_s + cols * math.sqrt(2.0) * d / v) if late else None
+    d, v, cols = wp.grid.spacing_m, wp.leg.speed_mps, wp.grid.n - 1
+    late = [j for j in range(1, cols + 1) if wp.age_s + move_window(j, j, d, v)[1] > horizon_s]
+    return (late[0], wp.age_s + move_window(cols, cols, d, v)[1]) if late else None
 
 
 def _warning(code: str, fld: str, message: str) -> dict[str, str]:
@@ -362,15 +349,15 @@ def weather_warnings(wp: WeatherPlan, result: dict[str, Any], horizon_s: float,
 
 
 def finer_grids(wp: WeatherPlan) -> list[float]:
-    """Spacings to try when the route meets weather: halving down to the spec's finest grid."""
+    """Spacings to try when the route meets weather: halvings of d, then the spec's finest grid."""
     finest = wp.leg.frame.length / float(wp.spec.max_grid_side - 1)
+    if wp.grid.spacing_m <= finest * (1.0 + 1e-9):
+        return []
     out, d = [], wp.grid.spacing_m / 2.0
-    while d >= finest * (1.0 - 1e-12):
+    while d > finest:
         out.append(d)
         d /= 2.0
-    if not out or out[-1] > finest * (1.0 + 1e-9):
-        out.append(finest)
-    return out if wp.grid.spacing_m > finest * (1.0 + 1e-9) else []
+    return out + [finest]
 
 
 def plan_from_scans(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None, spacing_m: float | None,
@@ -395,7 +382,8 @@ def plan_from_scans(leg: Leg, scans: Sequence[ObservedScan], start: datetime | N
 def given_sets_warnings(cells: Sequence[CellFeature], result: dict[str, Any], start: datetime | None,
                         speed_mps: float) -> list[dict[str, str]]:
     """`plan --weather`: each given set's `time` against the ETAs of the columns it judges (start: --start,
-    else the forecast's `data_time`, else the earliest time given). A set that does not cover its columns' ETAs is flagged, not silently used."""
+    else the forecast's `data_time`, else the earliest time given). A set that does not cover its
+    columns' ETAs is flagged, not silently used."""
     from spec.ingest.geojson import parse_time
 
     times: dict[int, list[datetime]] = {}

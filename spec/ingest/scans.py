@@ -12,9 +12,10 @@ earlier scan); each step inside a cell counts `step_s`."""
 from __future__ import annotations
 
 import bisect
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from datetime import datetime
+from datetime import datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,7 @@ import numpy as np
 import shapely
 
 from spec.ingest.cells_from_grid import Bbox, CellOptions, RadarCell, cells_from_grid
-from spec.ingest.errors import NoCellsError, OutsideBboxError
+from spec.ingest.errors import BadArgumentError, NoCellsError, OutsideBboxError
 from spec.ingest.geojson import CellFeature, load, parse_time
 
 GEOJSON_SUFFIXES = (".geojson", ".json")
@@ -36,6 +37,12 @@ class ObservedScan:
     cells: tuple[CellFeature, ...]
     source: str
     dropped: dict[str, Any] = field(default_factory=dict)    # what a cell limit left out (select_cells)
+
+
+def cell_dbz(cell: CellFeature) -> float:
+    """A cell's strongest reflectivity, dBZ; NaN when unknown (no coverage, or not given)."""
+    v = cell.props.get("max_dbz")
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else math.nan
 
 
 def _from_radar(cell: RadarCell, time: str, threshold_dbz: float, source: str) -> CellFeature:
@@ -70,17 +77,12 @@ def read_scan(path: str, opt: CellOptions, site: str | None = None) -> ObservedS
 
 
 def read_scans(paths: Sequence[str], bbox: Bbox | None, threshold_dbz: float = 40.0,
-               site: str | None = None, max_vertices: int | None = None) -> list[ObservedScan]:
+               site: str | None = None) -> list[ObservedScan]:
     """Scans sorted by time, every cell meeting `bbox` kept (no cell limit: the judge's truth)."""
-    kw: dict[str, Any] = {"threshold_dbz": threshold_dbz, "bbox": bbox, "max_cells": 1_000_000}
-    if max_vertices is not None:
-        kw["max_vertices"] = max_vertices
-    opt = CellOptions(**kw)
+    opt = CellOptions(threshold_dbz=threshold_dbz, bbox=bbox, max_cells=1_000_000)
     scans = sorted((read_scan(p, opt, site) for p in paths), key=lambda s: s.time)
     for a, b in zip(scans, scans[1:]):
         if a.time == b.time:
-            from spec.ingest.errors import BadArgumentError
-
             raise BadArgumentError("scans", f"{a.source} and {b.source} hold the same time {a.time.isoformat()}")
     return scans
 
@@ -98,14 +100,12 @@ def nearest_scan(scans: Sequence[ObservedScan], when: datetime) -> ObservedScan:
 
 
 def nearest_windows(scans: Sequence[ObservedScan], start: datetime) -> list[tuple[float, float]]:
-    """[t_on, t_off) per scan, seconds after `start`, in which that scan is the nearest (tie: earlier)."""
+    """[t_on, t_off) per scan, seconds after `start`, in which that scan is the nearest. A time on the
+    midpoint of two scans belongs to the earlier one, so the later one starts just after it."""
     rel = [(s.time - start).total_seconds() for s in scans]
-    edges = [0.5 * (a + b) for a, b in zip(rel, rel[1:])]
-    lo = [-float("inf")] + edges
-    hi = edges + [float("inf")]
-    # a time exactly on an edge belongs to the earlier scan: its window is closed there
-    return [(a if i == 0 else float(np.nextafter(a, np.inf)), float(np.nextafter(b, np.inf)) if b != float("inf")
-             else b) for i, (a, b) in enumerate(zip(lo, hi))]
+    cuts = [math.nextafter(0.5 * (a + b), math.inf) for a, b in zip(rel, rel[1:])]
+    bounds = [-math.inf] + cuts + [math.inf]
+    return list(zip(bounds, bounds[1:]))
 
 
 def _polygons(scan: ObservedScan) -> list[shapely.Polygon]:
@@ -125,8 +125,6 @@ class Exposure:
 def time_in_observed(track: np.ndarray, start: datetime, scans: Sequence[ObservedScan],
                      step_s: float = 20.0) -> Exposure:
     """Seconds of a track (rows lon, lat, t_s after `start`, t increasing) inside observed cells."""
-    from datetime import timedelta
-
     if len(track) < 2:
         raise ValueError("track: needs at least two samples")
     t = np.arange(float(track[0, 2]), float(track[-1, 2]), step_s)
@@ -141,8 +139,8 @@ def time_in_observed(track: np.ndarray, start: datetime, scans: Sequence[Observe
         if hit:
             inside += step_s
             early += step_s if ti - t[0] < 1800.0 else 0.0
-            top = max(float(c.props.get("max_dbz", float("nan"))) for c in hit)
-            dbz = top if dbz is None or top > dbz else dbz
+            top = float(np.fmax.reduce([cell_dbz(c) for c in hit]))
+            dbz = top if dbz is None else float(np.fmax(dbz, top))
             if not was:
                 entries.append((float(ti), scan.time.isoformat()))
         was = bool(hit)
