@@ -27,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install spec-file
+.PHONY: figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install uninstall spec-file
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -114,41 +114,98 @@ $(BUILD)/default/fms_example: $(BUILD)/default/libwxa.a c_core/examples/fms_loop
 fms-example: $(BUILD)/default/fms_example
 	$(BUILD)/default/fms_example
 
-# `make install PREFIX=/opt/wxa [INSTALL_SPEC=small]`: headers (include/wxa/), libwxa.a, libwxa.so.$(WXA_VERSION)
-# (SONAME libwxa.so.$(WXA_MAJOR), symlinks), lib/pkgconfig/wxa.pc and the CMake package lib/cmake/wxa
-# (find_package(wxa) -> wxa::wxa). Templates in c_core/install/.
+# `make install PREFIX=/opt/wxa [INSTALL_SPEC=small] [DESTDIR=/stage] [PC_RPATH=no]`: headers (include/wxa/),
+# libwxa.a, libwxa.so.$(WXA_VERSION) (SONAME libwxa.so.$(WXA_MAJOR), symlinks), lib/pkgconfig/wxa.pc (the shared
+# library) and wxa-static.pc (libwxa.a), the CMake package lib/cmake/wxa (find_package(wxa) -> wxa::wxa and
+# wxa::wxa_static, static; wxa::wxa_shared). Templates in c_core/install/. DESTDIR is GNU staging: the files go
+# under $(DESTDIR)$(PREFIX), what they say is $(PREFIX). `make uninstall` (same PREFIX and DESTDIR) removes exactly
+# those files, then the directories install created, if empty: install records them, relative to the prefix, in
+# lib/cmake/wxa/wxa-created-dirs.txt (a pre-existing empty /usr/local/include is not ours to remove).
 PREFIX ?= /usr/local
 INSTALL_SPEC ?= default
+WXA_PREFIX = $(abspath $(PREFIX))
+WXA_DEST = $(DESTDIR)$(WXA_PREFIX)
+# Run path: wxa.pc's Libs carries -Wl,-rpath,${libdir}, so the program linked by plain `pkg-config --libs wxa` finds
+# libwxa.so.$(WXA_MAJOR) at run time. A prefix like /opt/wxa or ~/.local is not on the loader's path, nor is a fresh
+# /usr/local/lib until ldconfig runs, and the alternatives put the burden elsewhere: LD_LIBRARY_PATH on every run by
+# every user; ldconfig or /etc/ld.so.conf.d need root, change the whole system's loader and cannot be done into a
+# DESTDIR stage. The run path names the directory the .pc already hard-codes, so it costs no relocatability; the
+# linker writes it as DT_RUNPATH (GNU ld --enable-new-dtags, the gcc default here) which LD_LIBRARY_PATH can still
+# override. Off for PREFIX=/usr (/usr/lib is on the loader's default path; distributions reject needless run paths);
+# PC_RPATH=no turns it off for any prefix (e.g. a package whose post-install runs ldconfig).
+PC_RPATH ?= $(if $(filter /usr,$(WXA_PREFIX)),no,yes)
+WXA_RPATH_FLAG = -Wl,-rpath,$${libdir}
 define wxa_subst
-sed -e 's|@PREFIX@|$(abspath $(PREFIX))|g' -e 's|@VERSION@|$(WXA_VERSION)|g' -e 's|@MAJOR@|$(WXA_MAJOR)|g' \
+sed -e 's|@PREFIX@|$(WXA_PREFIX)|g' -e 's|@VERSION@|$(WXA_VERSION)|g' -e 's|@MAJOR@|$(WXA_MAJOR)|g' \
+    -e 's|@RPATH@|$(if $(filter yes,$(PC_RPATH)), $(WXA_RPATH_FLAG))|g' \
     -e 's|@SPEC@|$(INSTALL_SPEC)|g' -e "s|@DIGEST@|$$(sed -n 's/^#define WXA_SPEC_DIGEST "\(.*\)"/\1/p' c_core/generated/$(INSTALL_SPEC)/wxa_config.h)|g"
 endef
+WXA_INSTALL_DIRS := include include/wxa lib lib/pkgconfig lib/cmake lib/cmake/wxa
+WXA_DIR_RECORD := lib/cmake/wxa/wxa-created-dirs.txt
+WXA_INSTALL_FILES = include/wxa/wxa_config.h include/wxa/wxa_planner.h lib/libwxa.a lib/libwxa.so.$(WXA_VERSION) \
+  lib/libwxa.so.$(WXA_MAJOR) lib/libwxa.so lib/pkgconfig/wxa.pc lib/pkgconfig/wxa-static.pc \
+  lib/cmake/wxa/wxaConfig.cmake lib/cmake/wxa/wxaConfigVersion.cmake $(WXA_DIR_RECORD)
 install: $(BUILD)/$(INSTALL_SPEC)/libwxa.a $(BUILD)/$(INSTALL_SPEC)/libwxa.so
-	install -d $(PREFIX)/include/wxa $(PREFIX)/lib/pkgconfig $(PREFIX)/lib/cmake/wxa
-	install -m 644 c_core/generated/$(INSTALL_SPEC)/wxa_config.h c_core/generated/$(INSTALL_SPEC)/wxa_planner.h $(PREFIX)/include/wxa/
-	install -m 644 $(BUILD)/$(INSTALL_SPEC)/libwxa.a $(PREFIX)/lib/
-	install -m 755 $(BUILD)/$(INSTALL_SPEC)/libwxa.so $(PREFIX)/lib/libwxa.so.$(WXA_VERSION)
-	ln -sf libwxa.so.$(WXA_VERSION) $(PREFIX)/lib/libwxa.so.$(WXA_MAJOR)
-	ln -sf libwxa.so.$(WXA_MAJOR) $(PREFIX)/lib/libwxa.so
-	$(wxa_subst) c_core/install/wxa.pc.in > $(PREFIX)/lib/pkgconfig/wxa.pc
-	$(wxa_subst) c_core/install/wxaConfig.cmake.in > $(PREFIX)/lib/cmake/wxa/wxaConfig.cmake
-	$(wxa_subst) c_core/install/wxaConfigVersion.cmake.in > $(PREFIX)/lib/cmake/wxa/wxaConfigVersion.cmake
+	new=$$(for d in . $(WXA_INSTALL_DIRS); do test -d $(WXA_DEST)/$$d || echo $$d; done) && \
+	install -d $(addprefix $(WXA_DEST)/,$(WXA_INSTALL_DIRS)) && \
+	{ cat $(WXA_DEST)/$(WXA_DIR_RECORD) 2>/dev/null; printf '%s\n' $$new; } | sed '/^$$/d' | LC_ALL=C sort -u \
+	  > $(WXA_DEST)/$(WXA_DIR_RECORD).new && mv $(WXA_DEST)/$(WXA_DIR_RECORD).new $(WXA_DEST)/$(WXA_DIR_RECORD)
+	install -m 644 c_core/generated/$(INSTALL_SPEC)/wxa_config.h c_core/generated/$(INSTALL_SPEC)/wxa_planner.h $(WXA_DEST)/include/wxa/
+	install -m 644 $(BUILD)/$(INSTALL_SPEC)/libwxa.a $(WXA_DEST)/lib/
+	install -m 755 $(BUILD)/$(INSTALL_SPEC)/libwxa.so $(WXA_DEST)/lib/libwxa.so.$(WXA_VERSION)
+	ln -sf libwxa.so.$(WXA_VERSION) $(WXA_DEST)/lib/libwxa.so.$(WXA_MAJOR)
+	ln -sf libwxa.so.$(WXA_MAJOR) $(WXA_DEST)/lib/libwxa.so
+	$(wxa_subst) c_core/install/wxa.pc.in > $(WXA_DEST)/lib/pkgconfig/wxa.pc
+	$(wxa_subst) c_core/install/wxa-static.pc.in > $(WXA_DEST)/lib/pkgconfig/wxa-static.pc
+	$(wxa_subst) c_core/install/wxaConfig.cmake.in > $(WXA_DEST)/lib/cmake/wxa/wxaConfig.cmake
+	$(wxa_subst) c_core/install/wxaConfigVersion.cmake.in > $(WXA_DEST)/lib/cmake/wxa/wxaConfigVersion.cmake
+# Children sort after their parent, so `sort -r` empties each directory before its parent (`.` is the prefix).
+uninstall:
+	dirs=$$(LC_ALL=C sort -r $(WXA_DEST)/$(WXA_DIR_RECORD) 2>/dev/null); \
+	rm -f $(addprefix $(WXA_DEST)/,$(WXA_INSTALL_FILES)) && \
+	for d in include/wxa lib/cmake/wxa $$dirs; do p=$(WXA_DEST)/$$d; rmdir $${p%/.} 2>/dev/null || true; done
 
-# The FMS example against an installed prefix, twice: pkg-config (static and shared) and CMake (find_package).
+# The FMS example against an installed prefix: the shared library by plain `pkg-config --libs wxa`, run without
+# LD_LIBRARY_PATH; libwxa.a by wxa-static.pc (no NEEDED libwxa); CMake find_package(wxa). Then a DESTDIR-staged
+# install (its files, what its .pc say) and `make uninstall` of both (nothing of ours left, a foreign file kept).
 INSTALL_TEST := $(abspath $(BUILD)/install-test)
+INSTALL_STAGE := $(abspath $(BUILD)/install-stage)
+FMS_PC := $(BUILD)/fms-pkgconfig
+FMS_SRC := c_core/examples/fms_loop.c c_core/examples/fms_main.c
+# pkg-config reading one directory only (a wxa.pc elsewhere on PKG_CONFIG_PATH must not answer).
+pc_in = env PKG_CONFIG_PATH= PKG_CONFIG_LIBDIR=$(1)/lib/pkgconfig pkg-config
 test-install:
-	rm -rf $(INSTALL_TEST) $(BUILD)/fms-pkgconfig $(BUILD)/fms-cmake
-	$(MAKE) --no-print-directory install PREFIX=$(INSTALL_TEST)
+	rm -rf $(INSTALL_TEST) $(INSTALL_STAGE) $(FMS_PC) $(BUILD)/fms-cmake
+	$(MAKE) --no-print-directory install PREFIX=$(INSTALL_TEST) DESTDIR=
 	test "$$(readelf -d $(INSTALL_TEST)/lib/libwxa.so | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')" = libwxa.so.$(WXA_MAJOR)
-	mkdir -p $(BUILD)/fms-pkgconfig
-	PKG_CONFIG_PATH=$(INSTALL_TEST)/lib/pkgconfig sh -c '$(CC) -std=c99 -Wall -Wextra -Werror $$(pkg-config --cflags wxa) \
-	  c_core/examples/fms_loop.c c_core/examples/fms_main.c -o $(BUILD)/fms-pkgconfig/fms_static \
-	  $$(pkg-config --static --libs wxa | sed "s|-lwxa|$(INSTALL_TEST)/lib/libwxa.a|")' && $(BUILD)/fms-pkgconfig/fms_static
-	PKG_CONFIG_PATH=$(INSTALL_TEST)/lib/pkgconfig sh -c '$(CC) -std=c99 -Wall -Wextra -Werror $$(pkg-config --cflags wxa) \
-	  c_core/examples/fms_loop.c c_core/examples/fms_main.c -o $(BUILD)/fms-pkgconfig/fms_shared $$(pkg-config --libs wxa) -lm \
-	  -Wl,-rpath,$(INSTALL_TEST)/lib' && $(BUILD)/fms-pkgconfig/fms_shared
+	mkdir -p $(FMS_PC)
+	$(CC) -std=c99 -Wall -Wextra -Werror $$($(call pc_in,$(INSTALL_TEST)) --cflags wxa) $(FMS_SRC) -o $(FMS_PC)/fms_shared \
+	  $$($(call pc_in,$(INSTALL_TEST)) --libs wxa)
+	readelf -d $(FMS_PC)/fms_shared > $(FMS_PC)/fms_shared.dyn && grep -q 'NEEDED.*\[libwxa\.so\.$(WXA_MAJOR)\]' $(FMS_PC)/fms_shared.dyn
+	env -u LD_LIBRARY_PATH ldd $(FMS_PC)/fms_shared | grep -qF 'libwxa.so.$(WXA_MAJOR) => $(INSTALL_TEST)/lib/libwxa.so.$(WXA_MAJOR) ('
+	env -u LD_LIBRARY_PATH $(FMS_PC)/fms_shared > $(FMS_PC)/fms_shared.out && sed -n 's/^/shared: /;1p' $(FMS_PC)/fms_shared.out
+	$(CC) -std=c99 -Wall -Wextra -Werror $$($(call pc_in,$(INSTALL_TEST)) --cflags wxa-static) $(FMS_SRC) -o $(FMS_PC)/fms_static \
+	  $$($(call pc_in,$(INSTALL_TEST)) --libs wxa-static)
+	readelf -d $(FMS_PC)/fms_static > $(FMS_PC)/fms_static.dyn && grep -q 'NEEDED.*\[libc\.so' $(FMS_PC)/fms_static.dyn && \
+	  ! grep -q 'NEEDED.*libwxa' $(FMS_PC)/fms_static.dyn
+	env -u LD_LIBRARY_PATH $(FMS_PC)/fms_static > $(FMS_PC)/fms_static.out && sed -n 's/^/static: /;1p' $(FMS_PC)/fms_static.out
 	cmake -S c_core/examples/cmake -B $(BUILD)/fms-cmake -DCMAKE_PREFIX_PATH=$(INSTALL_TEST) -DCMAKE_C_COMPILER=$(CC) >/dev/null
-	cmake --build $(BUILD)/fms-cmake >/dev/null && $(BUILD)/fms-cmake/fms_example
+	cmake --build $(BUILD)/fms-cmake >/dev/null && $(BUILD)/fms-cmake/fms_example > $(BUILD)/fms-cmake/fms.out && \
+	  sed -n 's/^/cmake: /;1p' $(BUILD)/fms-cmake/fms.out
+	$(MAKE) --no-print-directory -s install DESTDIR=$(INSTALL_STAGE) PREFIX=/usr/local
+	printf '%s\n' . ./usr ./usr/local $(addprefix ./usr/local/,$(WXA_INSTALL_DIRS) $(WXA_INSTALL_FILES)) | LC_ALL=C sort \
+	  > $(BUILD)/install-stage.expected
+	(cd $(INSTALL_STAGE) && find . | LC_ALL=C sort) | diff $(BUILD)/install-stage.expected -
+	grep -qx 'prefix=/usr/local' $(INSTALL_STAGE)/usr/local/lib/pkgconfig/wxa.pc
+	test "$$(echo $$($(call pc_in,$(INSTALL_STAGE)/usr/local) --libs wxa))" = "-L/usr/local/lib -Wl,-rpath,/usr/local/lib -lwxa"
+	test "$$(echo $$($(call pc_in,$(INSTALL_STAGE)/usr/local) --libs wxa-static))" = "/usr/local/lib/libwxa.a -lm"
+	! grep -rqF $(INSTALL_STAGE) $(INSTALL_STAGE)
+	$(MAKE) --no-print-directory uninstall DESTDIR=$(INSTALL_STAGE) PREFIX=/usr/local
+	test "$$(cd $(INSTALL_STAGE) && find . | LC_ALL=C sort | xargs)" = ". ./usr"
+	touch $(INSTALL_TEST)/lib/not-wxa
+	$(MAKE) --no-print-directory -s install PREFIX=$(INSTALL_TEST) DESTDIR=
+	$(MAKE) --no-print-directory uninstall PREFIX=$(INSTALL_TEST) DESTDIR=
+	test "$$(find $(INSTALL_TEST) | LC_ALL=C sort | xargs)" = "$(INSTALL_TEST) $(INSTALL_TEST)/lib $(INSTALL_TEST)/lib/not-wxa"
 
 # `make SPEC_FILE=my.toml`: the user spec generated, built, wrapped and tested like the shipped ones (C tests under
 # ASan+UBSan, C++ headers, the pytest cases parametrized by spec that name it).

@@ -11,6 +11,9 @@ The sensors see that truth as the simulator's sensors do:
 - radar: the truth (the scan nearest in time) cut to the radar's range and sector.
 - radar+ground: both.
 
+Forecast cells are grown by the real-weather margin (spec.core.timing.Margin,
+the same as `plan --scans`) unless another is given.
+
 Same loop, planner and forecaster as `wxavoid simulate` (spec.sim.loop), on
 either engine. The grid spacing is chosen as for `plan --scans`
 (spec.ingest.leg_plan.choose_grid) unless given. Cells are read in the leg's
@@ -27,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from spec.core.params import SPECS
+from spec.core.timing import Margin
 from spec.ingest.geojson import iso_utc
 from spec.ingest.leg_plan import Leg, cells_near_grid, choose_grid, near_cells
 from spec.ingest.scans import Exposure, ObservedScan, nearest_windows, time_in_observed
@@ -65,7 +69,8 @@ class ReplayResult:
 
 def replay_scenario(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], start: datetime, sensor: str,
                     latency_s: float, spacing_m: float | None, spec: str = "default",
-                    speed_kt: float | None = None) -> tuple[dict[str, Any], list[dict[str, Any]]]:
+                    speed_kt: float | None = None,
+                    margin: Margin = Margin()) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """The simulate scenario JSON of a replay, and what each scan's cell limit dropped."""
     from spec.ingest.errors import BadArgumentError
 
@@ -96,7 +101,8 @@ def replay_scenario(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], star
     params = dict(doc.get("params", {}))
     params["spacing_m"] = grid.request_m
     sim = {"sensor": sensor, "ground_period_s": period, "ground_phase_s": rel[0] % period,
-           "ground_latency_s": latency_s, "spec": spec}
+           "ground_latency_s": latency_s, "spec": spec,
+           "margin_m": margin.base_m, "margin_growth_mps": margin.growth_mps}
     scn = {k: v for k, v in doc.items() if k in ("source", "target", "speed_kt")}
     scn.update({"params": params, "weather": weather, "sim": sim})
     return scn, dropped
@@ -104,10 +110,11 @@ def replay_scenario(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], star
 
 def replay(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], start: datetime, sensor: str = "ground",
            engine: str = "c", latency_s: float = 0.0, spacing_m: float | None = None, spec: str = "default",
-           speed_kt: float | None = None, progress: Callable[[float], None] | None = None) -> ReplayResult:
+           speed_kt: float | None = None, progress: Callable[[float], None] | None = None,
+           margin: Margin = Margin()) -> ReplayResult:
     """Fly the leg in closed loop from `start` through the observed scans (module docstring)."""
     from pywrap.api import simulate
 
-    scn, dropped = replay_scenario(leg_doc, scans, start, sensor, latency_s, spacing_m, spec, speed_kt)
+    scn, dropped = replay_scenario(leg_doc, scans, start, sensor, latency_s, spacing_m, spec, speed_kt, margin)
     run = simulate(scn, engine=engine, progress=progress)
     return ReplayResult(run, start, tuple(scans), tuple(dropped))

@@ -18,6 +18,7 @@ from typing import Any
 
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
 from pywrap.cli.simulate import _report
+from pywrap.cli.weather import add_margin_options, margin_of
 from spec.core.errors import WxaError
 
 
@@ -37,7 +38,7 @@ def _run(a: argparse.Namespace) -> Any:
         spacing = 1000.0 * a.spacing_km if a.spacing_km is not None else None
         with bar("replay", total=100.0, show=enabled(a.quiet), unit="%") as b:
             run = replay(doc, scans, start, a.sensor, a.engine, a.latency_s, spacing, a.spec, a.speed_kt,
-                         progress=lambda f: b.update(max(0.0, 100.0 * f - b.n)))
+                         progress=lambda f: b.update(max(0.0, 100.0 * f - b.n)), margin=margin_of(a))
             finish(b)
         return run
     except IngestError as exc:
@@ -85,6 +86,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--latency-s", type=float, default=0.0, help="ground delivery delay after a scan's time, s")
     p.add_argument("--spacing-km", type=float, default=None, help="grid spacing, km (default: chosen for the cells)")
     p.add_argument("--margin-km", type=float, default=50.0, help="km around the leg's grid in which cells are read")
+    add_margin_options(p)
     p.add_argument("--threshold-dbz", type=float, default=40.0, help="weather threshold, dBZ (default 40)")
     p.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--engine", choices=("c", "python"), default="c")

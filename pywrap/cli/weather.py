@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -176,10 +177,32 @@ def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[
                            a.threshold_dbz, a.site)
         start = parse_start(a.start) if a.start else None
         spacing = 1000.0 * a.spacing_km if a.spacing_km is not None else None
-        res, wp = run(leg, scans, start, spacing, forecaster, plan_fn, spec, a.latency_s, a.horizon_s)
+        res, wp = run(leg, scans, start, spacing, forecaster, plan_fn, spec, a.latency_s, a.horizon_s,
+                      margin_of(a))
         return res, wp.scenario
     except IngestError as exc:
         raise WxaError(exc.code, exc.field, exc.detail) from None
+
+
+def add_margin_options(p: Any) -> None:
+    """--cell-margin-km and --margin-growth-mps: how far forecast cells are grown (spec.core.timing.Margin)."""
+    from spec.core.timing import MARGIN_BASE_M, MARGIN_GROWTH_MPS
+
+    p.add_argument("--cell-margin-km", type=float, default=MARGIN_BASE_M / 1000.0,
+                   help=f"forecast cells grown by this at lead 0, km (default {MARGIN_BASE_M / 1000.0:g})")
+    p.add_argument("--margin-growth-mps", type=float, default=MARGIN_GROWTH_MPS,
+                   help=f"... plus this per second of lead after the data, m/s (default {MARGIN_GROWTH_MPS:g}: "
+                        "Alg. 7's median miss on OPERA composites)")
+
+
+def margin_of(a: argparse.Namespace) -> Any:
+    """The Margin the flags ask for (a bad value names its flag)."""
+    from spec.core.timing import Margin
+
+    for flag, v in (("--cell-margin-km", a.cell_margin_km), ("--margin-growth-mps", a.margin_growth_mps)):
+        if not (math.isfinite(v) and v >= 0.0):
+            raise WxaError("bad_argument", flag, f"must be a finite number >= 0, got {v!r}")
+    return Margin(1000.0 * a.cell_margin_km, a.margin_growth_mps)
 
 
 def add_plan_options(p: argparse.ArgumentParser) -> None:
@@ -200,6 +223,7 @@ def add_plan_options(p: argparse.ArgumentParser) -> None:
                    help=f"s after the data beyond which a column is reported unjudged (default {HORIZON_S:.0f})")
     w.add_argument("--margin-km", type=float, default=50.0,
                    help="km around the leg's grid in which cells are read (moving cells enter; default 50)")
+    add_margin_options(w)
     w.add_argument("--threshold-dbz", type=float, default=40.0, help="weather threshold, dBZ (default 40)")
     w.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--geojson", help="write the route, turn points and cells as GeoJSON")

@@ -19,17 +19,44 @@ The caller adds the plan's own offset (data age, time to the active node)."""
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from spec.core.constants import SQRT2
 
 HORIZON_S = 3600.0      # s: how far after its data time an Alg. 7 extrapolation of 15-min composites is trusted
 MARGIN_BASE_M = 2000.0  # m: margin of a forecast cell at lead 0 (one 2 km composite pixel)
-MARGIN_GROWTH_MPS = 2.0  # m/s: added per second of lead (7.2 km/h: Alg. 7 misses growth and new cells)
+CLEARANCE_GROWTH_MPS = 10.0  # m/s: extra clearance per second of lead before a route is called clear (below)
+MARGIN_GROWTH_MPS = 5.0  # m/s: added per second of lead (Alg. 7's median error growth, tests/studies/nowcast_opera.py)
 
 
-def margin_m(lead_s: float, base_m: float = MARGIN_BASE_M, growth_mps: float = MARGIN_GROWTH_MPS) -> float:
-    """How far a forecast cell is grown for a lead of `lead_s` after its data time (docs/design.md §7)."""
-    return base_m + growth_mps * max(lead_s, 0.0)
+@dataclass(frozen=True)
+class Margin:
+    """How far a forecast cell is grown for a lead after its data time (docs/design.md §7):
+    base_m + growth_mps · lead."""
+
+    base_m: float = MARGIN_BASE_M
+    growth_mps: float = MARGIN_GROWTH_MPS
+
+    def __post_init__(self) -> None:
+        for name in ("base_m", "growth_mps"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0.0):
+                raise ValueError(f"margin.{name}: must be a finite number >= 0, got {v!r}")
+
+    def at(self, lead_s: float) -> float:
+        """The margin, m, at `lead_s` s after the data time (a negative lead counts as 0)."""
+        return self.base_m + self.growth_mps * max(lead_s, 0.0)
+
+
+NO_MARGIN = Margin(0.0, 0.0)
+
+
+def clearance_m(lead_s: float, growth_mps: float = CLEARANCE_GROWTH_MPS) -> float:
+    """How far a route must pass from the (margin-grown) forecast cells at `lead_s` after the data time
+    to be called clear: the margin holds Alg. 7's median miss; this adds the rest up to its 90th
+    percentile (measured on the OPERA sequence of 2018-08-24, tests/studies/nowcast_opera.py: the
+    median miss grows at 4.6 m/s of lead, the 90th percentile at 14.9 m/s)."""
+    return growth_mps * max(lead_s, 0.0)
 
 
 def move_window(first: int, last: int, spacing_m: float, speed_mps: float) -> tuple[float, float]:

@@ -31,12 +31,13 @@ from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import KT_TO_MPS, PlannerSpec
 from spec.core.problem import grid_side
 from spec.core.scenario import SPACING_KEY, spacing_request
-from spec.core.timing import HORIZON_S, margin_m, move_window, set_of_column, set_windows
+from spec.core.timing import HORIZON_S, Margin, clearance_m, move_window, set_of_column, set_windows
 from spec.ingest.cells_from_grid import RadarCell, select_cells
 from spec.ingest.errors import BadArgumentError
 from spec.ingest.geojson import CellFeature, iso_utc
 from spec.ingest.reduce import reduce_outward
 from spec.ingest.scans import ObservedScan, cell_dbz
+from spec.sim.sets import Columns, Source, weather_sets
 
 AUTO_MIN_SPACING_M = 5000.0     # m: about 2.5 OPERA pixels; a 45° turn at 180 kt and 3°/s needs ~1.4 km
 SCAN_INTERVAL_FALLBACK_S = 900.0
@@ -170,83 +171,20 @@ class WeatherPlan:
                 "sets": sets, "dropped": self.dropped}
 
 
-def _grown(ring: np.ndarray, by_m: float) -> np.ndarray:
-    """The ring's vertices grown outward by `by_m` (a polygon of the buffer, inside it: convex, outward)."""
-    if by_m <= 0.0:
-        return ring
-    return np.asarray(shapely.Polygon(ring).buffer(by_m, quad_segs=2).exterior.coords)[:-1]
-
-
-def _positions(forecaster: Forecaster, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float,
-               t0: float, t1: float) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """Alg. 7: every latest cell at t0 and at t1 s after its data time (t1 > t0 >= 0)."""
-    both = forecaster(earlier, latest, T_s, t1 - t0, n=2, lead_s=t0 - (t1 - t0))
-    return both[0], both[1]
-
-
-def _swept(r0: np.ndarray, r1: np.ndarray, t0: float, t1: float) -> shapely.Polygon:
-    """The cell over [t0, t1] in metres: the hull of its two positions, each grown by its margin."""
-    return shapely.MultiPoint(np.vstack([_grown(r0, margin_m(t0)), _grown(r1, margin_m(t1))])).convex_hull
-
-
-def _lonlat_ring(leg: Leg, poly: Any, max_vertices: int) -> np.ndarray | None:
-    """A polygon in metres as a convex lon/lat ring holding it: the hull in lon/lat (the frame the core
+def _lonlat_ring(leg: Leg, ring: np.ndarray, max_vertices: int) -> np.ndarray | None:
+    """A ring in metres as a convex lon/lat ring holding it: the hull in lon/lat (the frame the core
     judges convexity in), grown outward to the vertex limit; None for less than an area."""
-    if not isinstance(poly, shapely.Polygon) or poly.is_empty or poly.area <= 0.0:
-        return None
-    pts = [leg.aeqd.inverse(float(x), float(y)) for x, y in np.asarray(poly.exterior.coords)[:-1]]
+    pts = [leg.aeqd.inverse(float(x), float(y)) for x, y in ring]
     hull = shapely.MultiPoint(pts).convex_hull
     if not isinstance(hull, shapely.Polygon) or hull.area <= 0.0:
         return None
-    ring = np.asarray(shapely.geometry.polygon.orient(hull, 1.0).exterior.coords)[:-1]
-    return reduce_outward(ring, max_vertices) if len(ring) > max_vertices else ring
-
-
-def _strip(leg: Leg, y0: float, y1: float) -> shapely.Polygon:
-    """The strip y0 <= y <= y1 of the leg frame (x over ±L), in the projection's metres."""
-    w = leg.frame.length
-    return shapely.Polygon([leg.frame.from_leg(x, y) for x, y in ((-w, y0), (w, y0), (w, y1), (-w, y1))])
-
-
-def column_groups(first: int, last: int, size: int) -> list[tuple[int, int]]:
-    """Columns first..last in consecutive groups of `size` (the last group may be shorter)."""
-    return [(a, min(a + size - 1, last)) for a in range(first, last + 1, size)]
-
-
-def _pieces(leg: Leg, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float, grid: Grid, age_s: float,
-            forecaster: Forecaster, groups: list[tuple[int, int]]) -> list[tuple[int, Any]]:
-    """(latest cell index, polygon in metres): per column group [a, b], each cell swept over the
-    group's move window and clipped to the group's strip of the leg, (a-1)·d <= y <= b·d."""
-    d, out = grid.spacing_m, []
-    for a, b in groups:
-        w0, w1 = move_window(a, b, d, leg.speed_mps)
-        r0, r1 = _positions(forecaster, earlier, latest, T_s, age_s + w0, age_s + w1)
-        strip = _strip(leg, (a - 1) * d, b * d)
-        out += [(i, piece) for i, (p, q) in enumerate(zip(r0, r1))
-                if not (piece := _swept(p, q, age_s + w0, age_s + w1).intersection(strip)).is_empty]
-    return out
-
-
-def _forecast_sets(leg: Leg, earlier: list[np.ndarray], latest: list[np.ndarray], T_s: float, grid: Grid,
-                   n_sets: int, age_s: float, forecaster: Forecaster, max_cells: int,
-                   max_vertices: int) -> list[list[tuple[int, np.ndarray]]]:
-    """Per set, (latest cell index, lon/lat ring) of every cell it holds (docs/design.md §7):
-    set k < F judges column k alone (one group); the last set judges columns F .. J in groups of the
-    fewest columns for which its pieces fit max_cells, so that every column is judged against the
-    weather valid at its own ETAs, not at the whole flight's."""
-    cols = grid.n - 1
-    sets = [_pieces(leg, earlier, latest, T_s, grid, age_s, forecaster, [(k, k)]) for k in range(1, n_sets)]
-    for size in range(1, cols - n_sets + 2):
-        last = _pieces(leg, earlier, latest, T_s, grid, age_s, forecaster, column_groups(n_sets, cols, size))
-        if len(last) <= max_cells:
-            break
-    sets.append(last)
-    return [[(i, ring) for i, poly in s if (ring := _lonlat_ring(leg, poly, max_vertices)) is not None]
-            for s in sets]
+    out = np.asarray(shapely.geometry.polygon.orient(hull, 1.0).exterior.coords)[:-1]
+    return reduce_outward(out, max_vertices) if len(out) > max_vertices else out
 
 
 def weather_plan(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None, spacing_m: float | None,
-                 forecaster: Forecaster, spec: PlannerSpec, latency_s: float = 0.0) -> WeatherPlan:
+                 forecaster: Forecaster, spec: PlannerSpec, latency_s: float = 0.0,
+                 margin: Margin = Margin()) -> WeatherPlan:
     """The plan scenario for a leg from observed scans (module docstring)."""
     if not scans:
         raise BadArgumentError("scans", "no scan given")
@@ -264,10 +202,10 @@ def weather_plan(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None
     grid = choose_grid(leg, cells_near_grid(leg, latest), spacing_m, spec)
     windows = set_windows(grid.n - 1, grid.spacing_m, leg.speed_mps, spec.max_forecasts)
     lim = spec.max_vertices - 1
-    m2 = _metres(leg, latest, lim)
-    rings = _forecast_sets(leg, _metres(leg, earlier, lim), m2, T_s, grid, len(windows),
-                           (start - newest.time).total_seconds(), forecaster, spec.max_cells, lim) \
-        if m2 else [[] for _ in windows]
+    cols = Columns(leg.frame, 0, grid.n, grid.spacing_m, leg.speed_mps, (start - newest.time).total_seconds())
+    src = Source(_metres(leg, earlier, lim), _metres(leg, latest, lim), T_s, 0.0)
+    rings = [[(i, h) for _, i, piece in s if (h := _lonlat_ring(leg, piece, lim)) is not None]
+             for s in weather_sets(cols, [src], len(windows), forecaster, margin, spec.max_cells)]
     sets = [[CellFeature([float(v) for v in h[:, 0]], [float(v) for v in h[:, 1]], {**latest[i].props, "set": k})
              for i, h in hs] for k, hs in enumerate(rings, start=1)]
     params = dict(leg.doc.get("params", {}))
@@ -308,6 +246,28 @@ def route_exposure(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any]:
     return {"cells": len(hit), "seconds": seconds, "max_dbz": top}
 
 
+def route_clearance(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any] | None:
+    """The first move of the route that passes nearer the cells of the set in force than
+    spec.core.timing.clearance_m at the move's latest ETA: its time after the start, its column, the
+    distance and the clearance wanted; None when the whole route keeps its clearance."""
+    leg, path, nodes = wp.leg, result["path"], result["path_nodes"]
+    polys = [[shapely.Polygon([leg.aeqd.forward(x, y) for x, y in zip(c.lon, c.lat)]) for c in s] for s in wp.sets]
+    t = 0.0
+    for i in range(1, len(path)):
+        a, b = leg.aeqd.forward(*path[i - 1]), leg.aeqd.forward(*path[i])
+        seg = shapely.LineString([a, b])
+        t_end = t + seg.length / leg.speed_mps
+        column = int(nodes[i][0]) - int(nodes[0][0])
+        cells = polys[set_of_column(column, len(wp.sets)) - 1]
+        if cells:
+            dist = min(seg.distance(q) for q in cells)
+            want = clearance_m(wp.age_s + t_end)
+            if dist < want:
+                return {"t_s": t, "column": column, "distance_m": dist, "clearance_m": want}
+        t = t_end
+    return None
+
+
 def horizon_columns(wp: WeatherPlan, horizon_s: float) -> tuple[int, float] | None:
     """(first column, latest ETA after the data) of the columns whose latest ETA lies beyond the horizon."""
     d, v, cols = wp.grid.spacing_m, wp.leg.speed_mps, wp.grid.n - 1
@@ -320,7 +280,7 @@ def _warning(code: str, fld: str, message: str) -> dict[str, str]:
 
 
 def weather_warnings(wp: WeatherPlan, result: dict[str, Any], horizon_s: float,
-                     needed: Grid | None | str) -> list[dict[str, str]]:
+                     needed: Grid | None | str, near: dict[str, Any] | None = None) -> list[dict[str, str]]:
     """What a route planned from scans must say (nothing silent): weather met, horizon, persistence, drops."""
     out = []
     if result["through_weather"]:
@@ -331,6 +291,12 @@ def weather_warnings(wp: WeatherPlan, result: dict[str, Any], horizon_s: float,
         out.append(_warning("route_through_weather", "forecasts", (
             f"the route crosses {e['cells']} forecast cell(s) for {e['seconds']:.0f} s, strongest {top}, at a "
             f"grid spacing of {wp.grid.spacing_m / 1000.0:.3f} km: {need}")))
+    if near is not None:
+        out.append(_warning("weather_near_route", "forecasts", (
+            f"clear of the forecast cells, but not by the clearance that makes that likely to hold: "
+            f"{near['t_s'] / 60.0:.0f} min after the start (column {near['column']}) the route passes "
+            f"{near['distance_m'] / 1000.0:.1f} km from a forecast cell where Alg. 7 misses by more than "
+            f"{near['clearance_m'] / 1000.0:.1f} km in 1 of 10 cases: the route is not called clear")))
     late = horizon_columns(wp, horizon_s)
     if late is not None:
         out.append(_warning("beyond_forecast_horizon", "start", (
@@ -362,20 +328,23 @@ def finer_grids(wp: WeatherPlan) -> list[float]:
 
 def plan_from_scans(leg: Leg, scans: Sequence[ObservedScan], start: datetime | None, spacing_m: float | None,
                     forecaster: Forecaster, plan_fn: PlanFn, spec: PlannerSpec, latency_s: float = 0.0,
-                    horizon_s: float = HORIZON_S) -> tuple[dict[str, Any], WeatherPlan]:
+                    horizon_s: float = HORIZON_S, margin: Margin = Margin()) -> tuple[dict[str, Any], WeatherPlan]:
     """Plan a leg from scans: the result with its `weather` report and warnings (module docstring)."""
-    wp = weather_plan(leg, scans, start, spacing_m, forecaster, spec, latency_s)
+    wp = weather_plan(leg, scans, start, spacing_m, forecaster, spec, latency_s, margin)
     res = plan_fn(wp.scenario)
     needed: Grid | None | str = "not searched"
     if res["through_weather"]:
         needed = None
         for d in finer_grids(wp):
-            trial = weather_plan(leg, scans, wp.start, d, forecaster, spec, latency_s)
+            trial = weather_plan(leg, scans, wp.start, d, forecaster, spec, latency_s, margin)
             if not plan_fn(trial.scenario)["through_weather"]:
                 needed = trial.grid
                 break
-    res["warnings"] = list(res.get("warnings", [])) + weather_warnings(wp, res, horizon_s, needed)
+    near = None if res["through_weather"] else route_clearance(wp, res)
+    res["warnings"] = list(res.get("warnings", [])) + weather_warnings(wp, res, horizon_s, needed, near)
+    res["clear"] = not res["through_weather"] and near is None
     res["weather"] = wp.report()
+    res["weather"]["clearance"] = near
     return res, wp
 
 

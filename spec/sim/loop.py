@@ -36,12 +36,15 @@ One run:
    cut by the coverage, the motion of the boundary really seen (radar); the
    ground's cells and velocities with the radar's current views (radar+ground).
    Each group is one forecaster call, extrapolated from its own data time.
-5. Sweep (sim.sweep, default on): the planner checks the move into column k
-   against set k alone, i.e. where a cell is when the end node is reached, so
-   an aircraft passing just behind a cell that moves off its segment would be
-   missed; set k is widened to the hull of the cell at the start and at the
-   end of that move (forecasts at h - ΔT and h), which holds the cell at every
-   moment of the move.
+5. Sets by the one time rule (sim.sweep, default on; spec.sim.sets, the same
+   function as `plan --scans`): set k < F holds every cell swept over the
+   window in which the move into column k can be flown (spec.core.timing,
+   both ends of the window) and clipped to that column's strip; set F does the
+   same per group of the remaining columns, so no column is judged against the
+   weather of another time. Each cell is grown by sim.margin_m +
+   sim.margin_growth_mps x lead (0 by default: a rigid synthetic cell is
+   forecast exactly; `wxavoid replay` uses the real-weather margin). Sweep off:
+   set k is the forecast for start + kΔT alone (k = 1..3).
 6. Defaults: T = min(20 s, d / 6v), checked against 5Tv < d so that each
    waypoint's 3Tv and 2Tv bands are crossed once, one step each; K = 8. With
    K = 3 the law turns so slowly after a 90° switch (K v / r at r ≈ d) that
@@ -70,11 +73,13 @@ from spec.core.problem import grid_side
 from spec.core.scenario import spacing_request
 from spec.core.result import column_time
 from spec.sim.sensors import Scan, make_sensor, radar_of
-from spec.sim.tracking import Motion, Tracks, observe
+from spec.sim.tracking import Tracks, observe
 from spec.sim.metrics import Metrics, heading_changes, max_track_error
 from spec.core.constants import KMH_TO_MPS
+from spec.core.timing import Margin
 from spec.sim.scenario import SimScenario
-from spec.sim.weather import convex_clean, fit_vertices
+from spec.sim.sets import Columns, Source, weather_sets
+from spec.sim.weather import fit_all
 
 Point = tuple[float, float]
 
@@ -196,6 +201,7 @@ class _Loop:
         self.radar = radar_of(self.sensor)
         self.radar_rule = self.radar is not None and self.cfg.radar_rule
         self.tracks = Tracks()          # radar velocities kept between plans
+        self.margin = Margin(self.cfg.margin_m, self.cfg.margin_growth_mps)
         self.plans: list[PlanRecord] = []
         self.intent: list[IntentEntry] = []
 
@@ -206,8 +212,7 @@ class _Loop:
                 raise ValueError(f"weather: {len(cells)} cells in weather set {k}, spec {spec.name!r} "
                                  f"plans with at most {spec.max_cells}")
         # radar clipping and sweeping add vertices: refit (outward) to the spec's limit
-        sets = [[r if len(r) <= spec.max_vertices else fit_vertices(r, spec.max_vertices) for r in cells]
-                for cells in sets]
+        sets = [fit_all(cells, spec.max_vertices) for cells in sets]
         params = dict(self.scn.params)
         params["n_intent"] = self.cfg.n_intent
         params["radar_rule"] = self.radar_rule
@@ -223,44 +228,47 @@ class _Loop:
                           for s in sets],
         }
 
-    def weather_sets(self, s1: Scan, s2: Scan, now: float, eta_start: float, dt_col: float) -> list[list[np.ndarray]]:
-        """The planner's weather: forecast off, the cells as observed; on, 3 forecasts (point 4),
-        one forecaster call per Motion of spec.sim.tracking, swept (point 5)."""
+    def weather_sets(self, s1: Scan, s2: Scan, now: float, start: Waypoint, eta_start: float,
+                     dt_col: float) -> list[list[np.ndarray]]:
+        """The planner's weather: forecast off, the cells as observed; on, one forecaster call per
+        Motion of spec.sim.tracking (point 4), the sets made by spec.sim.sets (point 5) or, sweep
+        off, the forecasts for start + kΔT."""
         if not self.cfg.forecast:
             return [s2.all_cells()]
         gate = self.cfg.gate_kmh * KMH_TO_MPS
         seen = observe(self.cfg.sensor, s1, s2, now, gate, self.tracks)
-        sets: list[list[np.ndarray]] = [[], [], []]
-        for m in seen.motions:
-            for k, cells in enumerate(self._forecast(m, now + eta_start, dt_col, gate)):
-                sets[k] += cells
-        return [cells + list(seen.kept) for cells in sets]
-
-    def _forecast(self, m: Motion, start_s: float, dt_col: float, gate: float) -> list[list[np.ndarray]]:
-        """One Motion's 3 forecasts for start_s + kΔT, extrapolated from its data time; swept (point 5)."""
-        # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
         lim = SPECS[self.cfg.spec].max_vertices
-        earlier = [r if len(r) <= lim else fit_vertices(r, lim) for r in m.earlier]
-        latest = [r if len(r) <= lim else fit_vertices(r, lim) for r in m.latest]
-        lead = start_s - m.data_time_s
-        sets = self.forecast_fn(earlier, latest, m.T_s, dt_col, n=3, lead_s=lead, gate_mps=gate)
+        # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
+        sources = [Source(fit_all(m.earlier, lim), fit_all(m.latest, lim), m.T_s, m.data_time_s)
+                   for m in seen.motions]
         if not self.cfg.sweep:
-            return sets
-        # The planner tests the move into column k against set k only, i.e. where the
-        # cell is when the end node is reached; a cell moving off the segment meanwhile
-        # is missed. Set k is therefore widened to the hull of the cell's positions at
-        # the start and the end of that move (it holds the cell at every moment between).
-        before = self.forecast_fn(earlier, latest, m.T_s, dt_col, n=1, lead_s=lead - dt_col, gate_mps=gate)[0]
-        swept = []
-        for cells in sets:
-            hulls = [convex_clean(np.vstack([a, b])) for a, b in zip(before, cells)]
-            swept.append([h for h in hulls if h is not None])
-            before = cells
-        return swept
+            return self._instants(sources, now + eta_start, dt_col, gate, list(seen.kept))
+        if seen.kept:
+            sources.append(Source((), fit_all(seen.kept, lim), self.grid["dt_s"], now))
+        spec = SPECS[self.cfg.spec]
+        cols = Columns(self.leg, start.node[0], int(self.grid["n"]), float(self.grid["spacing_m"]), self.v,
+                       now + eta_start)
+
+        def forecaster(*args: Any, **kw: Any) -> list[list[np.ndarray]]:
+            return self.forecast_fn(*args, gate_mps=gate, **kw)
+
+        made = weather_sets(cols, sources, spec.max_forecasts, forecaster, self.margin, spec.max_cells)
+        return [[ring for _, _, ring in s] for s in made]
+
+    def _instants(self, sources: list[Source], start_s: float, dt_col: float, gate: float,
+                  kept: list[np.ndarray]) -> list[list[np.ndarray]]:
+        """Sweep off: set k is each source's forecast for start_s + kΔT, k = 1..3, plus the kept cells."""
+        sets: list[list[np.ndarray]] = [[], [], []]
+        for src in sources:
+            out = self.forecast_fn(list(src.earlier), list(src.latest), src.T_s, dt_col, n=3,
+                                   lead_s=start_s - src.data_time_s, gate_mps=gate)
+            for k, cells in enumerate(out):
+                sets[k] += cells
+        return [cells + kept for cells in sets]
 
     def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
              s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
-        sets = self.weather_sets(s1, s2, t, eta_start, self.grid["dt_s"])
+        sets = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"])
         t0 = time.perf_counter()
         res = self.plan_fn(self._doc(start.xy, previous, sets))
         elapsed = time.perf_counter() - t0

@@ -59,7 +59,9 @@ class SimConfig:
     ground_period_s: float = 900.0
     ground_phase_s: float = 0.0
     ground_latency_s: float = 0.0    # s from a ground snapshot's data time to its delivery
-    sweep: bool = True               # forecast k covers the cell's motion during the move into column k
+    sweep: bool = True               # set k holds the cells over the moves it judges (spec.sim.sets); off: at k·ΔT
+    margin_m: float = 0.0            # m: forecast cells grown by margin_m + margin_growth_mps x lead (sweep on)
+    margin_growth_mps: float = 0.0   # m/s: growth of the margin per second of lead (real weather: spec.core.timing)
     gate_kmh: float = GATE_MPS / KMH_TO_MPS  # forecast matching gate, km/h (144)
     max_time_s: float | None = None  # default: 3 x direct-leg time + 1 h
     spec: str = "default"
@@ -79,7 +81,8 @@ class SimConfig:
             _real("sim.step_s", self.step_s, 0.1, 600.0)
         checks = {"radar_range_km": (1.0, 1000.0), "radar_half_angle_deg": (1.0, 90.0),
                   "ground_period_s": (1.0, 86400.0), "ground_phase_s": (-86400.0, 86400.0),
-                  "ground_latency_s": (0.0, 86400.0), "gate_kmh": (1.0, 1.0e4)}
+                  "ground_latency_s": (0.0, 86400.0), "gate_kmh": (1.0, 1.0e4),
+                  "margin_m": (0.0, 1.0e6), "margin_growth_mps": (0.0, 1.0e3)}
         for name, (lo, hi) in checks.items():
             _real(f"sim.{name}", getattr(self, name), lo, hi)
         _real("sim.gain_k", self.gain_k, 2.0, 100.0)

@@ -112,6 +112,11 @@ def fit_vertices(ring: np.ndarray, max_vertices: int) -> np.ndarray:
     return out
 
 
+def fit_all(rings: Sequence[np.ndarray], max_vertices: int) -> list[np.ndarray]:
+    """Every ring within the vertex limit: those above it refitted outward (fit_vertices)."""
+    return [r if len(r) <= max_vertices else fit_vertices(r, max_vertices) for r in rings]
+
+
 def clip_convex(subject: np.ndarray, region: np.ndarray) -> np.ndarray | None:
     """subject ∩ region for two convex rings (Sutherland–Hodgman), cleaned; region CCW."""
     out = [tuple(p) for p in subject]

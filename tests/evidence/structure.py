@@ -11,7 +11,7 @@ from pathlib import Path
 
 from codegen.generate import render
 from spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
-from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, ROOT, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
+from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
 ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}

@@ -18,7 +18,7 @@ import numpy as np
 from tests.ingest.common import FIXTURES, SHARED, window_corners
 
 OPERA = SHARED / "opera" / "20180824"
-TIMES = ("183000", "184500", "190000")
+TIMES = ("181500", "183000", "184500", "190000", "191500", "193000", "194500")
 ROWS, COLS = slice(1150, 1310), slice(1325, 1465)     # about 20.4-23.6 E, 49.9-52.4 N (Poland)
 
 

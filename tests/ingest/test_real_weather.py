@@ -18,14 +18,14 @@ from hypothesis import strategies as st
 
 import pywrap
 from spec.core.params import DEFAULT_SPEC
-from spec.core.timing import margin_m, set_of_column, set_windows
+from spec.core.timing import Margin, set_of_column, set_windows
 from spec.ingest.geojson import CellFeature, collection, dump, iso_utc, polygon_feature
 from spec.ingest.leg_plan import Leg, plan_from_scans, weather_plan
 from spec.ingest.scans import ObservedScan, nearest_scan, nearest_windows, read_scans, time_in_observed
 from tests.ingest.common import FIXTURES
 
 T0 = datetime(2018, 8, 24, 18, 30, tzinfo=timezone.utc)
-FIX = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("183000", "184500", "190000")]
+FIX = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("183000", "184500", "190000")]  # three of the seven
 LEG = {"source": [20.8, 51.1], "target": [23.2, 51.1], "speed_kt": 180}
 
 
@@ -101,7 +101,7 @@ def test_each_set_holds_the_moving_cell_at_every_eta_it_judges():
 
 
 def test_sets_are_grown_with_lead():
-    assert margin_m(0.0) < margin_m(600.0) < margin_m(3600.0)
+    assert Margin().at(0.0) < Margin().at(600.0) < Margin().at(3600.0)
 
 
 def test_start_before_the_newest_scan_is_refused(tmp_path):
@@ -129,6 +129,22 @@ def test_plan_scans_reports_its_time_rule(tmp_path):
     assert (last - start).total_seconds() == pytest.approx((res["grid"]["n"] - 1) * math.sqrt(2.0) * d / v, abs=1e-3)
     codes = {x["code"] for x in res["warnings"]}
     assert ("route_through_weather" in codes) == res["through_weather"]
+    assert res["clear"] == (not res["through_weather"] and "weather_near_route" not in codes)
+
+
+def test_cell_margins_are_flags_that_change_the_sets(tmp_path):
+    """--cell-margin-km / --margin-growth-mps reach the sets (bigger cells with bigger margins); a bad
+    value is refused with exit 2, naming its flag."""
+    def run(*extra):
+        r = _cli("plan", str(_leg(tmp_path)), "--scans", *FIX[:2], "--spacing-km", "10", "--quiet", *extra,
+                 "--geojson", str(tmp_path / "r.geojson"), cwd=tmp_path)
+        assert r.returncode == 0, r.stderr
+        doc = json.loads((tmp_path / "r.geojson").read_text())
+        return sum(shapely.geometry.shape(f["geometry"]).area for f in doc["features"]
+                   if f["geometry"]["type"] == "Polygon")
+    assert run("--cell-margin-km", "0", "--margin-growth-mps", "0") < run() < run("--margin-growth-mps", "10")
+    bad = _cli("plan", str(_leg(tmp_path)), "--scans", *FIX[:2], "--margin-growth-mps", "-1", cwd=tmp_path)
+    assert bad.returncode == 2 and "--margin-growth-mps" in bad.stderr
 
 
 def test_plan_scans_c_and_python_agree(tmp_path):
@@ -212,3 +228,43 @@ def test_geojson_scans_plan_like_radar_scans(tmp_path):
     assert a.returncode == b.returncode == 0, (a.stderr, b.stderr)
     ra, rb = json.loads(a.stdout), json.loads(b.stdout)
     assert ra["grid"] == rb["grid"] and ra["path"] == rb["path"]
+
+
+def _plan_one_cell(lat: float) -> dict:
+    scans = [ObservedScan(T0, (_square(22.0, lat, 0.08, T0),), "one cell")]
+    res, _ = plan_from_scans(Leg.of(LEG, DEFAULT_SPEC), scans, T0, None, _py_forecaster,
+                             lambda d: pywrap.plan(d, engine="python"), DEFAULT_SPEC)
+    return res
+
+
+def test_a_route_near_forecast_weather_is_not_called_clear():
+    """A cell 13 km beside the leg, reached ~15 min after the data: the route misses its grown set, but
+    by less than the clearance at that lead (spec.core.timing.clearance_m), so it is not called clear;
+    the same cell 67 km away leaves the route clear."""
+    near = _plan_one_cell(51.1 + 0.12)
+    codes = [w["code"] for w in near["warnings"]]
+    assert not near["through_weather"] and "weather_near_route" in codes and near["clear"] is False
+    c = near["weather"]["clearance"]
+    assert c["distance_m"] < c["clearance_m"] and 0.0 < c["t_s"] < 3600.0
+    far = _plan_one_cell(51.1 + 0.6)
+    assert far["clear"] is True and far["weather"]["clearance"] is None
+    assert "weather_near_route" not in [w["code"] for w in far["warnings"]]
+
+
+def test_on_the_fixture_sequence_routes_beat_the_straight_leg_and_clear_means_clear():
+    """The study's criteria on the cropped OPERA sequence (18:15-19:45, a leg not used to choose any
+    constant): judged against the scans observed later, the one-shot plans and the closed loop spend
+    at most half the straight legs' time in observed >= 40 dBZ weather, and a one-shot route that says
+    clear spends at most 60 s in it in its first 30 min."""
+    from tests.studies.real_weather import SPEED_KT, Case, evaluate
+
+    files = sorted(str(p) for p in FIXTURES.glob("opera_20180824*_crop.h5"))
+    assert len(files) == 7
+    rows = [evaluate(Case(f"fixture {t}", tuple(LEG["source"]), tuple(LEG["target"]), t), files, loop=True)
+            for t in ("1830", "1845", "1900")]
+    assert LEG["speed_kt"] == SPEED_KT
+    straight = sum(r["straight"] for r in rows)
+    assert straight > 0.0
+    assert sum(r["one_shot"] for r in rows) <= 0.5 * straight
+    assert sum(r["closed_loop"] for r in rows) <= 0.5 * straight
+    assert all(r["one_shot_30min"] <= 60.0 for r in rows if r["one_shot_says_clear"])

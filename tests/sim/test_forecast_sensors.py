@@ -138,5 +138,5 @@ def test_radar_and_ground_drop_a_cell_the_radar_sees_has_gone() -> None:
     late = [p for p in runs["radar+ground"].plans if 920.0 < p.t_s < 1800.0]
     in_view = [p for p in late if all(Radar(()).sees(tuple(q), p.aircraft, p.heading) for q in ring)]
     assert in_view and all(not any(p.weather_sets) for p in in_view)
-    assert all(p.weather_sets[0] for p in runs["ground"].plans if 920.0 < p.t_s < 1800.0)
+    assert all(any(p.weather_sets) for p in runs["ground"].plans if 920.0 < p.t_s < 1800.0)
     assert runs["radar+ground"].summary["path_ratio"] < runs["ground"].summary["path_ratio"]

@@ -15,8 +15,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
+from shapely.ops import unary_union
 
 from spec.core.params import KT_TO_MPS
+from spec.core.timing import move_window
 from pywrap import simulate
 from spec.sim.loop import pursuit_step, wrap_pi
 from spec.sim.scenario import load_sim_scenario, parse_sim_scenario
@@ -89,32 +91,45 @@ def test_corridor_violation_matches_the_waypoints_offset(name: str) -> None:
 
 
 def test_the_planner_gets_forecasts_for_the_times_it_assumes() -> None:
-    """Truth data, rigid motion: swept set k holds the true cell at every moment of the
-    move into column k, i.e. on [start + (k-1)ΔT, start + kΔT]; without sweeping, set k
+    """Truth data, rigid motion. Sweep on (spec.sim.sets): for every column j ahead of a plan's
+    active node, the set that judges it, min(j, F), holds the true cell's part in column j's strip
+    at every moment of the window in which the move into column j can be flown. Sweep off: set k
     is the true cell at start + kΔT."""
     doc = example("sim_4_6_cells.json")
-    dt = None
     for sweep in (True, False):
         res = simulate(parse_sim_scenario({**doc, "sim": {"sensor": "truth", "forecast": True, "sweep": sweep}}))
-        dt = res.grid["dt_s"]
+        d, dt, n = res.grid["spacing_m"], res.grid["dt_s"], res.grid["n"]
+        checked = 0
         for p in res.plans[::3]:
             t0 = p.t_s + p.eta_start_s
-            assert len(p.weather_sets) == 3
-            for k, cells in enumerate(p.weather_sets, start=1):
-                for frac in ((0.0, 0.5, 1.0) if sweep else (1.0,)):
-                    truth = snapshot(res.scenario.cells, t0 + (k - 1 + frac) * dt)
-                    assert len(truth) == len(cells)
-                    for ring in truth:
-                        hit = [Polygon(c).buffer(1.0).contains(Polygon(ring)) for c in cells]
-                        assert any(hit), (sweep, k, frac)
-                        if not sweep:
-                            assert any(c.shape == ring.shape and np.allclose(c, ring, atol=1e-6) for c in cells)
+            if not sweep:
+                assert len(p.weather_sets) == 3
+                for k, cells in enumerate(p.weather_sets, start=1):
+                    for ring in snapshot(res.scenario.cells, t0 + k * dt):
+                        assert any(c.shape == ring.shape and np.allclose(c, ring, atol=1e-6) for c in cells)
+                continue
+            c0 = p.start.node[0]
+            f = len(p.weather_sets)
+            assert f == min(3, n - 1 - c0)
+            for j in range(1, n - c0):
+                held = unary_union([Polygon(c) for c in p.weather_sets[min(j, f) - 1]]).buffer(1.0)
+                w0, w1 = move_window(j, j, d, res.scenario.speed_mps)
+                band = Polygon([res.leg.from_leg(x, y) for x, y in
+                                ((-1e6, (c0 + j - 1) * d), (1e6, (c0 + j - 1) * d), (1e6, (c0 + j) * d), (-1e6, (c0 + j) * d))])
+                for frac in (0.0, 0.5, 1.0):
+                    for ring in snapshot(res.scenario.cells, t0 + w0 + frac * (w1 - w0)):
+                        part = Polygon(ring).intersection(band)
+                        if part.area > 1.0:
+                            checked += 1
+                            assert held.contains(part), (j, frac)
+        assert sweep is False or checked >= 10
 
 
 def test_the_ground_service_forecasts_from_two_distinct_snapshots() -> None:
     """Issue 15: each ground scan carries the snapshot issued one period before it (Alg. 7 needs two
     distinct observations), and the forecast moves the cells (the cell moves at 50 km/h)."""
-    res = simulate(parse_sim_scenario(example("sim_4_11.json")).with_config(sensor="ground", forecast=True))
+    res = simulate(parse_sim_scenario(example("sim_4_11.json")).with_config(sensor="ground", forecast=True,
+                                                                             sweep=False))
     for p in res.plans:
         assert p.scan.data_time_s == 900.0 * math.floor(p.t_s / 900.0)
         assert p.scan.earlier is not None and p.scan.earlier.data_time_s == p.scan.data_time_s - 900.0

@@ -9,7 +9,13 @@ k-1 and k), persistence of the cells of scan k, persistence of the pixels of
 scan k, and, when pysteps (with OpenCV) is installed, pysteps' Lucas-Kanade
 motion field of scans k-2..k extrapolated semi-Lagrangian from the rain field
 of scan k, thresholded at the rain rate of 40 dBZ. Reads ../shared/data (or
-WXA_SHARED_DATA); a study, not a test."""
+WXA_SHARED_DATA); a study, not a test.
+
+It also measures how far Alg. 7 misses: for every observed >= 40 dBZ pixel, the
+distance to the nearest forecast cell at each lead (0 when covered), and the
+growth rates of its median and 90th percentile with lead (least-squares lines
+through 0): the margin growth (median) and the clearance (90th percentile minus
+median) of spec.core.timing."""
 
 from __future__ import annotations
 
@@ -68,6 +74,30 @@ def forecasts(k: int, grids: list, cells: list, rates: list, lon: np.ndarray, la
     return out
 
 
+def miss_distances(alg7: list[np.ndarray], observed: list[np.ndarray], k: int) -> dict[int, np.ndarray]:
+    """km from each observed pixel at k + j to the nearest Alg. 7 pixel for lead j (2 km pixels)."""
+    from scipy.ndimage import distance_transform_edt
+
+    return {j: distance_transform_edt(~m)[observed[k + j]] * 2.0 for j, m in zip(LEADS, alg7)}
+
+
+def miss_table(misses: dict[int, list[np.ndarray]]) -> str:
+    """Quantiles of the miss distance per lead and the median's growth rate, m/s."""
+    lines = ["| lead | median km | 80 % km | 90 % km |", "| ---: | ---: | ---: | ---: |"]
+    leads, qs = [], []
+    for j in LEADS:
+        d = np.concatenate(misses[j])
+        q = np.quantile(d, [0.5, 0.8, 0.9])
+        lines.append(f"| +{int(j * DT_S / 60)} min | {q[0]:.1f} | {q[1]:.1f} | {q[2]:.1f} |")
+        leads.append(j * DT_S)
+        qs.append(q * 1000.0)
+    t, m = np.array(leads), np.array(qs)
+    rate = (t @ m) / (t @ t)             # m/s per quantile, least squares through 0
+    lines.append(f"\nmiss distance grows at {rate[0]:.2f} m/s of lead (median), {rate[2]:.2f} m/s (90 %) "
+                 "(least squares through 0)")
+    return "\n".join(lines)
+
+
 def run() -> tuple[dict, int]:
     files = sorted(OPERA_DIR.glob("T_PAAH21_C_EUOC_*.hdf"))
     if len(files) < 5:
@@ -81,11 +111,16 @@ def run() -> tuple[dict, int]:
     rates = [np.where(np.isfinite(d), np.power(np.power(10.0, d / 10.0) / 200.0, 1.0 / 1.6), 0.0) for d in dbz]
     cells = [cells_from_grid(g, OPTIONS) for g in grids]
     table: dict[tuple[int, str], list[Score]] = defaultdict(list)
+    misses: dict[int, list[np.ndarray]] = defaultdict(list)
     bases = range(1, len(grids) - len(LEADS))
     for k in bases:
-        for method, masks in forecasts(k, grids, cells, rates, lon, lat, observed).items():
+        made = forecasts(k, grids, cells, rates, lon, lat, observed)
+        for method, masks in made.items():
             for j, m in zip(LEADS, masks):
                 table[(j, method)].append(score(m, observed[k + j], PIXEL_KM2))
+        for j, d in miss_distances(made["Alg. 7 cells (2 scans)"], observed, k).items():
+            misses[j].append(d)
+    table[("misses", "")] = misses  # type: ignore[assignment]
     return table, len(bases)
 
 
@@ -93,7 +128,7 @@ def markdown(table: dict, n_bases: int) -> str:
     lines = [f"Nowcast, OPERA 2018-08-24, >= {THRESHOLD_DBZ:.0f} dBZ (Marshall-Palmer), mean over {n_bases} "
              "forecast times", "", "| lead | method | hit rate | false-alarm area km² | observed km² |",
              "| ---: | --- | ---: | ---: | ---: |"]
-    for (j, method), scores in sorted(table.items()):
+    for (j, method), scores in sorted((k, v) for k, v in table.items() if k[0] != "misses"):
         hit = np.nanmean([s.hit_rate for s in scores])
         fa = np.mean([s.false_alarm_km2 for s in scores])
         obs = np.mean([s.observed_km2 for s in scores])
@@ -104,7 +139,10 @@ def markdown(table: dict, n_bases: int) -> str:
 def main() -> int:
     t0 = time.perf_counter()
     table, n = run()
+    misses = table.pop(("misses", ""))
     print(markdown(table, n))
+    print("\nHow far Alg. 7 misses: km from an observed >= 40 dBZ pixel to the nearest forecast cell\n")
+    print(miss_table(misses))
     if not any(m.startswith("pysteps") for _, m in table):
         print("\n(pysteps not installed: `pip install pysteps opencv-python-headless` adds its column)")
     print(f"\n({time.perf_counter() - t0:.1f} s)", file=sys.stderr)

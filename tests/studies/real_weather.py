@@ -89,7 +89,7 @@ def evaluate(case: Case, files: list[str], loop: bool = True, engine: str = "c")
     one, _ = plan_from_scans(leg, used, case.when, None, forecaster, plan_fn, DEFAULT_SPEC)
     e = judge(one["path"], leg.aeqd, v, case.when, truth)
     out.update({"one_shot": e.time_in_weather_s, "one_shot_30min": e.first_30_min_s,
-                "one_shot_says_clear": not one["through_weather"], "spacing_km": one["grid"]["spacing_m"] / 1000.0})
+                "one_shot_says_clear": one["clear"], "spacing_km": one["grid"]["spacing_m"] / 1000.0})
     if loop:
         from pywrap.replay import replay
 
