@@ -19,7 +19,7 @@ not called clear."""
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from typing import Any
@@ -226,21 +226,35 @@ def cells_near_grid(leg: Leg, cells: Sequence[CellFeature]) -> bool:
 # --- after the plan: what the route meets, judged as the planner judged it -----------------------
 
 
+def _set_polygons(wp: WeatherPlan) -> list[list[shapely.Polygon]]:
+    """Each set's cells in the plan's metres (the frame the route's segments are straight in)."""
+    return [[shapely.Polygon([wp.leg.aeqd.forward(x, y) for x, y in zip(c.lon, c.lat)]) for c in s]
+            for s in wp.sets]
+
+
+def _moves(wp: WeatherPlan, result: dict[str, Any]) -> Iterator[tuple[int, int, shapely.LineString, float]]:
+    """Each move of the route: (set in force, column ahead, segment in metres, s after the start it begins)."""
+    leg, path, nodes = wp.leg, result["path"], result["path_nodes"]
+    t = 0.0
+    for i in range(1, len(path)):
+        seg = shapely.LineString([leg.aeqd.forward(*path[i - 1]), leg.aeqd.forward(*path[i])])
+        column = int(nodes[i][0]) - int(nodes[0][0])
+        yield set_of_column(column, len(wp.sets)), column, seg, t
+        t += seg.length / leg.speed_mps
+
+
 def route_exposure(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any]:
     """Cells the planned route touches in the set in force for each move: count, time, strongest dBZ."""
-    leg, path, nodes = wp.leg, result["path"], result["path_nodes"]
     hit: set[tuple[int, int]] = set()
     seconds, top = 0.0, None
-    polys = [[shapely.Polygon([leg.aeqd.forward(x, y) for x, y in zip(c.lon, c.lat)]) for c in s] for s in wp.sets]
-    for i in range(1, len(path)):
-        k = set_of_column(int(nodes[i][0]) - int(nodes[0][0]), len(wp.sets))
-        seg = shapely.LineString([leg.aeqd.forward(*path[i - 1]), leg.aeqd.forward(*path[i])])
+    polys = _set_polygons(wp)
+    for k, _, seg, _ in _moves(wp, result):
         for j, (c, poly) in enumerate(zip(wp.sets[k - 1], polys[k - 1])):
             inter = seg.intersection(poly)
             if inter.is_empty:
                 continue
             hit.add((k, j))
-            seconds += inter.length / leg.speed_mps
+            seconds += inter.length / wp.leg.speed_mps
             d = cell_dbz(c)
             top = d if top is None else float(np.fmax(top, d))
     return {"cells": len(hit), "seconds": seconds, "max_dbz": top}
@@ -250,21 +264,13 @@ def route_clearance(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any] |
     """The first move of the route that passes nearer the cells of the set in force than
     spec.core.timing.clearance_m at the move's latest ETA: its time after the start, its column, the
     distance and the clearance wanted; None when the whole route keeps its clearance."""
-    leg, path, nodes = wp.leg, result["path"], result["path_nodes"]
-    polys = [[shapely.Polygon([leg.aeqd.forward(x, y) for x, y in zip(c.lon, c.lat)]) for c in s] for s in wp.sets]
-    t = 0.0
-    for i in range(1, len(path)):
-        a, b = leg.aeqd.forward(*path[i - 1]), leg.aeqd.forward(*path[i])
-        seg = shapely.LineString([a, b])
-        t_end = t + seg.length / leg.speed_mps
-        column = int(nodes[i][0]) - int(nodes[0][0])
-        cells = polys[set_of_column(column, len(wp.sets)) - 1]
-        if cells:
-            dist = min(seg.distance(q) for q in cells)
-            want = clearance_m(wp.age_s + t_end)
+    polys = _set_polygons(wp)
+    for k, column, seg, t in _moves(wp, result):
+        if polys[k - 1]:
+            dist = min(seg.distance(q) for q in polys[k - 1])
+            want = clearance_m(wp.age_s + t + seg.length / wp.leg.speed_mps)
             if dist < want:
                 return {"t_s": t, "column": column, "distance_m": dist, "clearance_m": want}
-        t = t_end
     return None
 
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from spec.core.frame import LegFrame
 from spec.core.timing import Margin, move_window
-from spec.sim.weather import clip_convex, convex_clean
+from spec.sim.weather import clip_convex, convex_clean, signed_area
 
 Forecaster = Callable[..., list[list[np.ndarray]]]
 """Alg. 7 with the signature of spec.core.forecast.forecast."""
@@ -82,9 +82,7 @@ def strip(frame: LegFrame, y0: float, y1: float) -> np.ndarray:
     """The strip y0 <= y <= y1 of the leg frame (x over ±L), a CCW ring of the frame's metres."""
     w = max(frame.length, 1.0)
     ring = np.array([frame.from_leg(x, y) for x, y in ((-w, y0), (-w, y1), (w, y1), (w, y0))])
-    x, y = ring[:, 0], ring[:, 1]
-    area = float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
-    return ring if area > 0.0 else ring[::-1]
+    return ring if signed_area(ring) > 0.0 else ring[::-1]
 
 
 def column_groups(first: int, last: int, size: int) -> list[tuple[int, int]]:
