@@ -27,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install uninstall spec-file
+.PHONY: figures readme-figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install uninstall spec-file
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -327,7 +327,26 @@ bench-planners: all
 # (full campaign sizes: minutes of CPU).
 DPI ?= 110
 FORMAT ?= png
-figures: all
+figures: all readme-figures
 	$(VENV)/bin/wxavoid figures --out $(BUILD)/figures --dpi $(DPI) --format $(FORMAT) $(if $(SIZE),--size $(SIZE))
+
+# The README's pictures (docs/figures/), drawn by the product from inputs in the repository: three of the
+# §4 suite, a real OPERA case (tests/ingest/fixtures, 2018-08-24) planned once and flown in closed loop
+# through the scans that came, its interactive map, the §4.11 campaign and its JSBSim flight.
+# Same bytes for the same inputs (spec.draw.figure: no dates or versions in the files).
+OPERA_FIX := tests/ingest/fixtures
+OPERA_LEG := examples/opera_20180824_leg.json
+readme-figures: all
+	$(VENV)/bin/wxavoid figures --case 4.2 --case 4.5 --case 4.8 --out $(BUILD)/readme-suite --dpi 110 --format png
+	cp $(BUILD)/readme-suite/4_02_weights.png $(BUILD)/readme-suite/4_05_2_several_moving_cells_forecast_on.png \
+	   $(BUILD)/readme-suite/4_08_nlp_n_ext.png docs/figures/
+	$(VENV)/bin/wxavoid plan $(OPERA_LEG) --scans $(OPERA_FIX)/opera_20180824181500_crop.h5 \
+	   $(OPERA_FIX)/opera_20180824183000_crop.h5 --quiet --plot docs/figures/opera_plan_1830.png \
+	   --html docs/figures/opera_plan_1830.html > /dev/null
+	$(VENV)/bin/wxavoid replay $(OPERA_LEG) --scans $(OPERA_FIX)/*.h5 --start 2018-08-24T18:30:00Z --quiet \
+	   --plot docs/figures/opera_replay_1830.png > /dev/null
+	$(VENV)/bin/wxavoid campaign examples/campaigns/thesis_4_11.toml --workers 1 --quiet \
+	   --out $(BUILD)/readme-campaign.jsonl --force --plot docs/figures/campaign_4_11.png > /dev/null
+	$(VENV)/bin/wxavoid fly examples/thesis_4_11.json --aircraft c172x --plot docs/figures/fly_4_11.png > /dev/null
 report: all
 	$(VENV)/bin/wxavoid report --out $(BUILD)/report --dpi $(DPI) --profile $(or $(PROFILE),full)

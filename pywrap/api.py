@@ -6,7 +6,6 @@ spec.core) and the `provenance` block of every JSON output."""
 
 from __future__ import annotations
 
-import json
 import os
 import threading
 from dataclasses import replace
@@ -18,6 +17,7 @@ from typing import Any, Callable, Mapping, Union
 import numpy as np
 
 from spec.core.constants import GATE_MPS
+from spec.core.json_text import loads
 from spec.core.errors import WxaError
 from spec.core.params import SPECS, Params
 from spec.core.problem import Frames, Problem, frames_init, grid_side, prepare
@@ -92,18 +92,16 @@ def load_document(scenario: Any, what: str = "scenario") -> tuple[dict[str, Any]
         text = path.read_text()
     except OSError as exc:
         raise WxaError("no_file", str(path), exc.strerror or "cannot be read") from None
-    try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise WxaError("bad_json", str(path), f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+    doc = loads(text, str(path))
     if not isinstance(doc, dict):
         raise WxaError("bad_scenario", str(path), f"must hold a JSON object, got {type(doc).__name__}")
     return doc, path.parent
 
 
 def _check_choice(fld: str, value: str, choices: Any) -> None:
+    """A bad engine, spec or algorithm: a WxaError with its code (bad_argument) naming the argument."""
     if value not in choices:
-        raise ValueError(f"{fld}: {value!r} not one of {tuple(sorted(choices))}")
+        raise WxaError("bad_argument", fld, f"{value!r} not one of {tuple(sorted(choices))}")
 
 
 def _check_policy(policy: str | None, algorithm: str) -> None:

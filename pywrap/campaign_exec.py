@@ -98,28 +98,38 @@ def on_dask(todo: list[dict[str, Any]], workers: int, scheduler: str | None) -> 
 
 
 def write_table(out: Path, records: list[Record]) -> None:
-    """`.csv` or `.parquet` from the records (columns in order of first appearance)."""
+    """`.csv` or `.parquet` from the records (columns in order of first appearance), written to a
+    temporary file beside `out` and renamed, so a reader never sees half a table."""
     cols: dict[str, None] = {}
     for r in records:
         cols.update(dict.fromkeys(r))
-    if out.suffix == ".csv":
-        with out.open("w", newline="") as fh:
-            w = csv.DictWriter(fh, fieldnames=list(cols), restval="")
-            w.writeheader()
-            w.writerows(records)
-    elif out.suffix == ".parquet":
-        import pyarrow as pa
-        import pyarrow.parquet as pq
-
-        pq.write_table(pa.Table.from_pylist([{c: r.get(c) for c in cols} for r in records]), out)
-    elif out.suffix != ".jsonl":
+    if out.suffix not in (".jsonl", ".csv", ".parquet"):
         raise ValueError(f"--out: {out.name}: use .jsonl, .csv or .parquet")
+    if out.suffix == ".jsonl":
+        return
+    tmp = out.with_name(f".{out.name}.tmp")
+    try:
+        if out.suffix == ".csv":
+            with tmp.open("w", newline="") as fh:
+                w = csv.DictWriter(fh, fieldnames=list(cols), restval="")
+                w.writeheader()
+                w.writerows(records)
+        else:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+
+            pq.write_table(pa.Table.from_pylist([{c: r.get(c) for c in cols} for r in records]), tmp)
+        tmp.replace(out)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def execute(runs: list[dict[str, Any]], out: Path, workers: int = 1, scheduler: str | None = None,
             resume: bool = False, limit: int | None = None, quiet: bool = False,
-            on_record: Callable[[Record], None] | None = None) -> list[Record]:
-    """Run what is not done yet, journal each record, write `out`; the campaign's records, in run order."""
+            on_record: Callable[[Record], None] | None = None, force: bool = False) -> list[Record]:
+    """Run what is not done yet, journal each record, write `out`; the campaign's records, in run order.
+    A journal that already holds records is continued with `resume`, replaced only with `force`;
+    otherwise FileExistsError (nothing is lost)."""
     if out.suffix not in (".jsonl", ".csv", ".parquet"):
         raise ValueError(f"--out: {out.name}: use .jsonl, .csv or .parquet")
     if workers < 1:
@@ -127,6 +137,10 @@ def execute(runs: list[dict[str, Any]], out: Path, workers: int = 1, scheduler: 
     journal = journal_path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     if not resume:
+        if not force and journal.exists() and journal.stat().st_size > 0:
+            n = len(read_journal(journal))
+            raise FileExistsError(f"--out: {journal} already holds {n} record(s): --resume continues that "
+                                  "campaign, --force starts again and overwrites it, or give another --out")
         journal.unlink(missing_ok=True)
     wanted = {p["run_id"]: p for p in runs}                   # a repeated run is run once
     done = {r["run_id"]: r for r in repair_journal(journal) if r["run_id"] in wanted}

@@ -2,7 +2,7 @@
 executor (in-process, Dask) gives the same record.
 
 record = run id and index, campaign, scenario name and digest, the varied
-parameters, engine, algorithm, every metric of spec.sim.summarize (scalars),
+parameters, engine, algorithm, every metric of spec.sim.loop.summarize (scalars),
 `corridor_use` (largest |lateral offset| / d_corr), the optional JSBSim
 flight metrics (`fly = true`), the spec digest and the package version, and
 the timing fields of TIMING_FIELDS (the only fields that differ between

@@ -6,7 +6,7 @@ The extension is `pywrap._wxa_<spec>` (`_wxa_<spec>_<variant>` for a variant);
 cffi checks the generated cdef against the generated header while compiling.
 
 `pip install .` builds the same extensions through cffi's setuptools integration
-(`cffi_modules` in setup.py: `ffi_default`, `ffi_small`), compiling the committed
+(`cffi_modules` in setup.py: `ffi_default`, `ffi_small`, `ffi_large`), compiling the committed
 generated C directly with c_core/flags.mk's CFLAGS_BASE (no make, no libwxa.a)."""
 
 from __future__ import annotations
@@ -197,6 +197,11 @@ def ffi_default() -> cffi.FFI:
 def ffi_small() -> cffi.FFI:
     """setup.py's `cffi_modules` entry of the small spec."""
     return install_ffi("small")
+
+
+def ffi_large() -> cffi.FFI:
+    """setup.py's `cffi_modules` entry of the large spec (every spec in spec.core.params.SPECS is built)."""
+    return install_ffi("large")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Where `wxavoid fly` gets its route from (-> spec.flight_metrics.RouteContext).
+"""Where `wxavoid fly` gets its route from (-> spec.sim.flight_metrics.RouteContext).
 
 - a plan scenario (`wxavoid plan` input): planned with pywrap.plan, its
   `waypoints` flown; its weather (the first forecast set) is static;

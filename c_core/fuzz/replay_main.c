@@ -2,7 +2,7 @@
  * @file replay_main.c
  * @brief Runs the fuzz target once on each file named on the command line,
  *        without libFuzzer (gcc or clang, under ASan + UBSan). Used by
- *        tests/test_fuzz_regressions.py to replay the seed corpus and every
+ *        tests/core/test_fuzz_regressions.py to replay the seed corpus and every
  *        saved crash input. Exit status 0 only if every file was read and
  *        replayed; a contract violation traps, a sanitizer error aborts.
  */

@@ -16,7 +16,8 @@ SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners",
 EXIT_BROKEN_PIPE = 141          # 128 + SIGPIPE, what a C tool killed by SIGPIPE reports
 # An optional dependency's top-level module -> the extra that installs it (pyproject.toml).
 EXTRAS = {"shapely": "ingest", "h5py": "ingest", "pyproj": "ingest", "pyart": "ingest",
-          "dask": "campaign", "distributed": "campaign", "pyarrow": "campaign", "jsbsim": "flight"}
+          "dask": "campaign", "distributed": "campaign", "pyarrow": "campaign", "jsbsim": "flight",
+          "cartopy": "maps", "basemap_data": "maps", "xstatic": "maps"}
 
 
 def _version() -> str:

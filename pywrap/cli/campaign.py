@@ -1,12 +1,13 @@
 """`wxavoid campaign`: many closed-loop runs from a TOML campaign file.
 
     wxavoid campaign CAMPAIGN.toml [--workers N | --scheduler ADDRESS] [--out RESULTS.parquet|.csv|.jsonl]
-                     [--resume] [--limit K] [--plot FIG.png] [--quiet]
+                     [--resume | --force] [--limit K] [--plot FIG.png] [--quiet]
 
 `--workers 1` runs in this process; N > 1 on a Dask LocalCluster of N
 processes; `--scheduler` on a running Dask cluster (see pywrap.campaign_exec for
 Slurm/PBS). Records are journalled as they finish; `--resume` skips run ids
-already there; `--limit K` stops after K new runs. Bad input: one line on
+already there; a journal that holds records is never overwritten without
+`--force`; `--limit K` stops after K new runs. Bad input: one line on
 stderr, exit status 2."""
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ from pathlib import Path
 def _campaign(a: argparse.Namespace) -> int:
     from spec.sim.campaign import load_campaign
     from pywrap.campaign_exec import execute, journal_path
-    from spec.sim.campaign_report import group_keys, plot_campaign, summary_table
+    from spec.draw.charts import plot_campaign
+    from spec.sim.campaign_report import group_keys, summary_table
 
     try:
         out = Path(a.out or f"build/campaigns/{Path(a.campaign).stem}.jsonl")
@@ -30,8 +32,11 @@ def _campaign(a: argparse.Namespace) -> int:
             raise ValueError(f"--limit: {a.limit} must not be negative")
         t0 = time.perf_counter()
         records = execute(runs, out, workers=a.workers, scheduler=a.scheduler, resume=a.resume,
-                          limit=a.limit, quiet=a.quiet)
+                          limit=a.limit, quiet=a.quiet, force=a.force)
         wall = time.perf_counter() - t0
+    except FileExistsError as exc:
+        print(f"wxavoid: output_exists: {exc}", file=sys.stderr)
+        return 2
     except OSError as exc:
         print(f"wxavoid: {exc.filename}: {exc.strerror}", file=sys.stderr)
         return 2
@@ -63,7 +68,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     where.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
     p.add_argument("--out", default=None, metavar="RESULTS", help=".jsonl, .csv or .parquet "
                    "(default build/campaigns/NAME.jsonl)")
-    p.add_argument("--resume", action="store_true", help="skip the runs already in the output")
+    where_to = p.add_mutually_exclusive_group()
+    where_to.add_argument("--resume", action="store_true", help="skip the runs already in the output")
+    where_to.add_argument("--force", action="store_true",
+                          help="start again when the output's journal already holds records (they are overwritten)")
     p.add_argument("--limit", type=int, default=None, metavar="K", help="stop after K new runs")
     p.add_argument("--plot", default=None, metavar="FIG.png", help="violin/box plots grouped by the varied settings")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

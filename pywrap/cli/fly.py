@@ -34,44 +34,17 @@ def _report(m: dict[str, Any], turn_lines: list[str]) -> str:
     return "\n".join(lines)
 
 
-def plot_flight(ctx: Any, flight: Any, path: str | Path) -> Path:
-    """Route, flown track and cells (at their given geometry), and cross-track error over time."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from spec.sim.flight_metrics import cross_track
-    from spec.sim.plot import save_figure
-
-    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5.5), gridspec_kw={"width_ratios": [1.2, 1]})
-    for c in ctx.cells:
-        r = c.ring / 1000.0
-        a.fill(r[:, 0], r[:, 1], color="tab:red", alpha=0.3)
-    w, t = ctx.waypoints / 1000.0, flight.track / 1000.0
-    a.plot(w[:, 0], w[:, 1], "o--", color="gray", label="planned turn points")
-    a.plot(t[:, 0], t[:, 1], color="tab:blue", lw=1.2, label=f"flown ({flight.aircraft.model}, JSBSim)")
-    a.set_aspect("equal")
-    a.set_xlabel("x, km")
-    a.set_ylabel("y, km")
-    a.legend(fontsize=8)
-    b.plot((flight.times - flight.times[0]) / 60.0, cross_track(flight.track, ctx.waypoints), lw=0.8)
-    b.set_xlabel("time, min")
-    b.set_ylabel("cross-track error, m")
-    b.grid(alpha=0.3)
-    return save_figure(fig, path)
-
-
 def _fly(a: argparse.Namespace) -> int:
     from spec.core.errors import WxaError
     from spec.sim.flight import AIRCRAFT, KT
     from spec.sim.flight_metrics import fly_context
     from pywrap.flight_routes import route_context
     from spec.sim.turns import check_turns
+    from spec.core.json_text import loads
 
     try:
-        doc = json.loads(Path(a.input).read_text())
-        scn_doc = json.loads(Path(a.scenario).read_text()) if a.scenario else None
+        doc = loads(Path(a.input).read_text(), a.input)
+        scn_doc = loads(Path(a.scenario).read_text(), a.scenario) if a.scenario else None
         ctx = route_context(doc, Path(a.input).parent, scn_doc, a.engine)
         ac = AIRCRAFT[a.aircraft]
         turns = [check_turns(ctx.scenario_speed_mps, 25.0, ctx.spacing_m).text() + "  [scenario speed]",
@@ -80,10 +53,10 @@ def _fly(a: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"wxavoid: {exc.filename}: {exc.strerror}", file=sys.stderr)
         return 2
-    except json.JSONDecodeError as exc:
-        print(f"wxavoid: bad_json: line {exc.lineno} column {exc.colno}: {exc.msg}", file=sys.stderr)
+    except WxaError as exc:
+        print(f"wxavoid: {exc.code}: {exc}", file=sys.stderr)
         return 2
-    except (WxaError, ValueError, KeyError) as exc:
+    except (ValueError, KeyError) as exc:
         print(f"wxavoid: bad_input: {exc}", file=sys.stderr)
         return 2
     print(_report(m, turns))
@@ -92,6 +65,8 @@ def _fly(a: argparse.Namespace) -> int:
         Path(a.json).write_text(json.dumps({**m, "turn_check": turns}, indent=1) + "\n")
         print(f"metrics          {a.json}")
     if a.plot:
+        from spec.draw.charts import plot_flight
+
         print(f"picture          {plot_flight(ctx, flight, a.plot)}")
     return 0
 

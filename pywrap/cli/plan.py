@@ -2,6 +2,7 @@
 
     wxavoid plan SCENARIO.json [--algorithm astar|rrt-astar|nlp|dql] [--engine c|python]
                  [--spec default|small] [--waypoints] [--timings] [--quiet]
+                 [--kml FILE] [--gpx FILE] [--waypoints-csv FILE] [--waypoints-json FILE]
 
 Prints the result JSON (with `warnings` and `provenance`; the same bytes on every
 run unless --timings) or, with --waypoints, one turn point per line. One stderr
@@ -28,10 +29,9 @@ def _read(name: str) -> dict[str, Any]:
 
     if name != "-":
         return load_document(name)[0]
-    try:
-        return json.loads(sys.stdin.read())
-    except json.JSONDecodeError as exc:
-        raise WxaError("bad_json", "-", f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
+    from spec.core.json_text import loads
+
+    return loads(sys.stdin.read(), "-")
 
 
 def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
@@ -77,7 +77,10 @@ def _plan(a: argparse.Namespace) -> int:
     except WxaError as exc:
         return print_error(exc.code, str(exc))
     print_warnings(res["warnings"], a.quiet)
-    write_route(a, res, scenario)
+    try:
+        write_route(a, res, scenario)
+    except WxaError as exc:       # an export that cannot be made or written: the flag named
+        return print_error(exc.code, str(exc))
     if a.timings:
         res["timings"] = {"plan_s": elapsed}
     if a.waypoints:

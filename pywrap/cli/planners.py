@@ -50,28 +50,6 @@ def log_rows(n: int, rows: int = 10) -> list[int]:
     return sorted(set(range(0, n, k)) | {n - 1})
 
 
-def plot_training(log: Any, path: str, title: str) -> None:
-    """Fig. 68: mean batch Q, batch error and mean reward against moves."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(3, 1, figsize=(7.0, 8.0), sharex=True)
-    for a, ys, label in zip(ax, (log.batch_q, log.batch_error, log.mean_reward),
-                            ("mean max Q of the batch", "batch error E", "mean reward per move")):
-        a.plot(log.moves, ys, lw=0.8)
-        a.set_ylabel(label)
-        a.grid(alpha=0.3)
-    ax[1].set_yscale("log")
-    ax[2].axhline(0.0, color="k", lw=0.6)
-    ax[2].set_xlabel("moves")
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def _evaluate(dql: Any, policy: Any, cfg: Any, a: argparse.Namespace) -> list[str]:
     """Held-out success of the policy and of a random agent, node and segment test (with a bar)."""
     lines = []
@@ -114,6 +92,8 @@ def _train_dql(a: argparse.Namespace) -> int:
     print(f"mean reward per move over the last {len(tail)} log points: {sum(tail) / max(len(tail), 1):.2f}; "
           + (f"positive from move {log.moves[at]} on" if at is not None else "NOT positive at the end"))
     if a.plot:
+        from spec.draw.charts import plot_training
+
         plot_training(log, a.plot, f"DQL training, {sizes}, seed {cfg.seed}")
         print(f"plot: {a.plot}")
     if a.out:

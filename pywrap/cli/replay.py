@@ -2,6 +2,8 @@
 
     wxavoid replay LEG.json --scans FILE... --start ISO [--speed-kt 180] [--sensor ground|radar|radar+ground]
                    [--latency-s 0] [--spacing-km X] [--engine c|python] [--quiet] [--json OUT.json] [--plot OUT.png]
+                   [--gif OUT.gif] [--html OUT.html] [--kml F] [--gpx F] [--waypoints-csv F]
+                   [--kml FILE] [--gpx FILE] [--waypoints-csv FILE] [--waypoints-json FILE]
 
 The scans (radar files or cell GeoJSON) are the truth weather at their times (the
 scan nearest in time); the ground service delivers each at its time plus
@@ -16,9 +18,11 @@ import argparse
 import json
 from typing import Any
 
+from pywrap.cli.outputs import add_output_options, write_run_outputs
 from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
 from pywrap.cli.simulate import _report
 from pywrap.cli.weather import add_margin_options, margin_of
+from pywrap.cli.argtypes import non_negative, number, positive
 from spec.core.errors import WxaError
 
 
@@ -59,10 +63,10 @@ def _replay(a: argparse.Namespace) -> int:
         from pathlib import Path
 
         Path(a.json).write_text(json.dumps(doc) + "\n")
-    if a.plot:
-        from spec.sim.plot import plot_run
-
-        plot_run(run.run, a.plot, title=f"replay from {doc['replay']['start']} ({s['sensor']})")
+    try:
+        write_run_outputs(a, run.run, run.start, "replay through the observed scans")
+    except WxaError as exc:
+        return print_error(exc.code, str(exc))
     print(_report(s, False))
     print(f"scans            {len(run.scans)} from {doc['replay']['scans'][0]['time']} to "
           f"{doc['replay']['scans'][-1]['time']}, start {doc['replay']['start']}, grid {s['grid']['n']}x"
@@ -81,17 +85,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("leg", help="leg JSON (source, target, optional speed_kt and params)")
     p.add_argument("--scans", nargs="+", required=True, metavar="FILE", help="radar files or cell GeoJSON")
     p.add_argument("--start", required=True, metavar="ISO", help="when the aircraft is at the source (UTC)")
-    p.add_argument("--speed-kt", type=float, default=None, help="speed, kt (default: the leg's, else 180)")
+    p.add_argument("--speed-kt", type=positive("kt"), default=None, help="speed, kt (default: the leg's, else 180)")
     p.add_argument("--sensor", choices=[s for s in SENSORS if s != "truth"], default="ground")
-    p.add_argument("--latency-s", type=float, default=0.0, help="ground delivery delay after a scan's time, s")
-    p.add_argument("--spacing-km", type=float, default=None, help="grid spacing, km (default: chosen for the cells)")
-    p.add_argument("--margin-km", type=float, default=50.0, help="km around the leg's grid in which cells are read")
+    p.add_argument("--latency-s", type=non_negative("s"), default=0.0, help="ground delivery delay after a scan's time, s")
+    p.add_argument("--spacing-km", type=positive("km"), default=None, help="grid spacing, km (default: chosen for the cells)")
+    p.add_argument("--margin-km", type=non_negative("km"), default=50.0, help="km around the leg's grid in which cells are read")
     add_margin_options(p)
-    p.add_argument("--threshold-dbz", type=float, default=40.0, help="weather threshold, dBZ (default 40)")
+    p.add_argument("--threshold-dbz", type=number("dBZ"), default=40.0, help="weather threshold, dBZ (default 40)")
     p.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--engine", choices=("c", "python"), default="c")
     p.add_argument("--spec", choices=("default", "small"), default="default")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no warning lines on stderr")
     p.add_argument("--json", metavar="OUT.json", help="write the run (flown track, judged time in weather)")
-    p.add_argument("--plot", metavar="OUT.png", help="draw the run")
+    add_output_options(p, run=True)          # --plot, --gif, --html, --kml, --gpx, --waypoints-csv/-json
     p.set_defaults(func=_replay)

@@ -2,6 +2,7 @@
 
     wxavoid simulate SCENARIO.json [--algorithm astar|rrt-astar|nlp|dql] [--engine c|python] [--sensor radar|ground|truth|radar+ground]
                      [--forecast on|off] [--intent N] [--plot OUT.png] [--json OUT.json]
+                     [--kml FILE] [--gpx FILE] [--waypoints-csv FILE] [--waypoints-json FILE]
 
 Prints the run's metrics; --json writes them all (intent log, entries, flown
 waypoints, the trajectory, warnings, provenance; wall-clock times only with
@@ -17,7 +18,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from pywrap.cli.outputs import add_output_options, write_run_outputs
 from pywrap.cli.progress import bar, finish, print_error, print_warnings
+from pywrap.cli.argtypes import number, positive
 from spec.core.errors import WxaError
 from spec.planners.registry import ALGORITHMS
 from spec.sim.scenario import SimScenario
@@ -94,10 +97,11 @@ def _simulate(a: argparse.Namespace) -> int:
         Path(a.json).parent.mkdir(parents=True, exist_ok=True)
         Path(a.json).write_text(json.dumps(simulation_json(res, timings=a.timings), indent=1) + "\n")
         print(f"metrics          {a.json}")
-    if a.plot:
-        from spec.sim.plot import plot_run
-
-        print(f"picture          {plot_run(res, a.plot)}")
+    try:
+        for line in write_run_outputs(a, res, None, res.scenario.name or "simulated run"):
+            print(line)
+    except WxaError as exc:
+        return print_error(exc.code, str(exc), as_json=False)
     return 0
 
 
@@ -114,9 +118,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--forecast", choices=("on", "off"), default=None,
                    help="plan on forecasts of the moving cells (default: the scenario's sim.forecast)")
     p.add_argument("--intent", type=int, default=None, metavar="N", help="N_intent frozen waypoints")
-    p.add_argument("--step", type=float, default=None, metavar="T", help="guidance step, s")
-    p.add_argument("--gain", type=float, default=None, metavar="K", help="pure-pursuit gain K > 2")
-    p.add_argument("--plot", default=None, metavar="OUT.png", help="draw the run")
+    p.add_argument("--step", type=positive("s"), default=None, metavar="T", help="guidance step, s")
+    p.add_argument("--gain", type=number("pure-pursuit gain, > 2"), default=None, metavar="K", help="pure-pursuit gain K > 2")
     p.add_argument("--json", default=None, metavar="OUT.json",
                    help="write the metrics, trajectory, intent log and provenance as JSON")
     p.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
@@ -124,4 +127,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--timings", action="store_true",
                    help="report and write the wall-clock planning times (plan_time_s); off: deterministic output")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no warning lines on stderr")
+    add_output_options(p, run=True)          # --plot, --gif, --html, --kml, --gpx, --waypoints-csv/-json
     p.set_defaults(func=_simulate)

@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from pywrap.cli.argtypes import non_negative, number, positive
 from spec.core.errors import WxaError
 from spec.core.params import DEFAULT_SPEC
 
@@ -32,12 +33,14 @@ def _fail(code: str, message: str) -> int:
 def _read_json(path: str, what: str) -> Any:
     from spec.ingest.errors import BadArgumentError
 
+    from spec.core.json_text import loads
+
     try:
-        return json.loads(Path(path).read_text())
+        return loads(Path(path).read_text(), path)
     except OSError as exc:
         raise BadArgumentError(what, f"{path}: {exc.strerror}") from None
-    except json.JSONDecodeError as exc:
-        raise BadArgumentError(what, f"{path}: not JSON (line {exc.lineno}: {exc.msg})") from None
+    except WxaError as exc:
+        raise BadArgumentError(what, f"{path}: not JSON ({exc.detail})") from None
 
 
 def _options(a: argparse.Namespace) -> Any:
@@ -145,15 +148,10 @@ def plan_with_weather(a: argparse.Namespace, doc: Any, plan_fn: Any) -> tuple[di
 
 
 def write_route(a: argparse.Namespace, res: dict[str, Any], doc: Any) -> None:
-    """--geojson and --plot outputs of `wxavoid plan`."""
-    if getattr(a, "geojson", None):
-        from spec.ingest.geojson import dump, route_geojson
+    """The outputs of `wxavoid plan` (pywrap.cli.outputs): --geojson, --plot, --html, the exports."""
+    from pywrap.cli.outputs import write_plan_outputs
 
-        dump(route_geojson(res, doc), a.geojson)
-    if getattr(a, "plot", None):
-        from spec.ingest.plot_route import plot_route
-
-        plot_route(a.plot, res, doc)
+    write_plan_outputs(a, res, doc, getattr(a, "scans", None) or ())
 
 
 def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -188,9 +186,9 @@ def add_margin_options(p: Any) -> None:
     """--cell-margin-km and --margin-growth-mps: how far forecast cells are grown (spec.core.timing.Margin)."""
     from spec.core.timing import MARGIN_BASE_M, MARGIN_GROWTH_MPS
 
-    p.add_argument("--cell-margin-km", type=float, default=MARGIN_BASE_M / 1000.0,
+    p.add_argument("--cell-margin-km", type=non_negative("km"), default=MARGIN_BASE_M / 1000.0,
                    help=f"forecast cells grown by this at lead 0, km (default {MARGIN_BASE_M / 1000.0:g})")
-    p.add_argument("--margin-growth-mps", type=float, default=MARGIN_GROWTH_MPS,
+    p.add_argument("--margin-growth-mps", type=non_negative("m/s"), default=MARGIN_GROWTH_MPS,
                    help=f"... plus this per second of lead after the data, m/s (default {MARGIN_GROWTH_MPS:g}: "
                         "Alg. 7's median miss on OPERA composites)")
 
@@ -216,18 +214,20 @@ def add_plan_options(p: argparse.ArgumentParser) -> None:
                         "(Alg. 7), every weather set made for the columns it judges")
     w.add_argument("--start", metavar="ISO", help="when the aircraft is at the source (default: newest scan's "
                                                   "time + --latency-s)")
-    w.add_argument("--latency-s", type=float, default=0.0, help="s from the newest scan to the start (default 0)")
-    w.add_argument("--spacing-km", type=float, default=None,
+    w.add_argument("--latency-s", type=non_negative("s"), default=0.0, help="s from the newest scan to the start (default 0)")
+    w.add_argument("--spacing-km", type=positive("km"), default=None,
                    help="grid spacing, km (default: chosen for the cells at hand, reported in weather.grid)")
-    w.add_argument("--horizon-s", type=float, default=HORIZON_S,
+    w.add_argument("--horizon-s", type=positive("s"), default=HORIZON_S,
                    help=f"s after the data beyond which a column is reported unjudged (default {HORIZON_S:.0f})")
-    w.add_argument("--margin-km", type=float, default=50.0,
+    w.add_argument("--margin-km", type=non_negative("km"), default=50.0,
                    help="km around the leg's grid in which cells are read (moving cells enter; default 50)")
     add_margin_options(w)
-    w.add_argument("--threshold-dbz", type=float, default=40.0, help="weather threshold, dBZ (default 40)")
+    w.add_argument("--threshold-dbz", type=number("dBZ"), default=40.0, help="weather threshold, dBZ (default 40)")
     w.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--geojson", help="write the route, turn points and cells as GeoJSON")
-    p.add_argument("--plot", help="write a picture of cells, leg, corridor and route (PNG)")
+    from pywrap.cli.outputs import add_output_options
+
+    add_output_options(p, run=False)        # --plot, --html, --kml, --gpx, --waypoints-csv/-json
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -238,13 +238,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     c.add_argument("inputs", nargs="+", metavar="INPUT")
     c.add_argument("--out", required=True)
     c.add_argument("--format", choices=FORMATS, help="skip format detection")
-    c.add_argument("--threshold-dbz", type=float, default=40.0)
-    c.add_argument("--min-area-km2", type=float, default=0.0)
+    c.add_argument("--threshold-dbz", type=number("dBZ"), default=40.0)
+    c.add_argument("--min-area-km2", type=non_negative("km^2"), default=0.0)
     c.add_argument("--site", help="NEXRAD ICAO for files without a site position (spec/ingest/sites.py)")
     area = c.add_mutually_exclusive_group()
     area.add_argument("--bbox", help="keep cells meeting lon0,lat0,lon1,lat1")
     area.add_argument("--leg", help="keep cells meeting this scenario leg's grid plus --margin-km")
-    c.add_argument("--margin-km", type=float, default=20.0)
+    c.add_argument("--margin-km", type=non_negative("km"), default=20.0)
     c.add_argument("--max-cells", type=int, default=DEFAULT_SPEC.max_cells,
                    help="keep N cells: the nearest to --leg first, else the largest (the rest is reported)")
     c.add_argument("--nodata", choices=("gap", "unknown"), default="gap",
@@ -256,8 +256,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     f = sub.add_parser("forecast", help="two cell scans -> forecast sets (Alg. 7) GeoJSON")
     f.add_argument("scan1")
     f.add_argument("scan2")
-    f.add_argument("--lead-s", type=float, default=0.0)
-    f.add_argument("--dt-s", type=float, required=True)
+    f.add_argument("--lead-s", type=number("s after the newer scan"), default=0.0)
+    f.add_argument("--dt-s", type=positive("s between forecast sets"), required=True)
     f.add_argument("--n", type=int, default=3)
     f.add_argument("--engine", choices=("c", "python"), default="c")
     f.add_argument("--out", required=True)

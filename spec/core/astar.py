@@ -1,4 +1,4 @@
-"""The reference A* planner (thesis Alg. 13 with DESIGN.md §4-§7 and its errata).
+"""The reference A* planner (thesis Alg. 13 with the decisions and errata of docs/design.md).
 
 State = (node, incoming heading); heading 0/1/2 = arrived by row change
 -1/0/+1, heading 3 = the start state. Edge costs follow WXA-REQ-013..019, the
@@ -30,7 +30,7 @@ def state_id(p: Problem, col: int, row: int, heading: int) -> int:
 
 
 def twist(ix: float, iy: float, mx: float, my: float) -> float:
-    """sin(θ/2), θ the turn from direction (ix, iy) to the move (mx, my), via cos θ (DESIGN §4).
+    """sin(θ/2), θ the turn from direction (ix, iy) to the move (mx, my), via cos θ (docs/design.md, Cost).
     The one twist formula: A*'s first move and every off-grid planner use it."""
     c = (ix * mx + iy * my) / (math.sqrt(ix * ix + iy * iy) * math.sqrt(mx * mx + my * my))
     c = min(1.0, max(-1.0, c))
@@ -46,7 +46,7 @@ def first_move_twist(p: Problem, dr: int) -> float:
 
 
 def weather_set(p: Problem, k: int) -> tuple:
-    """The weather set in force k columns after the active node: forecast min(k, F), 1-based (DESIGN §7)."""
+    """The weather set in force k columns after the active node: forecast min(k, F), 1-based (docs/design.md, Time and forecasts)."""
     return p.forecasts[min(k, len(p.forecasts)) - 1]
 
 

@@ -8,7 +8,7 @@ import math
 SQRT2 = math.sqrt(2.0)
 """Length factor of a ±45° grid move."""
 TWIST = (0.0, math.sin(math.pi / 8.0), math.sin(math.pi / 4.0))
-"""sin(θ/2) for a turn of k·45° between grid moves, k = 0, 1, 2 (DESIGN §4)."""
+"""sin(θ/2) for a turn of k·45° between grid moves, k = 0, 1, 2 (docs/design.md, Cost)."""
 DEG2RAD = math.pi / 180.0
 RAD2DEG = 180.0 / math.pi
 NM_TO_M = 1852.0

@@ -56,12 +56,13 @@ class WxaError(ValueError):
     def __init__(self, code: str, field: str, detail: str) -> None:
         self.code = code
         self.field = field
+        self.detail = detail
         super().__init__(f"{field}: {detail}")
 
 
 # Fields an input error is located at (WXA-REQ-032): the C core's wxa_error_t.field, index =
 # WXA_FIELD_* code. The parameter names are those of PARAM_RANGES, then the three integer ones
-# (tests/core/test_errors_located.py checks the list against spec.core.params).
+# (tests/core/test_budgets.py checks the list against spec.core.params).
 # The last ten are wxa_forecast's (its arguments T_s, dT_s, lead_s, gate_mps, n; scan k = 1, 2 and
 # its cells and vertices; the velocity of a scan-2 cell; vertex i of cell c of output set k).
 FIELD_NAMES: tuple[str, ...] = (

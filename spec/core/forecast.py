@@ -1,4 +1,4 @@
-"""Weather forecast from two scans (thesis Alg. 7, DESIGN.md §7): the
+"""Weather forecast from two scans (thesis Alg. 7, docs/design.md, Time and forecasts): the
 executable spec that the generated C forecast mirrors operation by operation.
 
 Input and output are plain float64 arrays in one local metric frame (metres);
@@ -50,7 +50,7 @@ most max_vertices vertices (with a spec), at least 3, every coordinate finite
 (vertex by vertex, x before y). Convexity is not required: the rules hold for
 any ring.
 
-Output check (DESIGN: every forecast output is finite): finite inputs can
+Output check (docs/design.md: every forecast vertex must be finite): finite inputs can
 still overflow (a subnormal T_s with the gate off gives an infinite velocity,
 and h = 0 times it, at lead_s = -dT_s, is NaN; a huge dT_s moves a vertex to
 infinity). Every velocity component and every moved vertex is checked, cell

@@ -1,4 +1,5 @@
-"""The Python reference engine: scenario dict -> result dict (WXA-REQ-022, -023)."""
+"""The result JSON of the reference A* (spec.core.astar): its path, intent, turn points, cost and
+grid as the dict both engines return (WXA-REQ-022, -023), and scenario dict -> result dict."""
 
 from __future__ import annotations
 
@@ -52,7 +53,7 @@ def plan_problem(p: Problem) -> dict[str, Any]:
 
 
 def plan(doc: Any, spec: PlannerSpec) -> dict[str, Any]:
-    """Plan one scenario with the reference engine; bad input raises WxaError."""
+    """Plan one scenario with the reference A*; bad input raises WxaError."""
     return plan_problem(problem_of(doc, spec))
 
 

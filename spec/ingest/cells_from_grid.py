@@ -1,4 +1,4 @@
-"""Reflectivity grid -> convex cells in lon/lat (DESIGN.md §2a).
+"""Reflectivity grid -> convex cells in lon/lat (docs/design.md, Frames and units).
 
 Threshold (>= threshold_dbz), 8-connected regions, convex hull in lon/lat of
 the region's pixel corners (pixels are areas, so the hull contains every

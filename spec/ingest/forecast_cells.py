@@ -1,8 +1,8 @@
-"""Forecast of lon/lat cells from two scans (Alg. 7, spec/forecast.py).
+"""Forecast of lon/lat cells from two scans (Alg. 7, spec/core/forecast.py).
 
 The cells of both scans are projected with the project's own spherical AEQD
-(spec.frame.Aeqd) centred on the middle of their lon/lat bounds, forecast in
-metres by a forecaster with spec.forecast.forecast's signature (the Python
+(spec.core.frame.Aeqd) centred on the middle of their lon/lat bounds, forecast in
+metres by a forecaster with spec.core.forecast.forecast's signature (the Python
 reference by default; the CLI passes the C one), and mapped back. The scan
 interval is the difference of the scans' `time` properties."""
 

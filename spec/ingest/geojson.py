@@ -22,6 +22,8 @@ from typing import Any
 
 import numpy as np
 
+from spec.core.errors import WxaError
+from spec.core.json_text import loads
 from spec.ingest.errors import GeoJSONError
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
@@ -162,18 +164,11 @@ def read_json(path: str | Path) -> Any:
         size = Path(p).stat().st_size
         if size > MAX_FILE_BYTES:
             raise GeoJSONError(p, f"is {size} bytes, more than {MAX_FILE_BYTES}")
-        text = Path(p).read_bytes().decode("utf-8")
-        return json.loads(text)
+        return loads(Path(p).read_bytes(), p)
     except OSError as exc:
         raise GeoJSONError(p, f"cannot be read ({exc.strerror})") from None
-    except json.JSONDecodeError as exc:
-        raise GeoJSONError(p, f"not JSON: line {exc.lineno} column {exc.colno}: {exc.msg}") from None
-    except UnicodeDecodeError as exc:
-        raise GeoJSONError(p, f"not UTF-8 text (byte {exc.start})") from None
-    except RecursionError:
-        raise GeoJSONError(p, "not JSON that can be read: nested too deeply") from None
-    except ValueError as exc:           # e.g. an integer of more than 4300 digits
-        raise GeoJSONError(p, f"not JSON that can be read ({exc})") from None
+    except WxaError as exc:
+        raise GeoJSONError(p, f"not JSON that can be read: {exc.detail}") from None
 
 
 def dump(doc: dict[str, Any], path: str | Path) -> None:

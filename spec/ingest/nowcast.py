@@ -4,7 +4,7 @@ A forecast is a boolean mask on the observation grid: cell polygons are
 rasterised by pixel centre (a centre on the boundary counts as covered).
 Hit rate = covered observed pixels / observed pixels (pixels >= threshold);
 false-alarm area = covered pixels that are not observed, km^2. The two-scan
-forecast is the project's Alg. 7 (spec.forecast.forecast) in the project's
+forecast is the project's Alg. 7 (spec.core.forecast.forecast) in the project's
 AEQD frame, as spec.ingest.forecast_cells does for GeoJSON."""
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 A planner maps a validated Problem (spec.core.problem) to the result dict of
 spec.core.result.format_result: `plan(problem) -> result`. Costs are always
-those of DESIGN §5, computed by spec.core.astar's functions (through
+those of docs/design.md (Cost), computed by spec.core.astar's functions (through
 spec.planners.pathcost for paths found by other means)."""
 
 from __future__ import annotations

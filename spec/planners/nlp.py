@@ -17,7 +17,7 @@ small NLP from x_{i-1}:
 Initial guess (Fig. 42): x_{i-1} + v^j d with v^j the track direction turned by
 0, +45 deg, -45 deg for the three paths. Node i (1-based) of a step taken s
 moves after the original active node is judged against forecast min(s + i, F)
-(Alg. 16 with DESIGN §7's indexing). Path value (eq. 20): the trapezoidal
+(Alg. 16 with the indexing of docs/design.md, Time and forecasts). Path value (eq. 20): the trapezoidal
 integral of obj along the path, times the twist weight: W for a first move that
 turns by 90 deg or more from the incoming move (the "maximum twist" of Fig. 41;
 with a straight incoming move no candidate reaches it and all weigh 1), else 1.
@@ -288,7 +288,7 @@ def _meets_weather(p: Problem, nodes: Sequence[np.ndarray], steps_done: int, n_f
     """Does a move of the extended path meet weather (the forecast of its end node, obstacle test of
     the problem) or the radar shadow? The Gaussian "mountains" are soft: inside a cell, near its
     edge, DF is only about e^-1, so eq. 20 alone can prefer crossing a cell to a detour when zeta_c
-    is large. The path value carries W for that, as A*'s edge cost does (DESIGN §5)."""
+    is large. The path value carries W for that, as A*'s edge cost does (docs/design.md, Cost)."""
     for i in range(1, len(nodes)):
         a, b = nodes[i - 1] * p.d, nodes[i] * p.d
         if polyline_hits(p, forecast_index(steps_done, i, n_forecasts), float(a[0]), float(a[1]),

@@ -1,4 +1,4 @@
-"""DESIGN.md §5 path cost of any planner's path, and the result dict for it.
+"""The path cost (docs/design.md, Cost) of any planner's path, and the result dict for it.
 
 Grid paths (every move 0 deg or +-45 deg between grid nodes) are costed with
 A*'s own `move_cost`, so that a path found by another planner costs exactly

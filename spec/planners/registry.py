@@ -1,7 +1,7 @@
 """The planner registry: one interface, four algorithms (thesis Table 3).
 
 Each entry maps a validated Problem to the result dict of
-spec.reference.format_result. What each algorithm supports follows Table 3:
+spec.core.result.format_result. What each algorithm supports follows Table 3:
 - forecasts ("address moving weather"): A*, RRT-A* and NLP use forecast
   min(k, F) for the node k steps ahead; DQL was not trained for moving weather
   and sees only the first weather set (its result is still judged, cost and

@@ -1,4 +1,4 @@
-"""RRT-A* (thesis §3.3, Alg. 14) with DESIGN.md §4-§7 and errata fixed.
+"""RRT-A* (thesis §3.3, Alg. 14) with the decisions of docs/design.md and errata fixed.
 
 Determinism (§3.3.1 "deterministic sampling"): there is no random number
 anywhere, so there is no seed to set (SEED = None, stated for the record).
@@ -17,11 +17,11 @@ by theta_x - pi/2). A NodeList with a spatial hash detects duplicates: two
 nodes are the same when they lie within DUP_TOL * d of each other. A new node
 u_j takes as parent the cheapest node w of OPEN within beta_rad * d,
 beta_rad = (1 + epsilon) * sqrt(2), from which w -> u_j is a standard forward
-move (0 deg or +-45 deg, DESIGN §4: lateral and backward neighbours inside the
+move (0 deg or +-45 deg, docs/design.md, Grid and moves: lateral and backward neighbours inside the
 radius are not moves). Twist: the angle between a = u_j - w and
 b = w - parent(w) (or previous -> active for the first move), cost sin(theta/2).
 Time cost: t(u_j) = min over parents of t(w) + dT, kept as a whole number of
-dT; the forecast is min(t/dT, F) (Alg. 12). Edge cost as in A* (DESIGN §5).
+dT; the forecast is min(t/dT, F) (Alg. 12). Edge cost as in A* (docs/design.md, Cost).
 
 Positions are kept in units of d, so a node's coordinates are small whole
 numbers, exact in floating point, and its metre coordinates equal A*'s node
@@ -33,7 +33,7 @@ Errata fixed:
   the search misses optima even with zeta_t = 0. Here a duplicate still in
   OPEN is relaxed through u_i, as A* relaxes a neighbour.
 - The thesis's twist cost sin(theta_twist * pi/8) with theta in radians is
-  replaced by sin(theta/2) (DESIGN §4); they agree on the grid's 45 deg steps
+  replaced by sin(theta/2) (docs/design.md, Cost); they agree on the grid's 45 deg steps
   when theta is counted in steps of 45 deg.
 - Samples are kept on the leg's square and in the target cone (the region
   from which forward moves reach the target), as A*'s successors are; so the
@@ -112,7 +112,7 @@ class NodeList:
 @dataclass(frozen=True)
 class RrtPlan:
     nodes: tuple[tuple[int, int], ...]   # (col, row) from active to target
-    cost: float                          # the returned path's cost (DESIGN §5)
+    cost: float                          # the returned path's cost (docs/design.md, Cost)
     g_target: float                      # the search's g at the target
     through_weather: bool
     expanded: int                        # nodes closed

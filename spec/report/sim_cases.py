@@ -8,9 +8,9 @@ from typing import Any
 
 from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
-from spec.report.plots import plot_curves
+from spec.draw.panels import plot_curves
+from spec.draw.runs import run_figure
 from spec.report.suite import CaseResult, Context, load
-from spec.sim.plot import plot_run
 from spec.sim.scenario import parse_sim_scenario
 
 
@@ -31,7 +31,7 @@ def _row(label: str, res: Any) -> dict[str, Any]:
 
 
 def _picture(ctx: Context, res: Any, name: str, title: str) -> Any:
-    return plot_run(res, ctx.fig(name), title, dpi=ctx.dpi, size=ctx.size)
+    return run_figure(ctx.fig(name), res, title=title, dpi=ctx.dpi)
 
 
 def case_4_4(ctx: Context) -> CaseResult:

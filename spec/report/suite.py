@@ -24,7 +24,7 @@ from spec.core.params import DEFAULT_SPEC
 from spec.core.problem import problem_of
 from spec.planners.pathcost import grid_path_cost
 from spec.report.measure import path_metrics
-from spec.report.plots import Panel, plot_panels
+from spec.draw.panels import Panel, plot_panels
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"

@@ -14,7 +14,7 @@ from threadpoolctl import threadpool_limits
 
 from spec.core.params import DEFAULT_SPEC
 from spec.core.problem import problem_of
-from spec.report.plots import figure, plot_curves, plot_panels, save, Panel
+from spec.draw.panels import figure, plot_curves, plot_panels, save, Panel
 from spec.report.suite import CaseResult, Context, load
 
 

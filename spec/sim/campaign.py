@@ -36,6 +36,8 @@ from typing import Any
 
 import numpy as np
 
+from spec.core.errors import WxaError
+from spec.core.json_text import loads
 from spec.planners.registry import ALGORITHMS
 from spec.sim.sensors import SENSORS
 
@@ -195,8 +197,8 @@ def _base(c: dict[str, Any], doc: dict[str, Any], base_dir: Path) -> tuple[dict 
         raise ValueError("campaign.scenario: must be a file name")
     path = (base_dir / c["scenario"]).resolve()
     try:
-        base = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
+        base = loads(path.read_text(), str(path))
+    except (OSError, WxaError) as exc:
         raise ValueError(f"campaign.scenario: cannot read {path}: {exc}") from None
     if isinstance(base, dict) and isinstance(base.get("weather_xml"), str):
         base["weather_xml"] = str((path.parent / base["weather_xml"]).resolve())

@@ -4,7 +4,6 @@ varied parameters that take few values (seeds and directions are samples)."""
 from __future__ import annotations
 
 import statistics
-from pathlib import Path
 from typing import Any
 
 SAMPLE_KEYS = ("seed", "direction_deg", "cell_speed_kmh")
@@ -53,29 +52,3 @@ def summary_table(records: list[dict[str, Any]], keys: list[str]) -> str:
     lines = ["  ".join(c.rjust(w) if i else c.ljust(w) for i, (c, w) in enumerate(zip(r, widths))) for r in rows]
     lines.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(lines)
-
-
-def plot_campaign(records: list[dict[str, Any]], keys: list[str], path: str | Path, title: str = "") -> Path:
-    """Violin (box where a group does not vary) plots of PLOTTED, one panel each, grouped by `keys`."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from spec.sim.plot import save_figure
-
-    g = groups([r for r in records if r.get("status") != "error"], keys)
-    labels = list(g)
-    fig, axes = plt.subplots(1, len(PLOTTED), figsize=(4.5 * len(PLOTTED), 4.2), squeeze=False)
-    for ax, (metric, name) in zip(axes[0], PLOTTED):
-        data = [[float(r[metric]) for r in g[lb] if r.get(metric) is not None] for lb in labels]
-        pos = [i + 1 for i, d in enumerate(data) if d]
-        varying = [i + 1 for i, d in enumerate(data) if len(set(d)) > 1]
-        if varying:
-            ax.violinplot([data[i - 1] for i in varying], positions=varying, showmedians=True)
-        ax.boxplot([data[i - 1] for i in pos], positions=pos, widths=0.15, showfliers=False)
-        ax.set_xticks(range(1, len(labels) + 1), labels, rotation=20, ha="right", fontsize=8)
-        ax.set_title(name, fontsize=10)
-        ax.grid(alpha=0.3)
-    fig.suptitle(title or f"{len(records)} runs")
-    return save_figure(fig, path)

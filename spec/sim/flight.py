@@ -4,7 +4,7 @@ The aircraft (a model the `jsbsim` wheel ships, e.g. c172x) starts trimmed at
 the first waypoint, on the first segment's course, at its cruise airspeed and
 altitude (AIRCRAFT), and is flown by spec.sim.autopilot: fly-by waypoint
 switching with turn anticipation, bank limit 25°, altitude and airspeed hold.
-Guidance works in the leg's local metric frame (spec.frame.Aeqd): JSBSim's
+Guidance works in the leg's local metric frame (spec.core.frame.Aeqd): JSBSim's
 geodetic latitude/longitude are projected each control step and its true
 track is rotated by the local convergence of the meridians.
 

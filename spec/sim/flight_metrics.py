@@ -4,7 +4,7 @@
   its maximum and RMS over time;
 - max bank;
 - weather: the flown track and the planned route are both scored by
-  spec.sim_metrics.Metrics (exact segment/cell clipping), at scenario time
+  spec.sim.metrics.Metrics (exact segment/cell clipping), at scenario time
   t = flown distance / scenario speed (the plan's timetable: moving cells are
   where the plan expected them when the aircraft gets there);
 - corridor: largest violation of the flown track and of the plan, and whether
@@ -89,7 +89,7 @@ def fly_context(ctx: RouteContext, aircraft: str = "c172x") -> tuple[Flight, dic
 
 
 def sim_context(res: Any) -> RouteContext:
-    """The RouteContext of a spec.sim.SimResult: its flown waypoints, weather and corridor."""
+    """The RouteContext of a spec.sim.loop.SimResult: its flown waypoints, weather and corridor."""
     from spec.core.params import DEFAULT_SPEC, SPECS
 
     scn = res.scenario

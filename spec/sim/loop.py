@@ -53,7 +53,7 @@ One run:
    stays within about 1.5 km of the plan (fly-by corners) and the fastest
    turn on the §4.11 grid is about the standard rate (3°/s).
 7. Radar (sensors radar and radar+ground): the planner's half-plane rule
-   (DESIGN §6) is on when sim.radar_rule is; each newly frozen waypoint is checked against the coverage of the scan
+   (docs/design.md, Cost) is on when sim.radar_rule is; each newly frozen waypoint is checked against the coverage of the scan
    it was planned from ("blind" when the radar could not see it).
 """
 
@@ -161,7 +161,7 @@ def pursuit_step(pos: Point, gamma: float, wp: Point, v: float, T: float, K: flo
 
 
 def leg_grid(scn: SimScenario) -> dict[str, Any]:
-    """The planner's grid for the scenario's leg: n, spacing d, column time ΔT (DESIGN §3, §7)."""
+    """The planner's grid for the scenario's leg: n, spacing d, column time ΔT (docs/design.md, Grid and moves; Time and forecasts)."""
     spec = SPECS[scn.config.spec]
     leg = LegFrame.between(scn.source, scn.target)
     n = grid_side(leg.length, spacing_request(scn.params, spec), spec)

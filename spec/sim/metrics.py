@@ -115,16 +115,19 @@ def _violation_integral(xa: float, xb: float, d: float) -> float:
     return total
 
 
-def _union_length(ivs: list[tuple[float, float]]) -> float:
-    total, end = 0.0, -math.inf
+def merged(ivs: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The union of intervals as disjoint sorted intervals."""
+    out: list[tuple[float, float]] = []
     for s0, s1 in sorted(ivs):
-        if s0 > end:
-            total += s1 - s0
-            end = s1
-        elif s1 > end:
-            total += s1 - end
-            end = s1
-    return total
+        if out and s0 <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], s1))
+        else:
+            out.append((s0, s1))
+    return out
+
+
+def _union_length(ivs: list[tuple[float, float]]) -> float:
+    return sum(s1 - s0 for s0, s1 in merged(ivs))
 
 
 def heading_changes(nodes: list[tuple[int, int]]) -> int:

@@ -20,7 +20,6 @@ y north at the centre). Velocities are taken along those axes."""
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
@@ -29,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from spec.core.constants import GATE_MPS, KMH_TO_MPS
+from spec.core.json_text import loads
 from spec.core.errors import WxaError
 from spec.core.scenario import bad as _bad
 from spec.core.scenario import check_keys, number, point
@@ -133,7 +133,7 @@ def _pair(fld: str, v: Any) -> tuple[float, float]:
 
 def _geo_hull(fld: str, given: list[tuple[float, float]], ring: np.ndarray) -> np.ndarray:
     """A lon/lat cell: convex judged in lon/lat, simulated as the hull of its projected vertices
-    (DESIGN §2a: projected, long edges bend, so a ring convex in lon/lat need not be in metres)."""
+    (docs/design.md, Frames and units: projected, long edges bend, so a ring convex in lon/lat need not be in metres)."""
     pts = given[:-1] if len(given) > 3 and given[0] == given[-1] else given
     if len(pts) < 3:
         return ring
@@ -255,7 +255,7 @@ def _cells(doc: dict[str, Any], geo: bool, project: Any, base_dir: Path | None) 
 def load_sim_scenario(path: str | Path) -> SimScenario:
     p = Path(path)
     try:
-        doc = json.loads(p.read_text())
-    except json.JSONDecodeError as exc:
-        raise WxaError("bad_json", str(p), f"line {exc.lineno} column {exc.colno}: {exc.msg}") from None
-    return parse_sim_scenario(doc, p.parent)
+        text = p.read_text()
+    except OSError as exc:
+        raise WxaError("no_file", str(p), exc.strerror or "cannot be read") from None
+    return parse_sim_scenario(loads(text, str(p)), p.parent)

@@ -26,7 +26,7 @@ those cells describe (the forecast measures velocities over data times).
 
 A ground scan carries the snapshot before it (`Scan.earlier`, `period_s`
 older): a receiver keeps the last two snapshots, and Alg. 7 needs two distinct
-observations, not two reads of the same snapshot (DESIGN §7).
+observations, not two reads of the same snapshot (docs/forecast_sensors.md).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""What the aircraft makes of its scans before forecasting (DESIGN §7, docs/forecast_sensors.md).
+"""What the aircraft makes of its scans before forecasting (docs/design.md, Time and forecasts; docs/forecast_sensors.md).
 
 The forecast itself is always the forecaster given to the loop (Alg. 7: C
 `wxa_forecast` or spec.core.forecast), called once per `Motion`: cells seen at

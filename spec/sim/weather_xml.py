@@ -1,6 +1,6 @@
 """The thesis's XML weather structure (§3.1, Fig. 11): read, check, write.
 
-Format: spec/weather.xsd. Parsing is safe by construction: the input is
+Format: spec/sim/weather.xsd. Parsing is safe by construction: the input is
 limited to MAX_BYTES, read with the stdlib's expat directly, and any DOCTYPE
 (hence any entity declaration, internal or external) is refused before it is
 processed; only XML's five predefined entities and character references

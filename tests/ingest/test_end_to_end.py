@@ -2,8 +2,8 @@
 false, the route's turn-point polyline meets no >= 40 dBZ cell.
 
 The check is made where the aircraft flies straight lines: in the planner's
-metric frame (spec.frame.Aeqd at the leg's midpoint), against the convex hull
-of each cell's projected vertices (DESIGN.md §2a). In lon/lat a 50 km route
+metric frame (spec.core.frame.Aeqd at the leg's midpoint), against the convex hull
+of each cell's projected vertices (docs/design.md, Frames and units). In lon/lat a 50 km route
 segment and its great-circle image differ by tens of metres."""
 
 from __future__ import annotations

@@ -74,6 +74,36 @@ def test_a_missing_file_prints_the_error_json(capsys: pytest.CaptureFixture) -> 
     assert code == 2 and json.loads(out)["status"] == "no_file" and "No such file" in err
 
 
+@pytest.mark.parametrize("argv", [["plan", "{deep}"], ["simulate", "{deep}"], ["fly", "{deep}"],
+                                  ["plan", THESIS, "--weather", "{deep}"]])
+def test_json_nested_too_deeply_is_an_input_error_not_a_traceback(argv: list[str], tmp_path: Path,
+                                                                    capsys: pytest.CaptureFixture) -> None:
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100_000 + "]" * 100_000)
+    code, out, err = _run([a.replace("{deep}", str(deep)) for a in argv], capsys)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "nested too deeply" in lines[0] and "Traceback" not in err
+
+
+@pytest.mark.parametrize("flag", ["--plot", "--html", "--kml", "--gpx", "--waypoints-csv", "--geojson"])
+def test_an_unwritable_output_names_its_flag(flag: str, capsys: pytest.CaptureFixture) -> None:
+    code, out, err = _run(["plan", THESIS, "--quiet", flag, "/proc/wxavoid-no-such/out.file"], capsys)
+    assert code == 2 and flag in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (["forecast", "a.geojson", "b.geojson", "--dt-s", "-5", "--out", "x"], "--dt-s"),
+    (["replay", THESIS, "--scans", "a.h5", "--start", "2018-08-24T18:30:00Z", "--speed-kt", "0"], "--speed-kt"),
+    (["plan", THESIS, "--scans", "a.h5", "--spacing-km", "nan"], "--spacing-km"),
+    (["plan", THESIS, "--scans", "a.h5", "--latency-s", "-1"], "--latency-s"),
+    (["simulate", SIM, "--step", "inf"], "--step")])
+def test_a_bad_number_names_the_flag_and_its_unit(argv: list[str], flag: str, capsys: pytest.CaptureFixture) -> None:
+    with pytest.raises(SystemExit) as exc:
+        parser().parse_args(argv)
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and f"argument {flag}: must be a finite number" in err and "(" in err
+
+
 def test_a_closed_pipe_ends_quietly() -> None:
     proc = subprocess.Popen([sys.executable, "-m", "pywrap", "plan", THESIS, "--waypoints"], cwd=ROOT,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -16,6 +16,8 @@ from pathlib import Path
 import pytest
 from packaging.requirements import Requirement
 
+from spec.core.params import SPECS
+
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = {"numpy", "cffi", "jinja2", "scipy", "threadpoolctl", "matplotlib", "tqdm"}
 
@@ -37,7 +39,9 @@ def test_declared_dependencies_admit_the_pinned_versions() -> None:
     assert {r.name.lower() for r in runtime} == RUNTIME
     assert {"pytest", "hypothesis"} <= {r.name.lower() for r in test}
     assert not {r.name.lower() for r in test} & RUNTIME
-    for r in runtime + test:
+    extras = [Requirement(r) for reqs in proj["optional-dependencies"].values() for r in reqs]
+    for r in runtime + extras:
+        assert r.name.lower() in pins, f"{r} (pyproject.toml) is pinned nowhere in requirements.txt"
         assert r.specifier.contains(pins[r.name.lower()]), f"{r} excludes the pinned {pins[r.name.lower()]}"
 
 
@@ -57,7 +61,7 @@ def dist(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 def test_sdist_carries_the_generated_c_and_its_flags(dist: dict[str, Path]) -> None:
     with tarfile.open(dist["sdist"]) as tf:
         names = {n.split("/", 1)[1] for n in tf.getnames() if "/" in n}
-    for spec in ("default", "small"):
+    for spec in SPECS:
         for f in ("wxa_planner.c", "wxa_planner.h", "wxa_config.h", "wxa_cdef.h"):
             assert f"c_core/generated/{spec}/{f}" in names
     assert {"c_core/flags.mk", "setup.py", "pywrap/ffi_build.py", "wxavoid/py.typed"} <= names
@@ -67,7 +71,7 @@ def test_wheel_holds_both_engines_and_declares_dependencies(dist: dict[str, Path
     with zipfile.ZipFile(dist["wheel"]) as zf:
         names = zf.namelist()
         meta = zf.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
-    for spec in ("default", "small"):
+    for spec in SPECS:                     # every spec wxavoid.SPECS lists is built by the install
         assert any(re.fullmatch(rf"pywrap/_wxa_{spec}\..*so", n) for n in names), spec
     assert {"wxavoid/__init__.py", "wxavoid/py.typed", "pywrap/py.typed", "spec/planners/data/dql_policy_n7.npz",
             "codegen/templates/planner/search.c.j2"} <= set(names)
@@ -92,6 +96,7 @@ def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
     scenario = work / "leg.json"
     scenario.write_text((ROOT / "examples" / "thesis_4_11.json").read_text())
     code = ("import json, wxavoid, pywrap._wxa_default as m, pywrap._wxa_small as s; "
+            "assert wxavoid.plan('leg.json', spec='large')['status'] == 'ok'; "
             "c = wxavoid.plan('leg.json'); p = wxavoid.plan('leg.json', engine='python'); "
             "print(json.dumps([wxavoid.__file__, m.__file__, s.__file__, c == p, c['provenance'] if 'provenance' in c "
             "else wxavoid.provenance(), wxavoid.__version__, c['waypoints']]))")

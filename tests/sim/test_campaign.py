@@ -74,6 +74,21 @@ def test_resume_completes_an_interrupted_campaign(serial: list[dict], tmp_path: 
     assert len(out.read_text().splitlines()) == 21     # header + 20 rows
 
 
+def test_a_journal_with_records_is_never_overwritten_without_force(tmp_path: Path, capsys) -> None:
+    from pywrap.cli import main
+
+    toml, out = _toml(tmp_path), tmp_path / "r.jsonl"
+    assert main(["campaign", str(toml), "--out", str(out), "--limit", "5", "--quiet"]) == 0
+    before = out.read_bytes()
+    capsys.readouterr()
+    assert main(["campaign", str(toml), "--out", str(out), "--limit", "2", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "output_exists" in err and "5 record(s)" in err and "--force" in err and "--resume" in err
+    assert out.read_bytes() == before                  # nothing lost
+    assert main(["campaign", str(toml), "--out", str(out), "--limit", "2", "--quiet", "--force"]) == 0
+    assert len(read_journal(journal_path(out))) == 2
+
+
 def test_run_ids_are_stable_and_distinct(tmp_path: Path) -> None:
     a, b = load_campaign(_toml(tmp_path)).runs(), load_campaign(_toml(tmp_path)).runs()
     assert [r["run_id"] for r in a] == [r["run_id"] for r in b]

@@ -40,7 +40,7 @@ def test_every_section_of_chapter_4_has_a_scenario_file() -> None:
 
 
 def test_figures_honour_the_extension(ctx: suite.Context, tmp_path: Path) -> None:
-    from spec.report.plots import Panel, plot_panels
+    from spec.draw.panels import Panel, plot_panels
 
     doc = suite.load("4_02_weights")["scenario"]
     for ext in (".pdf", ".svg"):

@@ -1,5 +1,5 @@
-"""An independent cost model written from DESIGN.md §4-§7 with shapely and
-atan2 angles (no code shared with spec/astar.py), and a brute-force search."""
+"""An independent cost model written from docs/design.md (grid, cost, time) with shapely and
+atan2 angles (no code shared with spec/core/astar.py), and a brute-force search."""
 
 from __future__ import annotations
 

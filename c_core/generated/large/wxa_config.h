@@ -1,4 +1,4 @@
-/* generated from spec 2d834379a9718d5f by codegen 1.0.0+767532a9 — do not edit */
+/* generated from spec 2d834379a9718d5f by codegen 1.0.0+4f9f2cb2 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "large" planner spec.

@@ -1,8 +1,8 @@
-/* generated from spec d49e574721da7e5a by codegen 1.0.0+767532a9 — do not edit */
+/* generated from spec d49e574721da7e5a by codegen 1.0.0+4f9f2cb2 — do not edit */
 /**
  * @file wxa_planner.c
- * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with DESIGN.md
- *        §2-§7 and its errata). Mirrors spec/ operation by operation: build
+ * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
+ *        errata of docs/design.md). Mirrors spec/ operation by operation: build
  *        with -ffp-contract=off and without fast-math.
  */
 #define WXA_NO_ABI_CHECK  /* the entry points themselves: no ABI macros here (WXA-REQ-035) */

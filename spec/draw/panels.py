@@ -1,4 +1,4 @@
-"""Figures in the thesis's style (Figs 51-69): cells, corridor, grid, paths.
+"""The §4 suite's figures in the thesis's style (Figs 51-69): cells, corridor, grid, paths.
 
 Every figure has a legend, labelled axes (km for `local_m` scenarios, degrees
 for lon/lat ones), the cells drawn whole (the view always includes every
@@ -16,7 +16,7 @@ import numpy as np
 
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
 from spec.core.problem import problem_of
-from spec.sim.plot import save_figure
+from spec.draw.figure import pyplot, save as save_figure
 
 STYLES = {  # planner -> (colour, line style, marker)
     "astar": ("tab:blue", "-", "o"),
@@ -38,17 +38,8 @@ class Panel:
     note: str = ""
 
 
-def _mpl():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def figure(n_panels: int, size: tuple[float, float] | None = None, cols: int | None = None):
-    plt = _mpl()
+    plt = pyplot()
     cols = cols or min(n_panels, 3)
     rows = int(math.ceil(n_panels / cols))
     w, h = size or (4.2 * cols, 5.6 * rows)
@@ -156,7 +147,7 @@ def plot_curves(series: Sequence[tuple[str, Sequence[float], Sequence[float]]], 
                 ylabel: str, title: str, dpi: int = 110, size: tuple[float, float] | None = None,
                 logx: bool = False, logy: bool = False, reference: Sequence[tuple[str, Sequence[float], Sequence[float]]] = ()) -> Path:
     """Line plot of measured series, with the thesis's values (dashed, hollow markers) when given."""
-    plt = _mpl()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=size or (6.0, 4.2))
     for i, (lab, xs, ys) in enumerate(series):
         ax.plot(xs, ys, "-o", color=f"C{i}", ms=4, lw=1.4, label=lab)
