@@ -20,7 +20,7 @@ from spec.core.constants import GATE_MPS
 from spec.core.json_text import loads
 from spec.core.errors import WxaError
 from spec.core.params import SPECS, Params
-from spec.core.problem import Frames, Problem, frames_init, grid_side, prepare
+from spec.core.problem import Frames, Problem, frames_init, leg_grid, prepare
 from spec.core.result import plan_problem
 from spec.core.scenario import Scenario, parse_scenario
 from spec.planners import registry
@@ -115,7 +115,8 @@ def _check_policy(policy: str | None, algorithm: str) -> None:
 
 
 def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algorithm: str = "astar",
-         *, with_provenance: bool = False, warnings: bool = True, policy: str | None = None) -> dict[str, Any]:
+         *, with_provenance: bool = False, warnings: bool = True, policy: str | None = None,
+         progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
     """Plan one scenario.
 
     `scenario`: the scenario JSON as a dict (points and coordinates may be lists,
@@ -125,7 +126,8 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
     `warnings` list (dicts with `code`, `field`, `message`; warnings=False leaves
     it out and saves the Python-side check, about 1 ms, when timing the C engine);
     with_provenance adds the `provenance` block; `policy` a DQL policy file for
-    algorithm "dql". Bad input raises WxaError (a ValueError naming the field)."""
+    algorithm "dql"; `progress(done, max)` is called after each step of a planner that takes seconds
+    (NLP). Bad input raises WxaError (a ValueError naming the field)."""
     _check_choice("engine", engine, ENGINES)
     _check_choice("spec", spec, SPECS)
     registry.planner(algorithm)                          # ValueError naming the algorithm
@@ -143,7 +145,7 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
             return res
         res = eng.plan(parse_scenario(doc, SPECS[spec]))    # the reference way: parse, fill, located errors
     elif algorithm != "astar":
-        res = registry.plan(doc, algorithm, SPECS[spec], policy=policy)
+        res = registry.plan(doc, algorithm, SPECS[spec], policy=policy, progress=progress)
     else:
         res = plan_problem(prepare(parse_scenario(doc, SPECS[spec]), SPECS[spec]))
     if warnings:
@@ -253,10 +255,10 @@ def _leg_extent(doc: dict[str, Any], params: Params, spec: str) -> tuple[Frames,
     if hit is None:
         ps = SPECS[spec]
         fr = frames_init(Scenario(frame, src, dst, (), params), ps)
-        n = grid_side(fr.leg.length, params.d_corr_m, ps)
-        if n is None:
+        grid = leg_grid(fr.leg.length, params.d_corr_m, ps)
+        if grid is None:
             raise WxaError("leg_too_long", "target", "the core planned it")     # unreachable after a plan
-        d = fr.leg.length / float(n - 1)
+        n, d = grid
         hit = (fr, ((n - 1) // 2) * d, (n - 1) * d)
         if len(_LEG_MEMO) > 256:
             _LEG_MEMO.clear()

@@ -31,7 +31,7 @@ import numpy as np
 
 from spec.core.params import SPECS
 from spec.core.timing import Margin
-from spec.ingest.geojson import iso_utc
+from spec.ingest.geojson import iso_utc, round_deg
 from spec.ingest.leg_plan import Leg, cells_near_grid, choose_grid, near_cells
 from spec.ingest.scans import Exposure, ObservedScan, nearest_windows, time_in_observed
 from spec.sim.loop import SimResult
@@ -62,7 +62,7 @@ class ReplayResult:
                          "scans": [{"source": s.source, "time": iso_utc(s.time), "cells": len(s.cells)}
                                    for s in self.scans],
                          "dropped": list(self.dropped)}
-        doc["flown"] = [[round(float(a), 7), round(float(b), 7), round(float(t), 3)] for a, b, t in self.flown()]
+        doc["flown"] = [[round_deg(a), round_deg(b), round(float(t), 3)] for a, b, t in self.flown()]
         doc["time_in_weather_s"] = self.run.summary["time_in_weather_s"]
         return doc
 

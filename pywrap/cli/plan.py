@@ -18,7 +18,7 @@ import time
 from typing import Any
 
 from pywrap.cli.weather import add_plan_options, plan_from_scans, plan_with_weather, write_route
-from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings, ticking
+from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
 from spec.core.errors import WxaError
 from spec.core.params import SPECS
 
@@ -35,17 +35,21 @@ def _read(name: str) -> dict[str, Any]:
 
 
 def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
-    """pywrap.plan, with a bar over the NLP's node solves (the one planner that takes seconds)."""
+    """pywrap.plan, with a bar over the NLP's planning steps (the one planner that takes seconds),
+    fed by the planner's own progress hook."""
     import pywrap
 
     if a.algorithm != "nlp":
         return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
                            policy=a.policy)
-    from spec.planners import nlp
 
-    with bar("nlp: node solves", show=enabled(a.quiet), unit="solve") as b, ticking(nlp, "solve_node", b):
+    with bar("nlp: planning steps", show=enabled(a.quiet), unit="step") as b:
+        def step(done: int, most: int) -> None:
+            b.total = most
+            b.update(done - b.n)
+
         res = pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
-                          policy=a.policy)
+                          policy=a.policy, progress=step)
         finish(b)
     return res
 

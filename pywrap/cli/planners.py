@@ -13,7 +13,7 @@ import json
 import time
 from typing import Any
 
-from pywrap.cli.progress import bar, enabled, finish, ticking
+from pywrap.cli.progress import bar, enabled, finish
 
 
 def _hidden(text: str) -> tuple[int, ...]:
@@ -53,11 +53,13 @@ def log_rows(n: int, rows: int = 10) -> list[int]:
 def _evaluate(dql: Any, policy: Any, cfg: Any, a: argparse.Namespace) -> list[str]:
     """Held-out success of the policy and of a random agent, node and segment test (with a bar)."""
     lines = []
-    with bar("held-out evaluation", total=4 * a.eval, show=enabled(a.quiet), unit="scenario") as b, \
-            ticking(dql, "problem_of", b):
+    with bar("held-out evaluation", total=4 * a.eval, show=enabled(a.quiet), unit="scenario") as b:
+        def tick() -> None:
+            b.update(1)
+
         for test in ("node", "segment"):
-            ev = dql.evaluate(policy, a.eval, a.eval_seed, test)
-            base = dql.random_policy_evaluation(cfg.n, a.eval, a.eval_seed, test, cfg.zeta_c)
+            ev = dql.evaluate(policy, a.eval, a.eval_seed, test, progress=tick)
+            base = dql.random_policy_evaluation(cfg.n, a.eval, a.eval_seed, test, cfg.zeta_c, progress=tick)
             lines.append(f"held-out ({a.eval} random single-cell scenarios, seed {a.eval_seed}, {test} test): "
                          f"success {ev.success}/{ev.eligible} = {ev.success_rate:.3f} where A* avoids weather "
                          f"(random agent {base.success_rate:.3f}); equal to A*'s cost {ev.astar_equal_cost}; "
@@ -107,11 +109,10 @@ def _train_dql(a: argparse.Namespace) -> int:
 
 def _bench(a: argparse.Namespace) -> int:
     """bench_planners.run with a counter of planning problems and timed calls; provenance in its JSON."""
-    from pywrap.cli import bench_planners
+    from pywrap import bench_planners
 
-    with bar("bench-planners", show=enabled(a.quiet), unit="step") as b, \
-            ticking(bench_planners, "problem", b), ticking(bench_planners, "best_time", b):
-        code = bench_planners.run(a)
+    with bar("bench-planners", show=enabled(a.quiet), unit="step") as b:
+        code = bench_planners.run(a, tick=lambda: b.update(1))
         finish(b)
     if a.json:
         from pywrap.api import provenance
@@ -146,7 +147,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(func=_train_dql)
 
-    from pywrap.cli import bench_planners
+    from pywrap import bench_planners
 
     b = sub.add_parser("bench-planners", help="time A*, RRT-A* and NLP end to end (thesis §4.8, §4.9)")
     bench_planners.add_arguments(b)

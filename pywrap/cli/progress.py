@@ -4,11 +4,8 @@ or with --quiet."""
 
 from __future__ import annotations
 
-import contextlib
-import functools
 import json
 import sys
-from typing import Any, Iterator
 
 from tqdm import tqdm
 
@@ -36,25 +33,6 @@ def finish(b: tqdm) -> None:
     if b.total is not None:
         b.update(b.total - b.n)
     b.refresh()
-
-
-@contextlib.contextmanager
-def ticking(owner: Any, name: str, b: tqdm) -> Iterator[None]:
-    """While inside, every call of `owner.name` (a module function looked up at call time)
-    advances the bar by one."""
-    original = getattr(owner, name)
-
-    @functools.wraps(original)
-    def counted(*args: Any, **kw: Any) -> Any:
-        out = original(*args, **kw)
-        b.update(1)
-        return out
-
-    setattr(owner, name, counted)
-    try:
-        yield
-    finally:
-        setattr(owner, name, original)
 
 
 def print_warnings(warnings: list[dict[str, str]], quiet: bool = False) -> None:

@@ -63,6 +63,16 @@ def grid_side(length: float, d_corr: float, spec: PlannerSpec) -> int | None:
     return n
 
 
+def leg_grid(length: float, d_corr: float, spec: PlannerSpec) -> tuple[int, float] | None:
+    """(n, d): the grid side and the node spacing d = L / (n - 1) of a leg of `length` m at the grid
+    rule's d_corr (WXA-REQ-010); None when the spec allows no grid that fine. The one place the
+    leg's grid is computed (the planner, the binding's warnings, crops, the simulator, plan --scans)."""
+    n = grid_side(length, d_corr, spec)
+    if n is None:
+        return None
+    return n, length / float(n - 1)
+
+
 @dataclass(frozen=True)
 class Frames:
     """The projection (None for local_m) and the leg frame of one plan (C: frames_t)."""
@@ -179,11 +189,11 @@ def prepare(scn: Scenario, spec: PlannerSpec) -> Problem:
     fr = frames_init(scn, spec)
     if fr.leg.length == 0.0:
         raise WxaError("degenerate_leg", "target", "coincides with source")
-    n = grid_side(fr.leg.length, params.d_corr_m, spec)
-    if n is None:
+    grid = leg_grid(fr.leg.length, params.d_corr_m, spec)
+    if grid is None:
         raise WxaError("leg_too_long", "target", f"leg of {fr.leg.length:.1f} m needs more than {spec.max_grid_side} "
                        f"nodes per side at d_corr = {params.d_corr_m} m")
-    d = fr.leg.length / float(n - 1)
+    n, d = grid
     col0, row0 = match_active(scn, fr, n, d, spec)
     node = (float(row0 - (n - 1) // 2) * d, float(col0) * d)
     radar, vh, q = prepare_previous(scn, fr, params, node, spec)

@@ -23,6 +23,7 @@ from markupsafe import Markup, escape
 
 from spec.core.constants import KT_TO_MPS, NM_TO_M
 from spec.draw.field import Field, field_png
+from spec.ingest.geojson import round_deg
 from spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, DBZ_BOUNDS, DBZ_COLOURS, FLOWN_COLOUR,
                              FONT, ROUTE_COLOURS, set_colour)
 from spec.export.view import PlanView, TurnPoint, WeatherSet
@@ -34,9 +35,8 @@ _GRID_STEPS = (0.1, 0.2, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0)
 
 
 def _r(v: float) -> float:
-    """A coordinate to 1e-7° (about 1 cm): no 49.300000000000004 in the page."""
-    out = round(float(v), 7)
-    return 0.0 if out == 0.0 else out
+    """A coordinate to 1e-7° as every export writes it (spec.ingest.geojson.round_deg)."""
+    return round_deg(v)
 
 
 def _ll(lon: float, lat: float) -> list[float]:

@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from spec.export.view import PlanView
+from spec.ingest.geojson import DEG_DECIMALS, round_deg
 
 KML_NS = "http://www.opengis.net/kml/2.2"
 GPX_NS = "http://www.topografix.com/GPX/1/1"
@@ -48,7 +49,6 @@ GPX_SCHEMA_LOCATION = f"{GPX_NS} http://www.topografix.com/GPX/1/1/gpx.xsd"
 XSI_NS = "http://www.w3.org/2001/XMLSchema-instance"
 CREATOR = "wxavoid"
 
-DEG_DECIMALS = 7          # positions: 1e-7 deg
 M_DECIMALS = 3            # distances: 1 mm
 ANGLE_DECIMALS = 2        # tracks and turns: 0.01 deg
 S_DECIMALS = 3            # times: 1 ms
@@ -213,14 +213,15 @@ def _geod() -> Any:
 
 
 def lon7(lon: float) -> float:
-    """A longitude rounded to 1e-7 deg, in [-180, 180) (GPX's range: 180 is -180)."""
-    r = round(lon, DEG_DECIMALS) + 0.0
+    """A longitude rounded to 1e-7 deg (spec.ingest.geojson.round_deg), in [-180, 180) (GPX's range:
+    180 is -180)."""
+    r = round_deg(lon)
     return r - 360.0 if r >= 180.0 else r
 
 
 def lat7(lat: float) -> float:
-    """A latitude rounded to 1e-7 deg."""
-    return round(lat, DEG_DECIMALS) + 0.0
+    """A latitude rounded to 1e-7 deg (spec.ingest.geojson.round_deg)."""
+    return round_deg(lat)
 
 
 def _rounded(fixes: Sequence[Fix]) -> list[Fix]:

@@ -17,7 +17,7 @@ import numpy as np
 from spec.core.frame import Aeqd, LegFrame
 from spec.ingest.errors import BadArgumentError
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.core.problem import grid_side
+from spec.core.problem import leg_grid
 from spec.core.scenario import spacing_request
 
 Bbox = tuple[float, float, float, float]
@@ -55,10 +55,11 @@ def leg_bbox(doc: dict[str, Any], margin_m: float = MARGIN_M, spec: PlannerSpec 
     d_corr = spacing_request(doc.get("params", {}), spec)
     aeqd = Aeqd.at_midpoint(src, dst, spec.earth_radius_m)
     leg = LegFrame.between(aeqd.forward(*src), aeqd.forward(*dst))
-    n = grid_side(leg.length, d_corr, spec) if leg.length > 0.0 else None
-    if n is None:
+    grid = leg_grid(leg.length, d_corr, spec) if leg.length > 0.0 else None
+    if grid is None:
         raise BadArgumentError("leg", "source and target give no grid (coincide, or the leg is too long)")
-    half = 0.5 * float(n - 1) * (leg.length / float(n - 1)) + margin_m + PAD_M
+    n, d = grid
+    half = 0.5 * float(n - 1) * d + margin_m + PAD_M
     xs = np.linspace(-half, half, _SAMPLES)
     ys = np.linspace(-margin_m - PAD_M, leg.length + margin_m + PAD_M, _SAMPLES)
     edge = [(x, ys[0]) for x in xs] + [(x, ys[-1]) for x in xs] + [(xs[0], y) for y in ys] + [(xs[-1], y) for y in ys]

@@ -50,6 +50,14 @@ def parse_time(text: str, field: str) -> datetime:
     return t
 
 
+DEG_DECIMALS = 7          # positions written out: 1e-7 deg (about 1 cm)
+
+
+def round_deg(v: float) -> float:
+    """A coordinate as every export writes it: to 1e-7 deg, no -0.0 (no 49.300000000000004)."""
+    return round(float(v), DEG_DECIMALS) + 0.0
+
+
 def ccw_ring(lon: Any, lat: Any) -> list[list[float]]:
     """Closed counter-clockwise ring [[lon, lat], ...] (a given closing vertex is not repeated)."""
     pts = np.column_stack([np.asarray(lon, dtype=np.float64), np.asarray(lat, dtype=np.float64)])
@@ -203,12 +211,17 @@ def route_geojson(result: dict[str, Any], scenario: dict[str, Any]) -> dict[str,
     props = {"kind": "route", "status": result["status"], "cost": result["cost"],
              "through_weather": result["through_weather"], "grid": result["grid"],
              "source": list(scenario["source"]), "target": list(scenario["target"])}
+    def pos(p: Any) -> list[float]:
+        return [round_deg(p[0]), round_deg(p[1])]
+
     feats = [{"type": "Feature", "properties": props,
-              "geometry": {"type": "LineString", "coordinates": [list(p) for p in result["path"]]}}]
+              "geometry": {"type": "LineString", "coordinates": [pos(p) for p in result["path"]]}}]
     for i, p in enumerate(result["waypoints"]):
         feats.append({"type": "Feature", "properties": {"kind": "turn_point", "index": i},
-                      "geometry": {"type": "Point", "coordinates": list(p)}})
+                      "geometry": {"type": "Point", "coordinates": pos(p)}})
     for k, ws in enumerate(scenario["forecasts"], start=1):
-        for j, c in enumerate(ws, start=1):
-            feats.append(polygon_feature(c["lon"], c["lat"], {"kind": "cell", "set": k, "id": j}))
+        for j, c in enumerate(ws, start=1):       # drawn, not planned again: rounded like the route
+            ring = ccw_ring(c["lon"], c["lat"])
+            feats.append({"type": "Feature", "properties": {"kind": "cell", "set": k, "id": j},
+                          "geometry": {"type": "Polygon", "coordinates": [[pos(q) for q in ring]]}})
     return collection(feats)

@@ -29,7 +29,7 @@ import shapely
 
 from spec.core.frame import Aeqd, LegFrame
 from spec.core.params import KT_TO_MPS, PlannerSpec
-from spec.core.problem import grid_side
+from spec.core.problem import leg_grid
 from spec.core.scenario import SPACING_KEY, spacing_request
 from spec.core.timing import HORIZON_S, Margin, clearance_m, move_window, set_of_column, set_windows
 from spec.ingest.cells_from_grid import RadarCell, select_cells
@@ -90,13 +90,13 @@ class Grid:
 
 def grid_for(length_m: float, request_m: float, spec: PlannerSpec, rule: str) -> Grid:
     """The grid at a requested spacing (WXA-REQ-010), or the spec's finest if that needs more nodes."""
-    n = grid_side(length_m, request_m, spec)
-    if n is None:
+    grid = leg_grid(length_m, request_m, spec)
+    if grid is None:
         request_m = length_m / float(spec.max_grid_side - 1)
-        while (n := grid_side(length_m, request_m, spec)) is None:
+        while (grid := leg_grid(length_m, request_m, spec)) is None:
             request_m = math.nextafter(request_m, math.inf)
         rule += f" (capped: spec {spec.name!r} allows at most {spec.max_grid_side} nodes per side)"
-    return Grid(n, length_m / float(n - 1), request_m, rule)
+    return Grid(grid[0], grid[1], request_m, rule)
 
 
 def choose_grid(leg: Leg, cells_near: bool, spacing_m: float | None, spec: PlannerSpec) -> Grid:

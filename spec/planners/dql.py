@@ -414,10 +414,11 @@ def _score(paths: list[tuple[Any, Any, dict[str, Any]]], n_scenarios: int, maske
 
 
 def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
-             obstacle_test: str | None = None, n: int | None = None, cells: int = 1) -> Evaluation:
+             obstacle_test: str | None = None, n: int | None = None, cells: int = 1,
+             progress: Callable[[], None] | None = None) -> Evaluation:
     """Success rate on held-out random scenarios of grid side `n` (default the policy's)
     with `cells` cells (a seed stream separate from training's: `seed` is mixed with a tag
-    the trainer never uses)."""
+    the trainer never uses); `progress()` after each scenario."""
     side = n if n is not None else policy.config.n
     rng = np.random.default_rng([seed, 0x5EED])
     test = obstacle_test or policy.config.obstacle_test
@@ -429,12 +430,14 @@ def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
             ro = rollout(policy, p)
             masked += ro.masked_moves
             paths.append((p, astar(p), grid_result(p, ro.nodes, 0)))
+            if progress is not None:
+                progress()
     return _score(paths, n_scenarios, masked)
 
 
 def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test: str = "node",
-                             zeta_c: float = 0.5) -> Evaluation:
-    """The same measure for a uniformly random (masked) agent: the baseline."""
+                             zeta_c: float = 0.5, progress: Callable[[], None] | None = None) -> Evaluation:
+    """The same measure for a uniformly random (masked) agent: the baseline; `progress()` after each scenario."""
     rng = np.random.default_rng([seed, 0x5EED])
     pick = np.random.default_rng([seed, 0xBAD])
     paths = []
@@ -448,4 +451,6 @@ def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test:
             env.step(int(pick.choice(ok)))
             nodes.append((env.col, env.row))
         paths.append((p, astar(p), grid_result(p, nodes, 0)))
+        if progress is not None:
+            progress()
     return _score(paths, n_scenarios, 0)

@@ -13,7 +13,7 @@ Heavy dependencies (scipy, the DQL policy) load on first use."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Callable
 
 from spec.core.params import DEFAULT_SPEC, PlannerSpec
 from spec.core.problem import Problem, problem_of
@@ -45,10 +45,10 @@ def _rrt_astar(p: Problem) -> dict[str, Any]:
     return plan_problem(p)
 
 
-def _nlp(p: Problem) -> dict[str, Any]:
+def _nlp(p: Problem, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
     from spec.planners.nlp import plan_problem
 
-    res = plan_problem(p)
+    res = plan_problem(p, progress=progress)
     res["planned"] = res["path"][1:2]               # one waypoint per call (Table 3)
     return res
 
@@ -75,12 +75,16 @@ def planner(name: str) -> PlannerInfo:
 
 
 def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC,
-         policy: str | None = None) -> dict[str, Any]:
+         policy: str | None = None, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
     """Plan one scenario dict; bad input raises WxaError, as spec.core.result.plan.
-    `policy`: a DQL policy file (.npz) instead of the shipped one (algorithm dql only)."""
+    `policy`: a DQL policy file (.npz) instead of the shipped one (algorithm dql only).
+    `progress(done, max)`: called after each planning step of the planner that takes seconds (NLP);
+    the others finish in milliseconds and do not call it."""
     info = planner(algorithm)
     if policy is not None:
         if algorithm != "dql":
             raise ValueError(f"policy: applies to algorithm 'dql' only, not {algorithm!r}")
         return _dql(problem_of(doc, spec), policy)
+    if algorithm == "nlp" and progress is not None:
+        return _nlp(problem_of(doc, spec), progress)
     return info.plan(problem_of(doc, spec))

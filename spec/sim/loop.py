@@ -69,7 +69,7 @@ import numpy as np
 
 from spec.core.frame import LegFrame
 from spec.core.params import SPECS
-from spec.core.problem import grid_side
+from spec.core.problem import leg_grid as grid_of
 from spec.core.scenario import spacing_request
 from spec.core.result import column_time
 from spec.sim.sensors import Scan, make_sensor, radar_of
@@ -164,10 +164,10 @@ def leg_grid(scn: SimScenario) -> dict[str, Any]:
     """The planner's grid for the scenario's leg: n, spacing d, column time ΔT (docs/design.md, Grid and moves; Time and forecasts)."""
     spec = SPECS[scn.config.spec]
     leg = LegFrame.between(scn.source, scn.target)
-    n = grid_side(leg.length, spacing_request(scn.params, spec), spec)
-    if n is None:
+    grid = grid_of(leg.length, spacing_request(scn.params, spec), spec)
+    if grid is None:
         raise ValueError(f"target: the leg of {leg.length:.0f} m needs a grid larger than spec {spec.name!r} allows")
-    d = leg.length / float(n - 1)
+    n, d = grid
     return {"n": n, "spacing_m": d, "dt_s": column_time(d, scn.speed_mps)}
 
 

@@ -109,3 +109,79 @@ def test_route_geojson_has_route_turn_points_and_cells() -> None:
     assert kinds == ["route", "turn_point", "turn_point", "cell"]
     assert fc["features"][0]["geometry"] == {"type": "LineString", "coordinates": res["path"]}
     assert fc["features"][0]["properties"]["through_weather"] is False
+
+
+def rfc7946_problems(fc: dict, max_decimals: int | None = None) -> list[str]:
+    """What breaks RFC 7946 in a FeatureCollection: member types, no `crs`, positions [lon, lat] in range,
+    LineStrings of two positions or more, Polygon rings closed, of four positions or more, the exterior
+    counter-clockwise and holes clockwise (§3.1.6); optionally more decimals than `max_decimals`."""
+    out = []
+    if fc.get("type") != "FeatureCollection" or not isinstance(fc.get("features"), list):
+        return ["not a FeatureCollection with a features list"]
+    if "crs" in fc:
+        out.append("crs member (removed by RFC 7946)")
+
+    def position(p: object, where: str) -> None:
+        if not (isinstance(p, list) and len(p) in (2, 3) and all(isinstance(v, (int, float)) for v in p)):
+            out.append(f"{where}: not a position")
+            return
+        if not (-180.0 <= p[0] <= 180.0 and -90.0 <= p[1] <= 90.0):
+            out.append(f"{where}: {p} outside lon/lat range")
+        if max_decimals is not None and any(len(repr(float(v)).split(".")[1]) > max_decimals for v in p[:2]):
+            out.append(f"{where}: {p} has more than {max_decimals} decimals")
+
+    for i, f in enumerate(fc["features"]):
+        g = f.get("geometry") if isinstance(f, dict) else None
+        if not isinstance(f, dict) or f.get("type") != "Feature" or "properties" not in f or not isinstance(g, dict):
+            out.append(f"features[{i}]: not a Feature with geometry and properties")
+            continue
+        c, kind = g.get("coordinates"), g.get("type")
+        if kind == "Point":
+            position(c, f"features[{i}]")
+        elif kind == "LineString":
+            if len(c) < 2:
+                out.append(f"features[{i}]: LineString of fewer than 2 positions")
+            for j, p in enumerate(c):
+                position(p, f"features[{i}][{j}]")
+        elif kind == "Polygon":
+            for r, ring in enumerate(c):
+                for j, p in enumerate(ring):
+                    position(p, f"features[{i}][{r}][{j}]")
+                if len(ring) < 4 or ring[0] != ring[-1]:
+                    out.append(f"features[{i}][{r}]: ring not closed or shorter than 4 positions")
+                    continue
+                area2 = sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(ring, ring[1:]))
+                if (area2 > 0.0) != (r == 0):
+                    out.append(f"features[{i}][{r}]: {'exterior' if r == 0 else 'hole'} wound the wrong way")
+        else:
+            out.append(f"features[{i}]: unexpected geometry {kind}")
+    return out
+
+
+def test_the_checker_finds_what_breaks_rfc_7946() -> None:
+    cw = {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [
+        [[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, 0.0]]]}}
+    fine = {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [10.5, 48.25]}}
+    long = {"type": "Feature", "properties": {}, "geometry": {"type": "Point", "coordinates": [49.300000000000004, 1]}}
+    assert rfc7946_problems({"type": "FeatureCollection", "features": [fine]}, 7) == []
+    assert "wound the wrong way" in rfc7946_problems({"type": "FeatureCollection", "features": [cw]})[0]
+    assert "decimals" in rfc7946_problems({"type": "FeatureCollection", "features": [long]}, 7)[0]
+
+
+def test_a_planned_route_file_keeps_rfc_7946_and_1e7_degrees(tmp_path) -> None:
+    """`wxavoid plan LEG --scans ... --geojson` on the OPERA fixtures: RFC 7946 throughout, positions
+    to 1e-7 deg at most, the route's line and turn points those of the plan."""
+    import json as _json
+
+    from pywrap.cli import main
+    from tests.ingest.common import FIXTURES
+
+    leg = tmp_path / "leg.json"
+    leg.write_text(_json.dumps({"source": [20.8, 51.1], "target": [23.2, 51.1]}))
+    out = tmp_path / "route.geojson"
+    scans = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("181500", "183000")]
+    assert main(["plan", str(leg), "--scans", *scans, "--quiet", "--geojson", str(out)]) == 0
+    fc = _json.loads(out.read_text())
+    assert rfc7946_problems(fc, max_decimals=7) == []
+    kinds = [f["properties"]["kind"] for f in fc["features"]]
+    assert kinds[0] == "route" and "turn_point" in kinds and "cell" in kinds

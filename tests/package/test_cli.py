@@ -142,18 +142,25 @@ def test_simulate_bar_is_tqdm_and_off_unless_asked(capsys: pytest.CaptureFixture
     assert code == 0 and "simulating" not in err
 
 
-def test_nlp_plan_shows_a_counter_of_node_solves(tmp_path: Path, capsys: pytest.CaptureFixture,
-                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+def test_nlp_plan_shows_a_bar_over_its_planning_steps(tmp_path: Path, capsys: pytest.CaptureFixture,
+                                                      monkeypatch: pytest.MonkeyPatch) -> None:
+    """The bar is fed by the planner's own progress hook (pywrap.plan(progress=...)), not by
+    replacing one of its functions."""
+    import pywrap
     import pywrap.cli.plan as cli_plan
     from spec.planners import nlp
 
     f = tmp_path / "leg.json"
     f.write_text(json.dumps(LOCAL))
-    original = nlp.solve_node
+    before = dict(vars(nlp))
     monkeypatch.setattr(cli_plan, "enabled", lambda quiet: not quiet)
     code, out, err = _run(["plan", str(f), "--algorithm", "nlp"], capsys)
-    assert code == 0 and "nlp: node solves" in err and json.loads(out)["provenance"]["algorithm"] == "nlp"
-    assert nlp.solve_node is original                       # the counter is removed afterwards
+    assert code == 0 and "nlp: planning steps" in err and json.loads(out)["provenance"]["algorithm"] == "nlp"
+    assert dict(vars(nlp)) == before                          # nothing of the planner was replaced
+    calls: list[tuple[int, int]] = []
+    res = pywrap.plan(LOCAL, algorithm="nlp", progress=lambda d, m: calls.append((d, m)))
+    assert calls and [d for d, _ in calls] == sorted(d for d, _ in calls) and all(d <= m for d, m in calls)
+    assert res["status"] == "ok"
     code, out, err = _run(["plan", str(f), "--algorithm", "nlp", "--quiet"], capsys)
     assert code == 0 and err == ""
 
@@ -172,11 +179,11 @@ def test_train_dql_shows_a_bar_over_its_iterations(capsys: pytest.CaptureFixture
 def test_bench_planners_counts_its_steps_and_writes_provenance(tmp_path: Path, capsys: pytest.CaptureFixture,
                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
     import pywrap.cli.planners as cli_planners
-    from pywrap.cli import bench_planners
+    from pywrap import bench_planners
 
-    def fake_run(a: argparse.Namespace) -> int:             # the real one takes minutes
-        bench_planners.problem(LOCAL)
-        bench_planners.best_time(lambda: None, 1)
+    def fake_run(a: argparse.Namespace, tick) -> int:       # the real one takes minutes
+        bench_planners.problem(LOCAL, tick)
+        bench_planners.best_time(lambda: None, 1, tick)
         Path(a.json).write_text(json.dumps({"end_to_end": {}}))
         return 0
 

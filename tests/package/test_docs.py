@@ -77,3 +77,19 @@ def test_the_readme_python_api_example_runs(monkeypatch: pytest.MonkeyPatch) -> 
     exec(compile(code, "README.md", "exec"), scope)                       # noqa: S102 (our own README)
     assert scope["res"]["provenance"]["engine"] == "c" and len(scope["sets"]) == 3
     assert scope["doc"]["trajectory"]["t_s"] and len(scope["res"]["waypoints"]) > 2
+
+
+def test_the_changelog_names_this_version_or_holds_it_unreleased() -> None:
+    """CHANGELOG.md (Keep a Changelog) has a section for pyproject's version, or an Unreleased one above
+    the newest release; LICENSE is the one pyproject declares."""
+    import re
+    import tomllib
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    project = tomllib.loads((root / "pyproject.toml").read_text())["project"]
+    heads = re.findall(r"^## \[([^\]]+)\]", (root / "CHANGELOG.md").read_text(), re.M)
+    released = [h for h in heads if h != "Unreleased"]
+    assert released and (released[0] == project["version"] or heads[0] == "Unreleased")
+    assert project["version"] in released or heads[0] == "Unreleased"
+    assert project["license"] == "Apache-2.0" and "Apache License" in (root / "LICENSE").read_text()[:200]

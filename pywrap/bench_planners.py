@@ -47,16 +47,28 @@ def case(i: int, n_cases: int = 10, vertices: int = 24) -> dict[str, Any]:
             "params": {"d_corr_m": D_CORR}}
 
 
-def problem(doc: dict[str, Any]) -> Problem:
-    return problem_of(doc, DEFAULT_SPEC)
+Tick = Callable[[], None]
 
 
-def best_time(fn: Callable[[], Any], repeat: int) -> tuple[float, Any]:
+def _nothing() -> None:
+    return None
+
+
+def problem(doc: dict[str, Any], tick: Tick = _nothing) -> Problem:
+    """The prepared problem of `doc`; `tick()` once it is made (the caller's progress hook)."""
+    p = problem_of(doc, DEFAULT_SPEC)
+    tick()
+    return p
+
+
+def best_time(fn: Callable[[], Any], repeat: int, tick: Tick = _nothing) -> tuple[float, Any]:
+    """The best of `repeat` timed calls of `fn` and its last result; `tick()` after the timing."""
     best, out = math.inf, None
     for _ in range(repeat):
         t0 = time.perf_counter()
         out = fn()
         best = min(best, time.perf_counter() - t0)
+    tick()
     return best, out
 
 
@@ -88,21 +100,21 @@ def planners(solver: str, n_ext: int = 5) -> dict[str, Callable[[Problem], dict[
             "nlp": lambda p: nlp.plan_problem(p, opts=opts)}
 
 
-def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool) -> dict[str, Any]:
+def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool, tick: Tick = _nothing) -> dict[str, Any]:
     """§4.9 table: per-case times, costs and weather of each planner."""
     fns = planners(solver)
     rows = []
     for i in range(n_cases):
         doc = case(i, n_cases)
-        p = problem(doc)
+        p = problem(doc, tick)
         row: dict[str, Any] = {"case": i + 1, "span": 0.2 + 0.6 * i / max(n_cases - 1, 1)}
         for name, fn in fns.items():
-            t, res = best_time(lambda: fn(p), repeat if name != "nlp" else 1)
+            t, res = best_time(lambda: fn(p), repeat if name != "nlp" else 1, tick)
             row[name] = {"t": t, "cost": res["cost"], "through_weather": res["through_weather"]}
         if c_engine:
             import pywrap
 
-            t, res = best_time(lambda: pywrap.plan(doc, engine="c"), repeat)
+            t, res = best_time(lambda: pywrap.plan(doc, engine="c"), repeat, tick)
             row["astar-c"] = {"t": t, "cost": res["cost"], "through_weather": res["through_weather"]}
         rows.append(row)
     names = list(fns) + (["astar-c"] if c_engine else [])
@@ -112,15 +124,15 @@ def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool) -> dict[s
             "n": problem(case(0, n_cases)).n, "solver": solver}
 
 
-def next_sweep(n_cases: int, next_max: int, solver: str) -> dict[str, Any]:
+def next_sweep(n_cases: int, next_max: int, solver: str, tick: Tick = _nothing) -> dict[str, Any]:
     """§4.8 table: NLP end-to-end time for N_ext = 1 .. next_max."""
     from spec.planners import nlp
 
-    probs = [problem(case(i, n_cases)) for i in range(n_cases)]
+    probs = [problem(case(i, n_cases), tick) for i in range(n_cases)]
     means = []
     for k in range(1, next_max + 1):
         opts = nlp.NlpOptions(n_ext=k, solver=solver)
-        ts = [best_time(lambda: nlp.plan_problem(p, opts=opts), 1)[0] for p in probs]
+        ts = [best_time(lambda: nlp.plan_problem(p, opts=opts), 1, tick)[0] for p in probs]
         means.append(statistics.fmean(ts))
     return {"n_ext": list(range(1, next_max + 1)), "means": means, "ratios": [m / means[0] for m in means],
             "solver": solver}
@@ -142,7 +154,8 @@ def random_leg(rng: Any, zeta_t: float) -> dict[str, Any]:
     return doc
 
 
-def rrt_vs_astar(n_scenarios: int, seed: int, zeta_ts: tuple[float, ...] = (0.0, 0.25, 0.5, 1.0, 2.0)) -> list[dict[str, Any]]:
+def rrt_vs_astar(n_scenarios: int, seed: int, zeta_ts: tuple[float, ...] = (0.0, 0.25, 0.5, 1.0, 2.0),
+                 tick: Tick = _nothing) -> list[dict[str, Any]]:
     """How often, and by how much, RRT-A* (node state) costs more than A*'s
     (node, heading) optimum; also Alg. 14 as printed (duplicates skipped)."""
     import numpy as np
@@ -155,7 +168,7 @@ def rrt_vs_astar(n_scenarios: int, seed: int, zeta_ts: tuple[float, ...] = (0.0,
         rng = np.random.default_rng(seed)                 # the same legs for every zeta_t
         excess, literal, lit_weather = [], [], 0
         for _ in range(n_scenarios):
-            p = problem(random_leg(rng, zt))
+            p = problem(random_leg(rng, zt), tick)
             ref = astar(p)
             excess.append(search(p).cost / ref.cost - 1.0)
             lit = search(p, relax_duplicates=False)
@@ -231,7 +244,8 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--json", metavar="OUT", help="also write the numbers as JSON")
 
 
-def run(a: argparse.Namespace) -> int:
+def run(a: argparse.Namespace, tick: Tick = _nothing) -> int:
+    """The whole benchmark; `tick()` after every prepared problem and every timed planner (progress)."""
     if a.cases < 1 or a.repeat < 1 or a.next_max < 0:
         raise SystemExit("bench-planners: --cases and --repeat must be >= 1, --next-max >= 0")
     from threadpoolctl import threadpool_limits
@@ -239,15 +253,15 @@ def run(a: argparse.Namespace) -> int:
     with threadpool_limits(1, user_api="blas"):
         out: dict[str, Any] = {}
         if a.rrt_scenarios:
-            out["rrt_vs_astar"] = rrt_vs_astar(a.rrt_scenarios, a.seed)
+            out["rrt_vs_astar"] = rrt_vs_astar(a.rrt_scenarios, a.seed, tick=tick)
             print_rrt(out["rrt_vs_astar"], a.seed)
             print()
-        e2e = end_to_end(a.cases, a.repeat, a.solver, not a.no_c)
+        e2e = end_to_end(a.cases, a.repeat, a.solver, not a.no_c, tick)
         print_end_to_end(e2e)
         out["end_to_end"] = e2e
         if a.next_max:
             print()
-            sweep = next_sweep(a.next_cases or a.cases, a.next_max, a.solver)
+            sweep = next_sweep(a.next_cases or a.cases, a.next_max, a.solver, tick)
             print_next(sweep)
             out["n_ext"] = sweep
     if a.json:
