@@ -78,10 +78,8 @@ def darker(colour: str, f: float = 0.6) -> str:
 
 
 def set_name(s: WeatherSet) -> str:
-    """"set 3 valid 18:31–19:12Z" (or "set 3" when its times are not given)."""
-    if s.valid_from is None or s.valid_to is None:
-        return f"set {s.number}"
-    return f"set {s.number} valid {s.valid_from:%H:%M}–{s.valid_to:%H:%M}Z"
+    """A set's name in the layer control and legend (spec.export.view.WeatherSet.label)."""
+    return s.label
 
 
 def dm(v: float, pos: str, neg: str, width: int) -> str:
@@ -143,7 +141,7 @@ def _turn_popup(view: PlanView, tp: TurnPoint) -> str:
         rows.append(f"track {trk:03.0f}°T to {escape(_turn_name(view, nxt))}: "
                     f"{_km_nm((nxt.t_s - tp.t_s) * view.speed_mps)}, {_duration(nxt.t_s - tp.t_s)}")
     rows.append(f"flown so far {_km_nm(tp.t_s * view.speed_mps)}, "
-                f"{_duration(_in_weather_before(view, tp.t_s))} in weather (planner's test)")
+                f"{_duration(_in_weather_before(view, tp.t_s))} in weather ({view.judge})")
     return "<br>".join(rows)
 
 
@@ -250,13 +248,13 @@ def _graticule(box: Bbox) -> dict[str, Any]:
 def _route_facts(view: PlanView) -> str:
     end = view.moves[-1].t1_s if view.moves else 0.0
     return (f"route {_km_nm(end * view.speed_mps)}, {_duration(end)} at {view.speed_mps / KT_TO_MPS:.0f} kt; "
-            f"{_duration(view.seconds_in_weather)} in weather by the planner's test; "
+            f"{_duration(view.seconds_in_weather)} in weather by the {view.judge}; "
             f"corridor ±{view.d_corr_m / 1000.0:.1f} km")
 
 
 def _legend(view: PlanView, field: Field | None) -> dict[str, Any]:
     bar = [{"colour": c, "lo": lo} for c, lo in zip(DBZ_COLOURS, DBZ_BOUNDS)]
-    return {"route": ROUTE_COLOURS, "corridor": CORRIDOR_COLOUR, "flown": FLOWN_COLOUR,
+    return {"route": ROUTE_COLOURS, "corridor": CORRIDOR_COLOUR, "flown": FLOWN_COLOUR, "judge": view.judge,
             "sets": [{"name": set_name(s), "colour": set_colour(s.number), "edge": darker(set_colour(s.number)),
                       "cells": f"{len(s.cells)} cells" if s.cells else "no cells"}
                      for s in sorted(view.sets, key=lambda w: w.number)],

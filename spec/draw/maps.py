@@ -62,9 +62,8 @@ def draw_field(ax: Any, field: Any) -> Any:
 
 
 def _valid(s: WeatherSet, view: PlanView) -> str:
-    if s.valid_from is None or s.valid_to is None:
-        return f"forecast set {s.number}"
-    return f"set {s.number} valid {s.valid_from:%H:%M}–{s.valid_to:%H:%M}Z"
+    """A set's legend entry (spec.export.view.WeatherSet.label)."""
+    return s.label
 
 
 def outlines(cells: Sequence[np.ndarray]) -> list[np.ndarray]:

@@ -112,12 +112,13 @@ def run_view(res: SimResult, start: datetime | None = None, reach_m: float = 40_
         frame=scn.frame, source=_lonlat(res, res.leg.from_leg(0.0, 0.0)),
         target=_lonlat(res, res.leg.from_leg(0.0, res.leg.length)), start=start, speed_mps=scn.speed_mps,
         d_corr_m=d_corr, moves=moves, turn_points=turns,
-        sets=(WeatherSet(1, cells, None, None, None),) if cells else (),
+        sets=(WeatherSet(1, cells, None, None, None, name="weather when the aircraft passed it"),) if cells else (),
         corridor=(corridor[0], corridor[1]), through_weather=s["time_in_weather_s"] > 0.0, clear=None,
         planner=f"closed loop, {res.algorithm} ({res.engine} engine), sensor {s['sensor']}, "
                 f"forecast {'on' if s['forecast'] else 'off'}, spec {scn.config.spec}",
         weather_source=f"in weather {s['time_in_weather_s']:.0f} s as flown, {len(res.plans)} plans",
-        grid=f"grid {g['n']} x {g['n']} nodes at {float(g['spacing_m']) / 1000.0:.2f} km")
+        grid=f"grid {g['n']} x {g['n']} nodes at {float(g['spacing_m']) / 1000.0:.2f} km",
+        judge="simulator's count")
 
 
 def flown_track(res: SimResult) -> np.ndarray:

@@ -58,6 +58,16 @@ class WeatherSet:
     valid_from: datetime | None
     valid_to: datetime | None
     columns: tuple[int, int] | None        # columns ahead it judges (None: not given)
+    name: str = ""                         # what it is when not a forecast set (a run's "weather when passed")
+
+    @property
+    def label(self) -> str:
+        """How every picture names it: "set 3 valid 18:31–19:12Z", "set 3" without times, or its name."""
+        if self.name:
+            return self.name
+        if self.valid_from is None or self.valid_to is None:
+            return f"set {self.number}"
+        return f"set {self.number} valid {self.valid_from:%H:%M}–{self.valid_to:%H:%M}Z"
 
 
 @dataclass(frozen=True)
@@ -79,6 +89,7 @@ class PlanView:
     planner: str                           # e.g. "A* (C engine), spec default 445bb3c0"
     weather_source: str                    # e.g. "ODIM ORG:247 RATE, scans 18:15, 18:30 UTC"
     grid: str                              # e.g. "35 x 35 nodes at 4.93 km"
+    judge: str = "planner's test"          # who marked the moves `weather` (a run: "simulator's count")
 
     def eta(self, t_s: float) -> datetime | None:
         """The UTC time `t_s` s after the start (None when the plan has no start time)."""
@@ -123,8 +134,11 @@ class PlanView:
                 return f"({p[0] / 1000.0:.1f}, {p[1] / 1000.0:.1f}) km"
             return f"{abs(p[1]):.2f}°{'N' if p[1] >= 0 else 'S'} {abs(p[0]):.2f}°{'E' if p[0] >= 0 else 'W'}"
         when = f", {self.start.strftime('%Y-%m-%d %H:%M')}Z" if self.start is not None else ""
-        verdict = ("through weather" if self.through_weather
-                   else "clear" if self.clear else "clear of the sets" if self.clear is None else "near weather")
+        if self.judge != "planner's test":
+            verdict = "in weather as flown" if self.through_weather else "out of weather as flown"
+        else:
+            verdict = ("through weather" if self.through_weather
+                       else "clear" if self.clear else "clear of the sets" if self.clear is None else "near weather")
         return (f"Leg {pt(self.source)} → {pt(self.target)}{when}: {verdict}\n"
                 f"{self.weather_source}; {self.planner}; {self.grid}")
 

@@ -115,3 +115,21 @@ def test_the_run_picture_shows_the_time_in_weather_the_simulator_counts(tmp_path
     assert out.stat().st_size > 10_000
     if forecast == "on":
         assert run_figure(tmp_path / "again.png", res).read_bytes() == out.read_bytes()
+
+
+def test_a_run_page_and_files_are_those_of_what_was_flown(tmp_path):
+    """`simulate --html --gpx`: the page carries the flown track, names the simulator as the judge and
+    the cells as met; the GPX's route points are the flown waypoints."""
+    import re
+
+    from pywrap.cli import main
+
+    sim = str(ROOT / "examples" / "sim_4_11.json")
+    page, gpx = tmp_path / "run.html", tmp_path / "run.gpx"
+    assert main(["simulate", sim, "--quiet", "--html", str(page), "--gpx", str(gpx)]) == 0
+    html = page.read_text()
+    assert '"flown": {"ll": [[' in html.replace('"flown":{"ll":[[', '"flown": {"ll": [[')
+    assert "simulator's count" in html and "weather when the aircraft passed it" in html
+    assert "planner's test" not in html and "out of weather as flown" in html
+    res = pywrap.simulate(json.loads(Path(sim).read_text()), engine="c")
+    assert len(re.findall(r"<rtept ", gpx.read_text())) == len(res.flown_waypoints)
