@@ -122,10 +122,13 @@ def _extras_in_the_installed_cli(venv: Path, site: Path, work: Path) -> None:
     names the extra to install, exit 2, no traceback."""
     wx = str(venv / "bin" / "wxavoid")
     (work / "leg.json").write_text(json.dumps({"source": [20.8, 51.1], "target": [23.2, 51.1], "speed_kt": 180}))
-    scans = subprocess.run([wx, "plan", "leg.json", "--scans", *map(str, SCANS), "--quiet"], cwd=work,
-                           capture_output=True, text=True)
+    scans = subprocess.run([wx, "plan", "leg.json", "--scans", *map(str, SCANS), "--quiet", "--plot", "m.png",
+                            "--html", "m.html", "--kml", "m.kml"], cwd=work, capture_output=True, text=True)
     assert scans.returncode == 0, scans.stderr
     assert json.loads(scans.stdout)["weather"]["scans"][-1]["time"] == "2018-08-24T18:45:00Z"
+    # [maps] from the wheel: the page's template, Leaflet, the coastlines and the map were all found
+    assert (work / "m.png").stat().st_size > 10_000 and "<kml" in (work / "m.kml").read_text()
+    assert "Leaflet 1.9" in (work / "m.html").read_text()
     hook = ("import sys\nclass _NoExtra:\n    def find_spec(self, name, path=None, target=None):\n"
             f"        if name.split('.')[0] in {INGEST_MODULES!r}:\n"
             "            raise ModuleNotFoundError(f'No module named {name!r}', name=name)\n"
