@@ -11,9 +11,7 @@ from __future__ import annotations
 import base64
 import json
 import math
-import os
 import re
-from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -26,6 +24,7 @@ from spec.draw.field import Field, field_png
 from spec.ingest.geojson import round_deg
 from spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, DBZ_BOUNDS, DBZ_COLOURS, FLOWN_COLOUR,
                              FONT, ROUTE_COLOURS, set_colour)
+from spec.export.route_files import atomic_write, geodesic_legs
 from spec.export.view import PlanView, TurnPoint, WeatherSet
 
 Bbox = tuple[float, float, float, float]
@@ -95,15 +94,6 @@ def position(lon: float, lat: float) -> str:
     return f"{dm(lat, 'N', 'S', 2)} {dm(lon, 'E', 'W', 3)}"
 
 
-def bearing_deg(a: Sequence[float], b: Sequence[float]) -> float:
-    """Initial true track from a to b (lon, lat degrees) on the sphere, 0..360."""
-    la1, la2 = math.radians(a[1]), math.radians(b[1])
-    dl = math.radians(b[0] - a[0])
-    y = math.sin(dl) * math.cos(la2)
-    x = math.cos(la1) * math.sin(la2) - math.sin(la1) * math.cos(la2) * math.cos(dl)
-    return math.degrees(math.atan2(y, x)) % 360.0
-
-
 def _duration(s: float) -> str:
     m, sec = divmod(round(s), 60)
     return f"{m} min {sec:02d} s" if m else f"{sec} s"
@@ -127,8 +117,10 @@ def _turn_name(view: PlanView, tp: TurnPoint) -> str:
     return "DEP" if tp.index == 0 else "ARR" if tp.index == last else f"TP{tp.index}"
 
 
-def _turn_popup(view: PlanView, tp: TurnPoint) -> str:
-    """Where, when, the turn and the facts of the route up to and after this point."""
+def _turn_popup(view: PlanView, tp: TurnPoint, legs: tuple[list[float], list[float], list[float]]) -> str:
+    """Where, when, the turn and the facts of the route up to and after this point; distances and
+    tracks are the waypoint list's (spec.export.route_files.geodesic_legs, WGS-84)."""
+    dist, track, _ = legs
     tps = view.turn_points
     rows = [f"<b>{escape(_turn_name(view, tp))}</b> {escape(position(tp.lon, tp.lat))}",
             f"{_r(tp.lat):.5f}, {_r(tp.lon):.5f}",
@@ -137,10 +129,9 @@ def _turn_popup(view: PlanView, tp: TurnPoint) -> str:
         rows.append(f"turn {abs(tp.turn_deg):.0f}° {'right' if tp.turn_deg > 0 else 'left'}")
     if tp.index + 1 < len(tps):
         nxt = tps[tp.index + 1]
-        trk = bearing_deg((tp.lon, tp.lat), (nxt.lon, nxt.lat))
-        rows.append(f"track {trk:03.0f}°T to {escape(_turn_name(view, nxt))}: "
-                    f"{_km_nm((nxt.t_s - tp.t_s) * view.speed_mps)}, {_duration(nxt.t_s - tp.t_s)}")
-    rows.append(f"flown so far {_km_nm(tp.t_s * view.speed_mps)}, "
+        rows.append(f"track {track[tp.index] % 360.0:03.0f}°T to {escape(_turn_name(view, nxt))}: "
+                    f"{_km_nm(dist[tp.index])}, {_duration(nxt.t_s - tp.t_s)}")
+    rows.append(f"flown so far {_km_nm(sum(dist[:tp.index]))}, "
                 f"{_duration(_in_weather_before(view, tp.t_s))} in weather ({view.judge})")
     return "<br>".join(rows)
 
@@ -161,8 +152,10 @@ def _label_sides(view: PlanView, i: int) -> list[str]:
 
 
 def _turns(view: PlanView) -> list[dict[str, Any]]:
+    legs = geodesic_legs([(tp.lon, tp.lat, tp.t_s) for tp in view.turn_points])
     return [{"ll": _ll(tp.lon, tp.lat), "label": f"{_turn_name(view, tp)} {_hm(view, tp.t_s)}",
-             "popup": _turn_popup(view, tp), "sides": _label_sides(view, i)} for i, tp in enumerate(view.turn_points)]
+             "popup": _turn_popup(view, tp, legs), "sides": _label_sides(view, i)}
+            for i, tp in enumerate(view.turn_points)]
 
 
 def _moves(view: PlanView) -> list[dict[str, Any]]:
@@ -304,14 +297,6 @@ def write_html(path: str | Path, view: PlanView, field: Field | None = None, flo
                tiles: str | None = None) -> Path:
     """Write the map of `view` to `path` (through a temporary file, then replaced)."""
     out = Path(path)
-    text = page(view, field, flown, tiles)
     if out.parent != Path(""):
         out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, out)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-    return out
+    return atomic_write(out, page(view, field, flown, tiles).encode("utf-8"))

@@ -28,11 +28,15 @@ def _crs() -> Any:
 
 
 def projection(source: Sequence[float], target: Sequence[float]) -> Any:
-    """Azimuthal equidistant about the leg's midpoint: distances from it true, shapes true near it."""
+    """Azimuthal equidistant about the leg's great-circle midpoint, the centre of the planner's own
+    projection (spec.core.frame.Aeqd.at_midpoint): distances from it true, shapes true near it."""
+    from spec.core.frame import Aeqd
+    from spec.core.params import DEFAULT_SPEC
+
     ccrs = _crs()
-    lon0 = math.degrees(math.atan2(math.sin(math.radians(source[0])) + math.sin(math.radians(target[0])),
-                                   math.cos(math.radians(source[0])) + math.cos(math.radians(target[0]))))
-    return ccrs.AzimuthalEquidistant(central_longitude=lon0, central_latitude=0.5 * (source[1] + target[1]))
+    src, dst = (float(source[0]), float(source[1])), (float(target[0]), float(target[1]))
+    lon0, lat0 = Aeqd.at_midpoint(src, dst, DEFAULT_SPEC.earth_radius_m).inverse(0.0, 0.0)
+    return ccrs.AzimuthalEquidistant(central_longitude=lon0, central_latitude=lat0)
 
 
 def base_axes(fig: Any, spec: Any, view: PlanView, bbox: Bbox) -> Any:

@@ -19,14 +19,13 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from spec.core.params import SPECS
 from spec.draw import basemap
 from spec.draw.figure import pyplot, save
 from spec.draw.maps import outlines
 from spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, FLOWN_COLOUR, ROUTE_COLOURS,
                              TRUTH_COLOUR, set_colour)
 from spec.sim.loop import PlanRecord, SimResult
-from spec.export.run_view import in_weather, passing
+from spec.export.run_view import corridor_local, in_weather, passing
 
 Out = Callable[[np.ndarray], np.ndarray]
 
@@ -49,15 +48,9 @@ def clock(start: datetime | None, t_s: float) -> str:
     return f"t = {m}:{s:02d}"
 
 
-def _corridor(res: SimResult, samples: int = 40) -> list[np.ndarray]:
-    d_corr = float(res.scenario.params.get("d_corr_m", SPECS[res.scenario.config.spec].d_corr_m))
-    ys = np.linspace(0.0, res.leg.length, samples)
-    return [np.array([res.leg.from_leg(side * d_corr, float(y)) for y in ys]) for side in (-1.0, 1.0)]
-
-
 def _extent(res: SimResult, pad_m: float) -> np.ndarray:
     """Local box (4 corners) around the corridor and the track, padded."""
-    pts = np.vstack(_corridor(res) + [res.track])
+    pts = np.vstack(corridor_local(res) + [res.track])
     lo, hi = pts.min(axis=0) - pad_m, pts.max(axis=0) + pad_m
     return np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
 
@@ -123,7 +116,7 @@ class RunAxes:
                      bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.7}, **kw)
 
     def corridor(self) -> None:
-        for i, edge in enumerate(_corridor(self.res)):
+        for i, edge in enumerate(corridor_local(self.res)):
             self.line(edge, ls="--", lw=0.8, color=CORRIDOR_COLOUR, zorder=3, label="corridor" if i == 0 else None)
 
 

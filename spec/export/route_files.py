@@ -239,8 +239,9 @@ def _wrap180(a: float) -> float:
     return (a + 360.0 if a < 0.0 else a) - 180.0
 
 
-def _legs(pts: Sequence[Fix]) -> tuple[list[float], list[float], list[float]]:
-    """Per leg i -> i+1: distance (m), initial true track and true track on arrival (deg)."""
+def geodesic_legs(pts: Sequence[Fix]) -> tuple[list[float], list[float], list[float]]:
+    """Per leg i -> i+1 of (lon, lat, ...) points: WGS-84 distance (m), initial true track and true
+    track on arrival (deg). The one geodesy of every export and of the HTML page's popups."""
     if len(pts) < 2:
         return [], [], []
     lon, lat = np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
@@ -252,7 +253,7 @@ def _legs(pts: Sequence[Fix]) -> tuple[list[float], list[float], list[float]]:
 def waypoints(route: ExportRoute) -> tuple[Waypoint, ...]:
     """The waypoint list of `route` (module docstring: names, rounding, geodesics)."""
     pts = _rounded(route.points)
-    dist, depart, arrive = _legs(pts)
+    dist, depart, arrive = geodesic_legs(pts)
     width = max(2, len(str(len(pts) - 1)))
     out, cum = [], 0.0
     for i, (lon, lat, t) in enumerate(pts):

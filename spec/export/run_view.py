@@ -16,7 +16,6 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.params import SPECS
 from spec.export.view import Move, PlanView, TurnPoint, WeatherSet
 from spec.sim.loop import SimResult
 from spec.sim.metrics import Metrics, merged
@@ -74,6 +73,12 @@ def reach_times(res: SimResult) -> list[float]:
     return out
 
 
+def corridor_local(res: SimResult, samples: int = 33) -> list[np.ndarray]:
+    """The corridor's two edges (local m) at the run's cleared d_corr (the simulator's own, metrics.d_corr_m)."""
+    ys = np.linspace(0.0, res.leg.length, samples)
+    return [np.array([res.leg.from_leg(side * res.metrics.d_corr_m, float(y)) for y in ys]) for side in (-1.0, 1.0)]
+
+
 def turns_deg(xy: list[tuple[float, float]]) -> list[float]:
     """Heading change at each point of a polyline (local metres), degrees, + right; 0 at the ends."""
     heads = [math.degrees(math.atan2(b[0] - a[0], b[1] - a[1])) for a, b in zip(xy, xy[1:])]
@@ -95,7 +100,7 @@ def run_view(res: SimResult, start: datetime | None = None, reach_m: float = 40_
     reached), each leg between two of them marked `weather` when the simulator counts time in
     weather on it, and one weather set: every cell near the track where it was when passed."""
     scn = res.scenario
-    d_corr = float(scn.params.get("d_corr_m", SPECS[scn.config.spec].d_corr_m))
+    d_corr = res.metrics.d_corr_m
     pieces = in_weather(res)
     pts = [_lonlat(res, w.xy) for w in res.flown_waypoints]
     times = reach_times(res)
@@ -104,9 +109,7 @@ def run_view(res: SimResult, start: datetime | None = None, reach_m: float = 40_
     turns = tuple(TurnPoint(i, p[0], p[1], t, turn) for i, (p, t, turn) in
                   enumerate(zip(pts, times, turns_deg([w.xy for w in res.flown_waypoints]))))
     cells = tuple(np.array([_lonlat(res, q) for q in ring]) for _, ring in passing(res, reach_m))
-    ys = np.linspace(0.0, res.leg.length, 33)
-    corridor = tuple(np.array([_lonlat(res, res.leg.from_leg(side * d_corr, float(y))) for y in ys])
-                     for side in (-1.0, 1.0))
+    corridor = tuple(np.array([_lonlat(res, q) for q in edge]) for edge in corridor_local(res))
     s, g = res.summary, res.grid
     return PlanView(
         frame=scn.frame, source=_lonlat(res, res.leg.from_leg(0.0, 0.0)),
