@@ -27,6 +27,7 @@ HORIZON_S = 3600.0      # s: how far after its data time an Alg. 7 extrapolation
 MARGIN_BASE_M = 2000.0  # m: margin of a forecast cell at lead 0 (one 2 km composite pixel)
 CLEARANCE_GROWTH_MPS = 10.0  # m/s: extra clearance per second of lead before a route is called clear (below)
 MARGIN_GROWTH_MPS = 5.0  # m/s: added per second of lead (Alg. 7's median error growth, tests/studies/nowcast_opera.py)
+MARGIN_LADDER = (1.0, 0.5, 0.0)  # fractions of the growth a plan tries in turn (Margin.ladder)
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,20 @@ class Margin:
     def at(self, lead_s: float) -> float:
         """The margin, m, at `lead_s` s after the data time (a negative lead counts as 0)."""
         return self.base_m + self.growth_mps * max(lead_s, 0.0)
+
+    def ladder(self) -> tuple["Margin", ...]:
+        """The margins a closed-loop replan tries in turn, widest first: this one, then its growth
+        scaled by each fraction of MARGIN_LADDER (the base kept, repeats left out). The replan takes the
+        first whose route is clear of its cells, else the last one's (docs/design.md, Margin): the
+        widest berth the weather leaves and, where none is clear, the route judged against the cells
+        least grown, so that a margin ring never costs what a cell's core costs. A one-shot plan keeps
+        its full margin: it flies the route without seeing the weather again."""
+        out: list[Margin] = []
+        for f in MARGIN_LADDER:
+            m = Margin(self.base_m, self.growth_mps * f)
+            if m not in out:
+                out.append(m)
+        return tuple(out)
 
 
 NO_MARGIN = Margin(0.0, 0.0)

@@ -16,7 +16,8 @@ One run:
    - r < 3Tv, first time for this waypoint: scan 1;
    - r < 2Tv: scan 2, the weather sets for the planner (forecast on: Alg. 7
      from the two scans, 3 forecasts; off: scan 2 alone), a plan from the last
-     frozen waypoint (previous = the one before it), whose first new waypoint
+     frozen waypoint (previous = the one before it) — with grown cells, at each
+     margin of Margin.ladder in turn until its route is clear —, whose first new waypoint
      is frozen and reported; the active waypoint is passed and the next frozen
      one becomes active (N_intent waypoints stay frozen ahead). No plan once
      the target is frozen.
@@ -105,8 +106,9 @@ class PlanRecord:
     eta_start_s: float          # when the plan's start node is reached, from t_s
     new_waypoints: list[Waypoint]
     blind: bool | None          # radar: was a new waypoint outside the coverage?
-    plan_time_s: float
+    plan_time_s: float          # s, all the margins tried
     through_weather: bool
+    margin: Margin              # the margin of the sets planned with (Margin.ladder's first clear one, else its last)
 
 
 @dataclass
@@ -202,6 +204,8 @@ class _Loop:
         self.radar_rule = self.radar is not None and self.cfg.radar_rule
         self.tracks = Tracks()          # radar velocities kept between plans
         self.margin = Margin(self.cfg.margin_m, self.cfg.margin_growth_mps)
+        # forecast or sweep off: the margin is not applied, one try
+        self.margins = self.margin.ladder() if self.cfg.forecast and self.cfg.sweep else (self.margin,)
         self.plans: list[PlanRecord] = []
         self.intent: list[IntentEntry] = []
 
@@ -229,7 +233,7 @@ class _Loop:
         }
 
     def weather_sets(self, s1: Scan, s2: Scan, now: float, start: Waypoint, eta_start: float,
-                     dt_col: float) -> list[list[np.ndarray]]:
+                     dt_col: float, margin: Margin) -> list[list[np.ndarray]]:
         """The planner's weather: forecast off, the cells as observed; on, one forecaster call per
         Motion of spec.sim.tracking (point 4), the sets made by spec.sim.sets (point 5) or, sweep
         off, the forecasts for start + kΔT."""
@@ -252,7 +256,7 @@ class _Loop:
         def forecaster(*args: Any, **kw: Any) -> list[list[np.ndarray]]:
             return self.forecast_fn(*args, gate_mps=gate, **kw)
 
-        made = weather_sets(cols, sources, spec.max_forecasts, forecaster, self.margin, spec.max_cells)
+        made = weather_sets(cols, sources, spec.max_forecasts, forecaster, margin, spec.max_cells)
         return [[ring for _, _, ring in s] for s in made]
 
     def _instants(self, sources: list[Source], start_s: float, dt_col: float, gate: float,
@@ -268,9 +272,12 @@ class _Loop:
 
     def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
              s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
-        sets = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"])
         t0 = time.perf_counter()
-        res = self.plan_fn(self._doc(start.xy, previous, sets))
+        for margin in self.margins:
+            sets = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"], margin)
+            res = self.plan_fn(self._doc(start.xy, previous, sets))
+            if not res["through_weather"]:
+                break
         elapsed = time.perf_counter() - t0
         if res["grid"] != self.grid:
             raise AssertionError(f"planner grid {res['grid']} differs from the simulator's {self.grid}")
@@ -281,7 +288,7 @@ class _Loop:
         if self.radar is not None:
             blind = any(not self.radar.sees(w.xy, pos, gamma) for w in new)
         rec = PlanRecord(t, pos, gamma, start, previous, path, nodes, sets, s2, s1, eta_start, new, blind, elapsed,
-                         bool(res["through_weather"]))
+                         bool(res["through_weather"]), margin)
         self.plans.append(rec)
         return rec
 
@@ -410,6 +417,7 @@ def summarize(res: SimResult) -> dict[str, Any]:
     scn = res.scenario
     times = [p.plan_time_s for p in res.plans]
     direct = res.leg.length
+    full = Margin(scn.config.margin_m, scn.config.margin_growth_mps)
     return {
         "status": res.status,
         "engine": res.engine,
@@ -431,6 +439,8 @@ def summarize(res: SimResult) -> dict[str, Any]:
         "heading_changes": heading_changes([w.node for w in res.flown_waypoints]),
         "max_track_error_m": max_track_error(res.track, np.array([w.xy for w in res.flown_waypoints])),
         "plans": len(res.plans),
+        "plans_through_weather": sum(1 for p in res.plans if p.through_weather),
+        "plans_margin_reduced": sum(1 for p in res.plans if p.margin != full),
         "plan_time_s": {"mean": sum(times) / len(times), "max": max(times), "per_call": times},
         "blind_waypoints": res.blind_waypoints if "radar" in scn.config.sensor else None,
         "grid": res.grid,
