@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from codegen import codegen_version
+from spec.core import trig
 from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
 from spec.core.errors import FIELD_NAMES, STATUS_NAMES, STATUS_TEXT
 from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
@@ -51,6 +52,14 @@ def trace(*ids: str, mirrors: str | Sequence[str] | None = None) -> str:
     return head + "\n * mirrors: " + ", ".join(names) + " */"
 
 
+def horner(coef: Sequence[float], z: str) -> str:
+    """The C text of spec.core.trig.horner(coef, z), nesting written out: (c0 + (z * (c1 + (z * c2))))."""
+    text = c_double(coef[-1])
+    for c in reversed(coef[:-1]):
+        text = f"({c_double(c)} + ({z} * {text}))"
+    return text
+
+
 def range_kind(lo_open: bool, hi_open: bool) -> str:
     """'oc' etc.: open/closed lower and upper bound of a parameter range."""
     return ("o" if lo_open else "c") + ("o" if hi_open else "c")
@@ -85,6 +94,8 @@ def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
         "twist": TWIST,
         "deg2rad": DEG2RAD,
         "rad2deg": RAD2DEG,
+        "trig": trig,                          # the trigonometry's constants (planner/trig.c.j2)
         "c": c_double,
+        "horner": horner,
         "trace": trace,
     }

@@ -4,7 +4,8 @@ geo (lon, lat degrees) --AEQD--> local (x east, y north, metres)
 local --rotation--> leg frame (x right of track, y along track, origin at source).
 
 Every formula here is mirrored operation by operation in the generated C, so
-the two agree bit for bit; `math` (the platform libm) is used, never numpy."""
+the two agree bit for bit; the trigonometry is spec.core.trig's (WXA-REQ-036, the
+same operations in both, no libm), the rest +, -, *, / and sqrt, never numpy."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 from spec.core.constants import DEG2RAD, RAD2DEG
+from spec.core.trig import asin, atan2, sin_cos
 from spec.core.errors import WxaError
 from spec.core.params import LOCAL_COORD_LIMIT_M
 
@@ -30,38 +32,42 @@ class Aeqd:
         """Centre at the great-circle midpoint of two (lon, lat) points in degrees."""
         lam1, phi1 = src[0] * DEG2RAD, src[1] * DEG2RAD
         lam2, phi2 = dst[0] * DEG2RAD, dst[1] * DEG2RAD
-        mx = math.cos(phi1) * math.cos(lam1) + math.cos(phi2) * math.cos(lam2)
-        my = math.cos(phi1) * math.sin(lam1) + math.cos(phi2) * math.sin(lam2)
-        mz = math.sin(phi1) + math.sin(phi2)
-        lat0 = math.atan2(mz, math.sqrt(mx * mx + my * my))
-        lon0 = math.atan2(my, mx)
-        return Aeqd(lon0, math.sin(lat0), math.cos(lat0), radius)
+        s1, c1 = sin_cos(phi1)
+        sl1, cl1 = sin_cos(lam1)
+        s2, c2 = sin_cos(phi2)
+        sl2, cl2 = sin_cos(lam2)
+        mx = c1 * cl1 + c2 * cl2
+        my = c1 * sl1 + c2 * sl2
+        mz = s1 + s2
+        lat0 = atan2(mz, math.sqrt(mx * mx + my * my))
+        lon0 = atan2(my, mx)
+        return Aeqd(lon0, *sin_cos(lat0), radius)
 
     def forward(self, lon_deg: float, lat_deg: float) -> tuple[float, float]:
         phi = lat_deg * DEG2RAD
         dlam = lon_deg * DEG2RAD - self.lon0
-        sp, cp = math.sin(phi), math.cos(phi)
-        cdl = math.cos(dlam)
-        e = cp * math.sin(dlam)
+        sp, cp = sin_cos(phi)
+        sdl, cdl = sin_cos(dlam)
+        e = cp * sdl
         n = self.cos_lat0 * sp - self.sin_lat0 * cp * cdl
         cosc = self.sin_lat0 * sp + self.cos_lat0 * cp * cdl
         s = math.sqrt(e * e + n * n)            # sin(c)
         if s == 0.0:
             return (0.0, 0.0)                   # only the centre: for |lat| <= 90 nothing else gives s == 0
 
-        k = math.atan2(s, cosc) / s * self.radius
+        k = atan2(s, cosc) / s * self.radius
         return (k * e, k * n)
 
     def inverse(self, x: float, y: float) -> tuple[float, float]:
         rho = math.sqrt(x * x + y * y)
         if rho == 0.0:
-            return (self.lon0 * RAD2DEG, math.atan2(self.sin_lat0, self.cos_lat0) * RAD2DEG)
+            return (self.lon0 * RAD2DEG, atan2(self.sin_lat0, self.cos_lat0) * RAD2DEG)
         c = rho / self.radius
-        sc, cc = math.sin(c), math.cos(c)
+        sc, cc = sin_cos(c)
         arg = cc * self.sin_lat0 + y * sc * self.cos_lat0 / rho
         arg = min(1.0, max(-1.0, arg))
-        phi = math.asin(arg)
-        lam = self.lon0 + math.atan2(x * sc, rho * self.cos_lat0 * cc - y * self.sin_lat0 * sc)
+        phi = asin(arg)
+        lam = self.lon0 + atan2(x * sc, rho * self.cos_lat0 * cc - y * self.sin_lat0 * sc)
         lon = lam * RAD2DEG
         if lon > 180.0:
             lon = lon - 360.0

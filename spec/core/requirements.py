@@ -51,6 +51,7 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-033", "The header states the memory and time budgets of its spec as compile-time constants: sizeof each caller-owned struct (confirmed by the compiler), the worst-case stack per entry point (checked by the stack analysis) and the expansion bound 3n^2+1."),
     Requirement("WXA-REQ-034", "The projection of a geo leg (azimuthal equidistant at the great-circle midpoint of source and target) is available on its own, forward and inverse, with source, target and point checked like the plan's inputs, so forecasts in metres and plans in lon/lat use the same frame."),
     Requirement("WXA-REQ-035", "Every entry point that takes a struct learns, through the header's macros, the spec digest and the struct sizes the caller was compiled with, and answers abi_mismatch without touching any argument when they differ from the library's."),
+    Requirement("WXA-REQ-036", "The projection's sin, cos, atan2 and asin are written once (spec.core.trig) from fixed polynomial kernels and range reductions using only +, -, *, /, sqrt and comparisons, mirrored operation by operation in the C, which requires FLT_EVAL_METHOD == 0 and is built with -ffp-contract=off; so the projection, and every plan, is the same bits on every C library (no libm trigonometry)."),
 )
 
 REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}

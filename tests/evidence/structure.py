@@ -14,11 +14,12 @@ from spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
 from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
-ALLOWED_EXTERNAL = {"sin", "cos", "atan2", "asin", "sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
+# No libm trigonometry (WXA-REQ-036: spec.core.trig, generated as trig_*): sqrt, floor and ceil are correctly rounded.
+ALLOWED_EXTERNAL = {"sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
 API = ("wxa_plan", "wxa_forecast", "wxa_project", "wxa_unproject", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest",
        "wxa_plan_abi", "wxa_forecast_abi", "wxa_project_abi", "wxa_unproject_abi", "wxa_problem_init_abi", "wxa_params_default_abi")
 # Stack allowed for one call into libm/libc leaf routines (not visible to -fstack-usage): an assumption
-# stated in the report; glibc's double-precision sin/cos/atan2/asin keep a few hundred bytes at most.
+# stated in the report; what remains (sqrt, floor, ceil, mem*) keeps a few hundred bytes at most.
 EXTERNAL_STACK_ALLOWANCE = 512
 
 

@@ -1,4 +1,4 @@
-/* generated from spec d49e574721da7e5a by codegen 1.0.0+4f9f2cb2 — do not edit */
+/* generated from spec f668e82104c36841 by codegen 1.0.0+14e46552 — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec d49e574721da7e5a by codegen 1.0.0+4f9f2cb2 — do not edit */
+/* generated from spec f668e82104c36841 by codegen 1.0.0+14e46552 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -8,6 +8,7 @@
 #define WXA_NO_ABI_CHECK  /* the entry points themselves: no ABI macros here (WXA-REQ-035) */
 #include "wxa_planner.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -282,52 +283,335 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
     return st;
 }
 
+/* ---- Trigonometry of the projection (mirrors spec/core/trig.py) ----
+ * sin/cos, atan2 and asin from fixed polynomial kernels with +, -, *, / and sqrt only, each operation
+ * in the order of the Python reference, so both give the same bits on every C library (WXA-REQ-036).
+ * Constants: spec/core/trig.py (kernels by the Remez exchange, tests/support/trig_remez.py). */
+
+/* <float.h> defines FLT_EVAL_METHOD (C99 5.2.4.2.2); a tool that reads no system header sees none. */
+#if defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD != 0)
+#error "wxa_planner.c needs FLT_EVAL_METHOD == 0: every double operation rounded to double (WXA-REQ-036)"
+#endif
+#if defined(__FAST_MATH__)
+#error "wxa_planner.c must not be built with fast-math (WXA-REQ-036)"
+#endif
+
+#define TRIG_SIN_COS_MAX 1024.0   /* rad: domain of trig_sin_cos */
+#define TRIG_ATAN2_MAX 1.3407807929942597e+154   /* domain of trig_atan2: |x|, |y| <= 2^512 */
+#define TRIG_TINY 7.450580596923828e-09   /* 2^-27: sin x rounds to x, cos x to 1 */
+#define TRIG_SPLITTER 134217729.0   /* 2^27 + 1 (Veltkamp) */
+#define TRIG_TWO_OVER_PI 0.6366197723675814
+#define TRIG_PIO4 0.7853981633974483
+#define TRIG_PIO2_1 1.5707963267341256   /* pi/2 = PIO2_1 + PIO2_2 + PIO2_3: 33, 33 and 53 bits */
+#define TRIG_PIO2_2 6.077100506303966e-11
+#define TRIG_PIO2_3 2.0222662487959506e-21
+#define TRIG_ATAN_B1 0.4375   /* 7/16 */
+#define TRIG_ATAN_B2 0.6875   /* 11/16 */
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.two_sum */
+static void trig_two_sum(double a, double b, double *s, double *e)
+{
+    const double sum = a + b;
+    const double bb = sum - a;
+    *s = sum;
+    *e = (a - (sum - bb)) + (b - bb);
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.split */
+static void trig_split(double a, double *hi, double *lo)
+{
+    const double c = TRIG_SPLITTER * a;
+    const double h = c - (c - a);
+    *hi = h;
+    *lo = a - h;
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.two_prod */
+static void trig_two_prod(double a, double b, double *p, double *e)
+{
+    double a_hi;
+    double a_lo;
+    double b_hi;
+    double b_lo;
+    const double prod = a * b;
+    trig_split(a, &a_hi, &a_lo);
+    trig_split(b, &b_hi, &b_lo);
+    *p = prod;
+    *e = ((((a_hi * b_hi) - prod) + (a_hi * b_lo)) + (a_lo * b_hi)) + (a_lo * b_lo);
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.quotient */
+static void trig_quotient(double n, double nt, double d_hi, double d_lo, double *v, double *dv)
+{
+    double p_hi;
+    double p_lo;
+    const double q = n / d_hi;      /* d_hi > 0: every caller */
+    trig_two_prod(q, d_hi, &p_hi, &p_lo);
+    *v = q;
+    *dv = ((((n - p_hi) - p_lo) + nt) - (q * d_lo)) / d_hi;
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.reduce_quadrant */
+static void trig_reduce_quadrant(double ax, uint32_t *q, double *r, double *t)
+{
+    const double kf = (ax * TRIG_TWO_OVER_PI) + 0.5;
+    const uint32_t k = (uint32_t)kf;       /* 0 <= kf < 653: 0 <= ax <= TRIG_SIN_COS_MAX (the caller) */
+    const double fk = (double)k;
+    const double r1 = ax - (fk * TRIG_PIO2_1);
+    double r2;
+    double e2;
+    trig_two_sum(r1, -(fk * TRIG_PIO2_2), &r2, &e2);
+    trig_two_sum(r2, e2 - (fk * TRIG_PIO2_3), r, t);
+    *q = k % 4u;
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.sin_cos_kernel */
+static void trig_sin_cos_kernel(double r, double t, double *s, double *c)
+{
+    const double z = r * r;
+    const double hz = 0.5 * z;
+    const double w = 1.0 - hz;
+    *s = r + (((r * z) * (-0.1666666666666663 + (z * (0.008333333333322118 + (z * (-0.00019841269829589338 + (z * (2.75573136213127e-06 + (z * (-2.5050747750889754e-08 + (z * 1.5896229435312527e-10))))))))))) + (t * w));
+    *c = w + ((((1.0 - w) - hz) + ((z * z) * (0.041666666666666595 + (z * (-0.0013888888888873056 + (z * (2.4801587288851507e-05 + (z * (-2.7557314179234483e-07 + (z * (2.0875700832949065e-09 + (z * -1.1358536028641773e-11)))))))))))) - (r * t));
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.sin_cos */
+static void trig_sin_cos(double x, double *s, double *c)
+{
+    const double ax = (x < 0.0) ? -x : x;
+    double sv = (double)NAN;
+    double cv = (double)NAN;
+    if (ax < TRIG_TINY) {
+        sv = x;
+        cv = 1.0;
+    } else if (ax <= TRIG_SIN_COS_MAX) {
+        uint32_t q = 0u;
+        double r = ax;
+        double t = 0.0;
+        double ks;
+        double kc;
+        if (ax > TRIG_PIO4) {
+            trig_reduce_quadrant(ax, &q, &r, &t);
+        }
+        trig_sin_cos_kernel(r, t, &ks, &kc);
+        if (q == 0u) {
+            sv = ks;
+            cv = kc;
+        } else if (q == 1u) {
+            sv = kc;
+            cv = -ks;
+        } else if (q == 2u) {
+            sv = -ks;
+            cv = -kc;
+        } else {
+            sv = -kc;
+            cv = ks;
+        }
+        if (x < 0.0) {
+            sv = -sv;
+        }
+    } else {
+        /* outside the domain, or NaN: NaN */
+    }
+    *s = sv;
+    *c = cv;
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.atan_kernel */
+static double trig_atan_kernel(double v, double dv)
+{
+    const double z = v * v;
+    return v + (((v * z) * (-0.3333333333333292 + (z * (0.19999999999873677 + (z * (-0.14285714272261849 + (z * (0.1111111039507981 + (z * (-0.09090886876003539 + (z * (0.076918722478179 + (z * (-0.06661034197253947 + (z * (0.05833324484247232 + (z * (-0.049759170715056734 + (z * (0.036510351197518186 + (z * -0.016265596062566966))))))))))))))))))))) + (dv * (1.0 - z)));
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.atan2_tail */
+static double trig_atan2_tail(double y, double x, double xt)
+{
+    /* index 4 i + j: interval i of u (offset m = 0, atan(1/2), pi/4), j = 2 (x < 0) + (|y| > |x|) */
+    static const double off_hi[12] = {
+        0.0,
+        1.5707963267948966,
+        3.141592653589793,
+        1.5707963267948966,
+        0.4636476090008061,
+        1.1071487177940904,
+        2.677945044588987,
+        2.0344439357957027,
+        0.7853981633974483,
+        0.7853981633974483,
+        2.356194490192345,
+        2.356194490192345
+    };
+    static const double off_lo[12] = {
+        0.0,
+        6.123233995736766e-17,
+        1.2246467991473532e-16,
+        6.123233995736766e-17,
+        2.2698777452961687e-17,
+        9.40447137356638e-17,
+        1.5527705369303147e-16,
+        2.841996617907152e-17,
+        3.061616997868383e-17,
+        3.061616997868383e-17,
+        9.184850993605148e-17,
+        9.184850993605148e-17
+    };
+    const double ax = (x < 0.0) ? -x : x;
+    const double ay = (y < 0.0) ? -y : y;
+    double a = (double)NAN;
+    if ((ax <= TRIG_ATAN2_MAX) && (ay <= TRIG_ATAN2_MAX)) {
+        const uint32_t swap = (ay > ax) ? 1u : 0u;
+        const double big = (swap != 0u) ? ay : ax;
+        const double small = (swap != 0u) ? ax : ay;
+        const double st = (swap != 0u) ? xt : 0.0;
+        const double bt = (swap != 0u) ? 0.0 : xt;
+        const uint32_t j = ((x < 0.0) ? 2u : 0u) + swap;
+        uint32_t i = 0u;
+        double k = small;                  /* a zero when small or big is 0 (both zero: 0) */
+        uint32_t n;
+        if ((big > 0.0) && (small > 0.0)) {
+            const double u = small / big;
+            double v;
+            double dv;
+            double d_hi;
+            double d_lo;
+            if (u < TRIG_ATAN_B1) {
+                trig_quotient(small, st, big, bt, &v, &dv);
+            } else if (u < TRIG_ATAN_B2) {
+                i = 1u;
+                trig_two_sum(2.0 * big, small, &d_hi, &d_lo);
+                trig_quotient((2.0 * small) - big, (2.0 * st) - bt, d_hi, d_lo + ((2.0 * bt) + st), &v, &dv);
+            } else {
+                i = 2u;
+                trig_two_sum(small, big, &d_hi, &d_lo);
+                trig_quotient(small - big, st - bt, d_hi, d_lo + (st + bt), &v, &dv);
+            }
+            k = trig_atan_kernel(v, dv);
+        }
+        n = (4u * i) + j;
+        if (n == 0u) {
+            a = k;                         /* offset 0: k itself (its sign of zero kept) */
+        } else if ((j == 0u) || (j == 3u)) {
+            a = off_hi[n] + (off_lo[n] + k);
+        } else {
+            a = off_hi[n] + (off_lo[n] - k);
+        }
+        if (y < 0.0) {
+            a = -a;
+        }
+    }
+    return a;
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.atan2 */
+static double trig_atan2(double y, double x)
+{
+    return trig_atan2_tail(y, x, 0.0);
+}
+
+/* Implements: WXA-REQ-036
+ * mirrors: spec.core.trig.asin */
+static double trig_asin(double a)
+{
+    double r = (double)NAN;
+    if ((a >= -1.0) && (a <= 1.0)) {
+        const double aa = (a < 0.0) ? -a : a;
+        double q_hi;
+        double q_lo;
+        double x;
+        double xt = 0.0;
+        if (aa >= 0.5) {
+            const double d = 1.0 - aa;
+            double s_hi;
+            double s_lo;
+            trig_two_sum(1.0, aa, &s_hi, &s_lo);
+            trig_two_prod(d, s_hi, &q_hi, &q_lo);
+            q_lo = q_lo + (d * s_lo);
+        } else {
+            double p;
+            double pe;
+            double e;
+            trig_two_prod(aa, aa, &p, &pe);
+            trig_two_sum(1.0, -p, &q_hi, &e);
+            q_lo = e - pe;
+        }
+        x = sqrt(q_hi);
+        if (x > 0.0) {
+            double x_hi;
+            double x_lo;
+            trig_two_prod(x, x, &x_hi, &x_lo);
+            xt = (((q_hi - x_hi) - x_lo) + q_lo) / (2.0 * x);
+        }
+        r = trig_atan2_tail(a, x, xt);
+    }
+    return r;
+}
+
 /* ---- Projection and leg frame (mirrors spec/core/frame.py) ---- */
 
-/* Implements: WXA-REQ-008
+/* Implements: WXA-REQ-008, WXA-REQ-036
  * mirrors: spec.core.frame.Aeqd.forward */
 static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, double *x, double *y)
 {
     const double phi = lat_deg * WXA_DEG2RAD;
     const double dlam = (lon_deg * WXA_DEG2RAD) - fr->lon0;
-    const double sp = sin(phi);
-    const double cp = cos(phi);
-    const double cos_dlam = cos(dlam);
-    const double e = cp * sin(dlam);
-    const double n = (fr->cos_lat0 * sp) - ((fr->sin_lat0 * cp) * cos_dlam);
-    const double cosc = (fr->sin_lat0 * sp) + ((fr->cos_lat0 * cp) * cos_dlam);
-    const double s = sqrt((e * e) + (n * n));
+    double sp;
+    double cp;
+    double sin_dlam;
+    double cos_dlam;
+    double e;
+    double n;
+    double cosc;
+    double s;
+    trig_sin_cos(phi, &sp, &cp);
+    trig_sin_cos(dlam, &sin_dlam, &cos_dlam);
+    e = cp * sin_dlam;
+    n = (fr->cos_lat0 * sp) - ((fr->sin_lat0 * cp) * cos_dlam);
+    cosc = (fr->sin_lat0 * sp) + ((fr->cos_lat0 * cp) * cos_dlam);
+    s = sqrt((e * e) + (n * n));
     if (s == 0.0) {
         *x = 0.0;                 /* only the centre: for |lat| <= 90 no other point gives s == 0 exactly */
         *y = 0.0;
     } else {
-        const double k = (atan2(s, cosc) / s) * fr->radius;
+        const double k = (trig_atan2(s, cosc) / s) * fr->radius;
         *x = k * e;
         *y = k * n;
     }
 }
 
-/* Implements: WXA-REQ-008
+/* Implements: WXA-REQ-008, WXA-REQ-036
  * mirrors: spec.core.frame.Aeqd.inverse */
 static void aeqd_inverse(const frames_t *fr, double x, double y, wxa_point_t *out)
 {
     const double rho = sqrt((x * x) + (y * y));
     if (rho == 0.0) {
         out->x = fr->lon0 * WXA_RAD2DEG;
-        out->y = atan2(fr->sin_lat0, fr->cos_lat0) * WXA_RAD2DEG;
+        out->y = trig_atan2(fr->sin_lat0, fr->cos_lat0) * WXA_RAD2DEG;
     } else {
         const double c = rho / fr->radius;
-        const double sc = sin(c);
-        const double cc = cos(c);
-        double arg = (cc * fr->sin_lat0) + (((y * sc) * fr->cos_lat0) / rho);
+        double sc;
+        double cc;
+        double arg;
         double lon;
+        trig_sin_cos(c, &sc, &cc);
+        arg = (cc * fr->sin_lat0) + (((y * sc) * fr->cos_lat0) / rho);
         if (arg > 1.0) {
             arg = 1.0;
         }
         if (arg < -1.0) {
             arg = -1.0;
         }
-        lon = (fr->lon0 + atan2(x * sc, ((rho * fr->cos_lat0) * cc) - ((y * fr->sin_lat0) * sc))) * WXA_RAD2DEG;
+        lon = (fr->lon0 + trig_atan2(x * sc, ((rho * fr->cos_lat0) * cc) - ((y * fr->sin_lat0) * sc))) * WXA_RAD2DEG;
         if (lon > 180.0) {
             lon = lon - 360.0;
         } else if (lon < -180.0) {
@@ -336,7 +620,7 @@ static void aeqd_inverse(const frames_t *fr, double x, double y, wxa_point_t *ou
             /* in range */
         }
         out->x = lon;
-        out->y = asin(arg) * WXA_RAD2DEG;
+        out->y = trig_asin(arg) * WXA_RAD2DEG;
     }
 }
 
@@ -380,7 +664,7 @@ static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
     }
 }
 
-/* Implements: WXA-REQ-008
+/* Implements: WXA-REQ-008, WXA-REQ-036
  * mirrors: spec.core.frame.Aeqd.at_midpoint */
 static void aeqd_at_midpoint(const wxa_point_t *source, const wxa_point_t *target, frames_t *fr)
 {
@@ -388,15 +672,30 @@ static void aeqd_at_midpoint(const wxa_point_t *source, const wxa_point_t *targe
     const double phi1 = source->y * WXA_DEG2RAD;
     const double lam2 = target->x * WXA_DEG2RAD;
     const double phi2 = target->y * WXA_DEG2RAD;
-    const double mx = (cos(phi1) * cos(lam1)) + (cos(phi2) * cos(lam2));
-    const double my = (cos(phi1) * sin(lam1)) + (cos(phi2) * sin(lam2));
-    const double mz = sin(phi1) + sin(phi2);
-    const double lat0 = atan2(mz, sqrt((mx * mx) + (my * my)));
+    double s1;
+    double c1;
+    double sl1;
+    double cl1;
+    double s2;
+    double c2;
+    double sl2;
+    double cl2;
+    double mx;
+    double my;
+    double mz;
+    double lat0;
+    trig_sin_cos(phi1, &s1, &c1);
+    trig_sin_cos(lam1, &sl1, &cl1);
+    trig_sin_cos(phi2, &s2, &c2);
+    trig_sin_cos(lam2, &sl2, &cl2);
+    mx = (c1 * cl1) + (c2 * cl2);
+    my = (c1 * sl1) + (c2 * sl2);
+    mz = s1 + s2;
+    lat0 = trig_atan2(mz, sqrt((mx * mx) + (my * my)));
     fr->geo = 1u;
     fr->radius = WXA_EARTH_RADIUS_M;
-    fr->lon0 = atan2(my, mx);
-    fr->sin_lat0 = sin(lat0);
-    fr->cos_lat0 = cos(lat0);
+    fr->lon0 = trig_atan2(my, mx);
+    trig_sin_cos(lat0, &fr->sin_lat0, &fr->cos_lat0);
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-009
