@@ -27,7 +27,7 @@ HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
 
 .SECONDARY:
-.PHONY: figures readme-figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install uninstall spec-file
+.PHONY: api-docs figures readme-figures report lint-imports all venv generate check-generated libs wrap wrap-clang instrumented fms-example evidence-venv demo simulate-demo test test-c test-py test-deep bench bench-larcfm bench-planners evidence fuzz clean test-cxx test-abi install test-install uninstall spec-file
 all: libs wrap demo
 
 venv: $(STAMP)
@@ -336,6 +336,9 @@ figures: all readme-figures
 # Same bytes for the same inputs (spec.draw.figure: no dates or versions in the files).
 OPERA_FIX := tests/ingest/fixtures
 OPERA_LEG := examples/opera_20180824_leg.json
+api-docs: $(STAMP)
+	$(VPY) -m wxavoid.api_docs
+
 readme-figures: all
 	$(VENV)/bin/wxavoid figures --case 4.2 --case 4.5 --case 4.8 --out $(BUILD)/readme-suite --dpi 110 --format png
 	cp $(BUILD)/readme-suite/4_02_weights.png $(BUILD)/readme-suite/4_05_2_several_moving_cells_forecast_on.png \

@@ -27,6 +27,21 @@ def column_time(d: float, speed_mps: float) -> float:
     return (SQRT2 * d + d) / (2.0 * speed_mps)
 
 
+RESULT_FIELDS: dict[str, str] = {
+    "status": "\"ok\" (an error raises instead: spec.core.errors.WxaError, the C's status code)",
+    "path": "every node of the route, active node to target: [lon, lat] degrees (frame geo) or [x, y] m (local_m)",
+    "path_nodes": "the same nodes as [column, row] of the grid (column 0 at the source, row (n-1)/2 on the track)",
+    "planned": "the intent: the first n_intent nodes after the active one, as in `path` (WXA-REQ-022)",
+    "waypoints": "the turn points: the active node, every node where the heading changes, the target, as in `path`",
+    "cost": ("the route's cost, m: the sum over its moves of obst · (1 + ζc·|x|/d_corr + ζt·twist) · length, obst = "
+             "w_obstacle in weather or the radar shadow, else 1 (WXA-REQ-019)"),
+    "through_weather": "true when a move of the route meets a cell of the weather set that judges it (WXA-REQ-018)",
+    "expanded": "states A* took off OPEN, count (at most 3n²+1, WXA-REQ-033)",
+    "grid": "the grid planned on: n (nodes per side), spacing_m (node spacing d, m), dt_s (column time ΔT, s, WXA-REQ-023)",
+}
+"""Every field of format_result's dict, with its unit: the API reference (docs/api.md) is made from it."""
+
+
 def format_result(path: list[list[float]], nodes: list[list[int]], n_planned: int,
                   turns: list[int], cost: float, through: bool, expanded: int,
                   n: int, d: float, dt: float) -> dict[str, Any]:
@@ -57,4 +72,4 @@ def plan(doc: Any, spec: PlannerSpec) -> dict[str, Any]:
     return plan_problem(problem_of(doc, spec))
 
 
-__all__ = ["plan", "plan_problem", "format_result", "turn_points", "column_time"]
+__all__ = ["plan", "plan_problem", "format_result", "turn_points", "column_time", "RESULT_FIELDS"]

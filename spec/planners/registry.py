@@ -80,11 +80,24 @@ def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC,
     `policy`: a DQL policy file (.npz) instead of the shipped one (algorithm dql only).
     `progress(done, max)`: called after each planning step of the planner that takes seconds (NLP);
     the others finish in milliseconds and do not call it."""
+    _checked(algorithm, policy)                         # named before the document is parsed
+    return plan_prepared(problem_of(doc, spec), algorithm, policy, progress)
+
+
+def _checked(algorithm: str, policy: str | None) -> PlannerInfo:
+    """The planner of `algorithm`; ValueError naming the algorithm, or a policy given to another one."""
     info = planner(algorithm)
+    if policy is not None and algorithm != "dql":
+        raise ValueError(f"policy: applies to algorithm 'dql' only, not {algorithm!r}")
+    return info
+
+
+def plan_prepared(problem: Problem, algorithm: str = "astar", policy: str | None = None,
+                  progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
+    """plan() for a problem already prepared (spec.core.problem.prepare)."""
+    info = _checked(algorithm, policy)
     if policy is not None:
-        if algorithm != "dql":
-            raise ValueError(f"policy: applies to algorithm 'dql' only, not {algorithm!r}")
-        return _dql(problem_of(doc, spec), policy)
+        return _dql(problem, policy)
     if algorithm == "nlp" and progress is not None:
-        return _nlp(problem_of(doc, spec), progress)
-    return info.plan(problem_of(doc, spec))
+        return _nlp(problem, progress)
+    return info.plan(problem)

@@ -411,6 +411,38 @@ def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
     return res
 
 
+SUMMARY_FIELDS: dict[str, str] = {
+    "status": "\"arrived\" or \"timeout\" (sim.max_time_s, default 3 × the leg's flight time + 1 h)",
+    "engine": "the engine that planned: \"c\" or \"python\"",
+    "algorithm": "the planner (spec.planners.registry)",
+    "sensor": "truth | radar | ground | radar+ground (spec.sim.sensors)",
+    "forecast": "true when the planner was given Alg. 7 forecasts, false: the cells as seen",
+    "n_intent": "waypoints frozen and reported ahead, count",
+    "step_s": "the simulation step T, s",
+    "flight_time_s": "source to target (or to the timeout), s",
+    "time_in_weather_s": "time the track spent inside the true cells, s (spec.sim.metrics)",
+    "distance_in_weather_m": "time_in_weather_s × the speed, m",
+    "cell_entries": "entries into a true cell, count",
+    "entries": "each entry: cell index, t_s (s) and where (the scenario's frame)",
+    "max_corridor_violation_m": "largest distance beyond the corridor's edge (±d_corr), m",
+    "corridor_violation_m2": "the distance beyond the corridor's edge integrated along the track, m²",
+    "path_length_m": "length flown, m",
+    "direct_leg_m": "the straight leg's length, m",
+    "path_ratio": "path_length_m / direct_leg_m",
+    "heading_changes": "changes of the flown waypoints' heading, count",
+    "max_track_error_m": "largest distance of the track from the flown waypoints' polyline, m",
+    "plans": "replans, count (the first plan included)",
+    "plans_through_weather": "plans whose route met their weather sets, count",
+    "plans_margin_reduced": "plans made below the full margin (spec.core.timing.Margin.ladder), count",
+    "plan_time_s": "wall-clock per plan, s: mean, max, per_call (left out of the JSON unless asked for)",
+    "blind_waypoints": "radar sensors: new waypoints outside the radar's coverage when frozen, count; else null",
+    "grid": "the grid planned on: n, spacing_m (m), dt_s (s), as the plan result's",
+    "intent": "every waypoint reported: order, node, at, frozen_at_s, reported_ahead_s, reached_at_s (s)",
+    "flown_waypoints": "the waypoints flown, in the scenario's frame",
+}
+"""Every field of summarize's dict, with its unit: the API reference (docs/api.md) is made from it."""
+
+
 def summarize(res: SimResult) -> dict[str, Any]:
     """The run's metrics as a JSON-ready dict (positions in the scenario's frame)."""
     m = res.metrics

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import event, given, strategies as st
 
 import pywrap
-from pywrap import api
+from pywrap import api, plan_warnings
 from spec import WxaError
 from spec.core.errors import STATUS_NAMES
 from spec.core.params import SPECS
@@ -178,7 +178,7 @@ def test_fast_path_equals_the_validating_path_and_the_reference_on_valid_documen
     event(f"outcome {fast[0] if fast[0] != 'ok' else 'ok'}")
     if fast[0] == "ok":
         assert ENG.try_plan_doc(doc) is not None   # plain lists of numbers: the fast path decided it
-        w = api._fast_warnings(doc, ENG, "default")
+        w = plan_warnings.fast(doc, ENG, "default")
         event("fast warnings decided" if w is not None else "fast warnings fell back")
         if w is not None:
             assert w == fast[1]["warnings"]
@@ -197,7 +197,7 @@ def test_bench_documents_take_the_fast_path_and_equal_the_reference(doc: dict[st
     res = ENG.try_plan_doc(doc)
     assert res is not None
     assert res == slow_c(doc, False)
-    w = api._fast_warnings(doc, ENG, "default")
+    w = plan_warnings.fast(doc, ENG, "default")
     assert w is not None and w == api.warnings_of(parse_scenario(doc, SPEC))
     assert pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
 

@@ -100,3 +100,28 @@ def test_warnings_can_be_left_out_for_timing() -> None:
     d = _swap_leg(_doc())
     res = wxavoid.plan(d, warnings=False)
     assert "warnings" not in res and res["path"] == wxavoid.plan(d)["path"]
+
+
+@pytest.mark.parametrize("engine, algorithm", [("python", "astar"), ("c", "astar"), ("python", "rrt-astar")])
+def test_a_plan_parses_and_prepares_its_document_once(monkeypatch, engine, algorithm) -> None:
+    """pywrap.plan with every warning check (a_wmin_m2 > 0 sends the C fast path's warnings the full
+    way): one parse_scenario and one prepare per plan, warnings included (the C core prepares its own)."""
+    from pywrap import api, plan_warnings
+    from spec.core import problem
+
+    calls = {"parse": 0, "prepare": 0}
+
+    def counting(name, fn):
+        def wrapped(*a, **k):
+            calls[name] += 1
+            return fn(*a, **k)
+        return wrapped
+
+    monkeypatch.setattr(api, "parse_scenario", counting("parse", api.parse_scenario))
+    monkeypatch.setattr(api, "prepare", counting("prepare", api.prepare))
+    monkeypatch.setattr(problem, "prepare", counting("prepare", problem.prepare))
+    monkeypatch.setattr(plan_warnings, "prepare", counting("prepare", plan_warnings.prepare))
+    doc = {**_doc(), "params": {**_doc().get("params", {}), "a_wmin_m2": 1.0}}
+    res = wxavoid.plan(doc, engine=engine, algorithm=algorithm)
+    assert "warnings" in res
+    assert calls == {"parse": 1, "prepare": 1}, calls
