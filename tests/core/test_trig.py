@@ -17,6 +17,7 @@ import mpmath as mp
 import pytest
 from hypothesis import given, strategies as st
 
+import pywrap
 from codegen.generate import render
 from spec.core import trig
 from spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
@@ -209,3 +210,19 @@ def test_c_equals_python_on_the_edge_points_and_a_sweep(probe):
             assert _same(probe.lib.probe_atan2(*args), trig.atan2(*args)), args
         elif name == "asin":
             assert _same(probe.lib.probe_asin(*args), trig.asin(*args)), args
+
+
+@pytest.mark.req("WXA-REQ-036", "WXA-REQ-034")
+@pytest.mark.parametrize("spec", ["default", "small"])
+def test_the_pole_unprojects_to_exactly_90_degrees_on_both_engines(spec):
+    """asin(1): about a centre on the equator, the point a quarter of a great circle north has
+    sin(c) = 1 and cos(lat0) = 1, so the inverse's argument is exactly 1 and its latitude exactly 90°
+    (the branch of trig.asin where sqrt(1 - a^2) = 0), the same bits on both engines."""
+    radius = SPECS[spec].earth_radius_m
+    p = (0.0, radius * (math.pi / 2.0))
+    got = {e: pywrap.project((-1.0, 0.0), (1.0, 0.0), p, inverse=True, engine=e, spec=spec) for e in ("c", "python")}
+    assert got["c"] == got["python"]
+    assert got["c"][1] == 90.0 and trig.asin(1.0) == math.pi / 2.0
+    # and back: the pole projects onto the point it came from, within the projection's rounding
+    back = pywrap.project((-1.0, 0.0), (1.0, 0.0), got["c"], engine="c", spec=spec)
+    assert back[0] == pytest.approx(0.0, abs=1e-6) and back[1] == pytest.approx(p[1], rel=1e-12)
