@@ -63,6 +63,8 @@ def test_a_path_exists_with_source_and_target_inside_cells(data):
         ring = [p.leg.from_leg(x, yy) for x, yy in ((-big, y - big), (big, y - big), (big, y + big), (-big, y + big))]
         if p.aeqd is not None:
             ring = [p.aeqd.inverse(*q) for q in ring]
+            lons = [q[0] for q in ring]
+            assume(max(lons) - min(lons) < 180.0)   # a square across the antimeridian is no lon/lat cell
         key = ("lon", "lat") if p.aeqd is not None else ("x", "y")
         cells.append({key[0]: [q[0] for q in ring], key[1]: [q[1] for q in ring]})
     doc["forecasts"] = [cells]
