@@ -233,12 +233,13 @@ class _Loop:
         }
 
     def weather_sets(self, s1: Scan, s2: Scan, now: float, start: Waypoint, eta_start: float,
-                     dt_col: float, margin: Margin) -> list[list[np.ndarray]]:
-        """The planner's weather: forecast off, the cells as observed; on, one forecaster call per
-        Motion of spec.sim.tracking (point 4), the sets made by spec.sim.sets (point 5) or, sweep
-        off, the forecasts for start + kΔT."""
+                     dt_col: float) -> Callable[[Margin], list[list[np.ndarray]]]:
+        """The planner's weather for a margin: forecast off, the cells as observed; on, one forecaster
+        call per Motion of spec.sim.tracking (point 4), the sets made by spec.sim.sets (point 5) or,
+        sweep off, the forecasts for start + kΔT. The scans are observed once (the radar's tracks are
+        updated once per replan); only the sets are made again for each margin tried."""
         if not self.cfg.forecast:
-            return [s2.all_cells()]
+            return lambda _margin: [s2.all_cells()]
         gate = self.cfg.gate_kmh * KMH_TO_MPS
         seen = observe(self.cfg.sensor, s1, s2, now, gate, self.tracks)
         lim = SPECS[self.cfg.spec].max_vertices
@@ -246,7 +247,8 @@ class _Loop:
         sources = [Source(fit_all(m.earlier, lim), fit_all(m.latest, lim), m.T_s, m.data_time_s)
                    for m in seen.motions]
         if not self.cfg.sweep:
-            return self._instants(sources, now + eta_start, dt_col, gate, list(seen.kept))
+            instants = self._instants(sources, now + eta_start, dt_col, gate, list(seen.kept))
+            return lambda _margin: instants
         if seen.kept:
             sources.append(Source((), fit_all(seen.kept, lim), self.grid["dt_s"], now))
         spec = SPECS[self.cfg.spec]
@@ -256,8 +258,10 @@ class _Loop:
         def forecaster(*args: Any, **kw: Any) -> list[list[np.ndarray]]:
             return self.forecast_fn(*args, gate_mps=gate, **kw)
 
-        made = weather_sets(cols, sources, spec.max_forecasts, forecaster, margin, spec.max_cells)
-        return [[ring for _, _, ring in s] for s in made]
+        def made(margin: Margin) -> list[list[np.ndarray]]:
+            sets = weather_sets(cols, sources, spec.max_forecasts, forecaster, margin, spec.max_cells)
+            return [[ring for _, _, ring in s] for s in sets]
+        return made
 
     def _instants(self, sources: list[Source], start_s: float, dt_col: float, gate: float,
                   kept: list[np.ndarray]) -> list[list[np.ndarray]]:
@@ -273,8 +277,9 @@ class _Loop:
     def plan(self, t: float, pos: Point, gamma: float, start: Waypoint, previous: Point,
              s1: Scan, s2: Scan, eta_start: float, count: int) -> PlanRecord:
         t0 = time.perf_counter()
+        sets_for = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"])
         for margin in self.margins:
-            sets = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"], margin)
+            sets = sets_for(margin)
             res = self.plan_fn(self._doc(start.xy, previous, sets))
             if not res["through_weather"]:
                 break
