@@ -6,7 +6,7 @@ VPY := $(VENV)/bin/python
 SHIPPED_SPECS := $(sort $(basename $(notdir $(wildcard spec/specs/*.toml))))
 SPECS := $(SHIPPED_SPECS)
 # A user spec: `make SPEC_FILE=my.toml` generates (c_core/generated/<name>/, not committed), builds and tests it
-# like the shipped ones; the Python side reads it through WXA_SPEC_FILE (spec.core.params.load_specs).
+# like the shipped ones; the Python side reads it through WXA_SPEC_FILE (wxavoid.spec.core.params.load_specs).
 SPEC_FILE ?=
 ifneq ($(SPEC_FILE),)
 USER_SPEC := $(shell sed -n 's/^name *= *"\([a-z][a-z0-9_]*\)".*/\1/p' $(SPEC_FILE))
@@ -41,10 +41,10 @@ $(STAMP): requirements.txt pyproject.toml
 GEN_SRC := $(wildcard spec/core/*.py spec/specs/*.toml codegen/*.py codegen/templates/*.j2 codegen/templates/planner/*.j2) $(SPEC_FILE)
 generate: $(foreach s,$(SPECS),c_core/generated/$(s)/.stamp)
 c_core/generated/%/.stamp: $(GEN_SRC) $(STAMP)
-	$(VPY) -m codegen.generate --spec $* --out c_core/generated/$*
+	$(VPY) -m wxavoid.codegen.generate --spec $* --out c_core/generated/$*
 	touch $@
 check-generated: $(STAMP)
-	@for s in $(SHIPPED_SPECS); do $(VPY) -m codegen.generate --spec $$s --out c_core/generated/$$s --check || exit 1; done
+	@for s in $(SHIPPED_SPECS); do $(VPY) -m wxavoid.codegen.generate --spec $$s --out c_core/generated/$$s --check || exit 1; done
 
 libs: $(foreach s,$(SPECS),$(BUILD)/$(s)/libwxa.a $(BUILD)/$(s)/libwxa.so)
 $(BUILD)/%/wxa_planner.o: c_core/generated/%/.stamp c_core/flags.mk
@@ -60,17 +60,17 @@ $(BUILD)/%/libwxa.so: $(BUILD)/%/wxa_planner.o Makefile
 
 wrap: $(foreach s,$(SPECS),$(BUILD)/$(s)/.wrapped)
 $(BUILD)/%/.wrapped: $(BUILD)/%/libwxa.a pywrap/ffi_build.py
-	$(VPY) -m pywrap.ffi_build --spec $* --lib $<
+	$(VPY) -m wxavoid.pywrap.ffi_build --spec $* --lib $<
 	touch $@
 
-# The same core built by clang-19 (strictest warnings), wrapped as pywrap._wxa_<spec>_clang.
+# The same core built by clang-19 (strictest warnings), wrapped as wxavoid.pywrap._wxa_<spec>_clang.
 wrap-clang: $(foreach s,$(SPECS),$(BUILD)/$(s)-clang/.wrapped)
 $(BUILD)/%-clang/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CLANG) $(CFLAGS_BASE) $(CLANG_WARN) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
 $(BUILD)/%-clang/.wrapped: $(BUILD)/%-clang/libwxa.a pywrap/ffi_build.py
-	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant clang
+	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m wxavoid.pywrap.ffi_build --spec $* --lib $< --variant clang
 	touch $@
 
 demo: libs wrap
@@ -88,14 +88,14 @@ $(BUILD)/%-cov/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	$(CC) $(COV_FLAGS) $(GCC_WARN) --coverage -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
 $(BUILD)/%-cov/.wrapped: $(BUILD)/%-cov/libwxa.a pywrap/ffi_build.py
-	$(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant cov --ldflags=--coverage
+	$(VPY) -m wxavoid.pywrap.ffi_build --spec $* --lib $< --variant cov --ldflags=--coverage
 	touch $@
 $(BUILD)/%-mcdc/libwxa.a: c_core/generated/%/.stamp c_core/flags.mk
 	mkdir -p $(@D)
 	$(CLANG) $(MCDC_FLAGS) -Ic_core/generated/$* -c c_core/generated/$*/wxa_planner.c -o $(@D)/wxa_planner.o
 	rm -f $@ && ar rcs $@ $(@D)/wxa_planner.o
 $(BUILD)/%-mcdc/.wrapped: $(BUILD)/%-mcdc/libwxa.a pywrap/ffi_build.py
-	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m pywrap.ffi_build --spec $* --lib $< --variant mcdc --ldflags=-fprofile-instr-generate
+	CC=$(CLANG) LDSHARED="$(CLANG) -shared" $(VPY) -m wxavoid.pywrap.ffi_build --spec $* --lib $< --variant mcdc --ldflags=-fprofile-instr-generate
 	touch $@
 # C tests and the FMS example linked against the instrumented cores.
 $(BUILD)/%-cov/test_wxa: $(BUILD)/%-cov/libwxa.a c_core/tests/test_wxa.c
@@ -215,7 +215,7 @@ spec-file: generate libs wrap test-c test-cxx
 # C tests of each spec under ASan + UBSan.
 test-c: generate
 	@for s in $(SPECS); do \
-	  mkdir -p $(BUILD)/$$s && $(VPY) -m pywrap.ffi_build --spec $$s --alias-header $(BUILD)/$$s/wxa_alias.h && \
+	  mkdir -p $(BUILD)/$$s && $(VPY) -m wxavoid.pywrap.ffi_build --spec $$s --alias-header $(BUILD)/$$s/wxa_alias.h && \
 	  $(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/$$s -c c_core/generated/$$s/wxa_planner.c -o $(BUILD)/$$s/core_san.o && \
 	  $(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated/$$s -include $(BUILD)/$$s/wxa_alias.h c_core/tests/test_wxa.c \
 	    $(BUILD)/$$s/core_san.o -o $(BUILD)/$$s/test_wxa_san -lm && \
@@ -225,9 +225,15 @@ test-c: generate
 test-py: all $(if $(HAVE_CLANG),wrap-clang)
 	$(VPY) -m pytest -q -p no:cacheprovider
 
-# Layering contracts of pyproject.toml (spec.core independent, spec never imports pywrap, no cycles).
+# Layering contracts of pyproject.toml (wxavoid.spec.core independent, spec never imports pywrap, no cycles).
+# grimp reads a package from one folder, so the graph is taken over a copy of the sources laid out as
+# the wheel installs them (pyproject.toml's package-dir maps the folder spec/ to the name wxavoid.spec, ...).
 lint-imports: $(STAMP)
-	$(VENV)/bin/lint-imports --no-cache
+	rm -rf $(BUILD)/import-graph
+	$(VPY) -c "import shutil; ig = shutil.ignore_patterns('__pycache__', '*.so', '*.pyc'); \
+	  [shutil.copytree(s, '$(BUILD)/import-graph/' + d, ignore=ig) for s, d in (('wxavoid', 'wxavoid'), \
+	  ('spec', 'wxavoid/spec'), ('codegen', 'wxavoid/codegen'), ('pywrap', 'wxavoid/pywrap'))]"
+	cd $(BUILD)/import-graph && $(abspath $(VENV))/bin/lint-imports --no-cache --config $(CURDIR)/pyproject.toml
 
 # ABI check (WXA-REQ-035): the small spec's headers against the default spec's library, under ASan + UBSan.
 test-abi: generate
@@ -240,7 +246,7 @@ test-abi: generate
 # (c_core/tests/two_specs_small_wxs.toml), linked together under ASan + UBSan; both plan.
 test-two-specs: generate
 	mkdir -p $(BUILD)/two
-	$(VPY) -m codegen.generate --spec-file c_core/tests/two_specs_small_wxs.toml --out $(BUILD)/two/wxs
+	$(VPY) -m wxavoid.codegen.generate --spec-file c_core/tests/two_specs_small_wxs.toml --out $(BUILD)/two/wxs
 	$(CC) $(CFLAGS_CORE) $(SAN) -g -Ic_core/generated -I$(BUILD)/two c_core/tests/test_two_specs.c \
 	  c_core/generated/default/wxa_planner.c $(BUILD)/two/wxs/wxa_planner.c -o $(BUILD)/two/test_two_specs -lm
 	$(BUILD)/two/test_two_specs
@@ -333,7 +339,7 @@ figures: all readme-figures
 # The README's pictures (docs/figures/), drawn by the product from inputs in the repository: three of the
 # §4 suite, a real OPERA case (tests/ingest/fixtures, 2018-08-24) planned once and flown in closed loop
 # through the scans that came, its interactive map, the §4.11 campaign and its JSBSim flight.
-# Same bytes for the same inputs (spec.draw.figure: no dates or versions in the files).
+# Same bytes for the same inputs (wxavoid.spec.draw.figure: no dates or versions in the files).
 OPERA_FIX := tests/ingest/fixtures
 OPERA_LEG := examples/opera_20180824_leg.json
 api-docs: $(STAMP)

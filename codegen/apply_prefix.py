@@ -1,7 +1,7 @@
 """One mechanical transformation of the templates (Issue 9, item 10): every exported identifier,
 macro and include guard carries the spec's prefix (`prefix` of the spec file, default `wxa_`).
 
-    python -m codegen.apply_prefix [TEMPLATE_DIR]      # idempotent; default codegen/templates
+    python -m wxavoid.codegen.apply_prefix [TEMPLATE_DIR]      # idempotent; default codegen/templates
 
 Outside jinja tags: `wxa_` -> `{{ prefix }}`, `WXA_` -> `{{ PREFIX }}` (file names wxa_planner.h,
 wxa_config.h, wxa_planner.c, wxa_cdef.h and the `wxa-deviation` / `WXA-REQ` tags stay). Inside

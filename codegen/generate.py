@@ -1,8 +1,8 @@
 """Render the C core of one PlannerSpec: config header, planner header and
 source, and the cffi cdef. Deterministic: the same spec gives the same bytes.
 
-    python -m codegen.generate --spec default --out c_core/generated/default
-    python -m codegen.generate --spec default --out DIR --check   # no writes; exit 1 on drift
+    python -m wxavoid.codegen.generate --spec default --out c_core/generated/default
+    python -m wxavoid.codegen.generate --spec default --out DIR --check   # no writes; exit 1 on drift
 """
 
 from __future__ import annotations
@@ -14,11 +14,11 @@ from pathlib import Path
 
 import jinja2
 
-from codegen import TEMPLATES
-from codegen.inputs import c_double, template_inputs, trace
-from codegen.layout import struct_sizes
-from spec.core.params import PlannerSpec, SPECS, spec_from_toml
-from spec.core.requirements import REQ_BY_ID
+from wxavoid.codegen import TEMPLATES
+from wxavoid.codegen.inputs import c_double, template_inputs, trace
+from wxavoid.codegen.layout import struct_sizes
+from wxavoid.spec.core.params import PlannerSpec, SPECS, spec_from_toml
+from wxavoid.spec.core.requirements import REQ_BY_ID
 
 __all__ = ["OUTPUTS", "c_double", "main", "render", "trace", "traced_ids"]
 

@@ -12,12 +12,12 @@ import re
 from collections.abc import Sequence
 from typing import Any
 
-from codegen import codegen_version
-from spec.core import trig
-from spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
-from spec.core.errors import FIELD_NAMES, STATUS_NAMES, STATUS_TEXT
-from spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
-from spec.core.requirements import check_ids
+from wxavoid.codegen import codegen_version
+from wxavoid.spec.core import trig
+from wxavoid.spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
+from wxavoid.spec.core.errors import FIELD_NAMES, STATUS_NAMES, STATUS_TEXT
+from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
+from wxavoid.spec.core.requirements import check_ids
 
 
 def c_double(v: float) -> str:
@@ -28,7 +28,7 @@ def c_double(v: float) -> str:
     return text if ("." in text or "e" in text) else text + ".0"
 
 
-MIRROR = re.compile(r"^spec(\.[A-Za-z_][A-Za-z0-9_]*)+$")
+MIRROR = re.compile(r"^wxavoid\.spec(\.[A-Za-z_][A-Za-z0-9_]*)+$")
 
 
 def trace(*ids: str, mirrors: str | Sequence[str] | None = None) -> str:
@@ -37,7 +37,7 @@ def trace(*ids: str, mirrors: str | Sequence[str] | None = None) -> str:
     under spec., checked to resolve by tests/core/test_codegen.py):
 
         /* Implements: WXA-REQ-010
-         * mirrors: spec.core.problem.grid_side */
+         * mirrors: wxavoid.spec.core.problem.grid_side */
     """
     if not ids:
         raise ValueError("trace: a function must name at least one requirement")
@@ -48,12 +48,12 @@ def trace(*ids: str, mirrors: str | Sequence[str] | None = None) -> str:
     names = [mirrors] if isinstance(mirrors, str) else list(mirrors)
     bad = [m for m in names if not isinstance(m, str) or not MIRROR.match(m)]
     if not names or bad:
-        raise ValueError(f"trace: mirrors must be dotted names under spec., got {mirrors!r}")
+        raise ValueError(f"trace: mirrors must be dotted names under wxavoid.spec., got {mirrors!r}")
     return head + "\n * mirrors: " + ", ".join(names) + " */"
 
 
 def horner(coef: Sequence[float], z: str) -> str:
-    """The C text of spec.core.trig.horner(coef, z), nesting written out: (c0 + (z * (c1 + (z * c2))))."""
+    """The C text of wxavoid.spec.core.trig.horner(coef, z), nesting written out: (c0 + (z * (c1 + (z * c2))))."""
     text = c_double(coef[-1])
     for c in reversed(coef[:-1]):
         text = f"({c_double(c)} + ({z} * {text}))"

@@ -12,9 +12,9 @@
 Bad input raises WxaError (a ValueError) whose `.code` is the status name and
 whose message names the field."""
 
-from pywrap.api import (ENGINES, ScenarioLike, __version__, c_engine, forecast, plan, plan_arrays, plan_many, project,
+from wxavoid.pywrap.api import (ENGINES, ScenarioLike, __version__, c_engine, forecast, plan, plan_arrays, plan_many, project,
                         provenance, simulate, simulation_json, warnings_of)
-from spec.core.errors import WxaError
+from wxavoid.spec.core.errors import WxaError
 
 __all__ = ["plan", "plan_many", "plan_arrays", "forecast", "project", "simulate", "simulation_json", "provenance",
            "warnings_of", "c_engine", "ENGINES", "ScenarioLike", "WxaError", "__version__"]

@@ -1,8 +1,8 @@
 """The Python API: plan, forecast and simulate on the C core or the Python reference.
 
 A layer above the core: it reads scenarios from a path or a dict, parses and
-prepares each once, adds the `warnings` of a result (pywrap.plan_warnings: the
-same for both engines; never part of the C or of spec.core) and the
+prepares each once, adds the `warnings` of a result (wxavoid.pywrap.plan_warnings: the
+same for both engines; never part of the C or of wxavoid.spec.core) and the
 `provenance` block of every JSON output."""
 
 from __future__ import annotations
@@ -15,19 +15,19 @@ from typing import Any, Callable, Mapping, Union
 
 import numpy as np
 
-from spec.core.constants import GATE_MPS
-from spec.core.json_text import loads
-from spec.core.errors import WxaError
-from spec.core.params import SPECS
-from spec.core.problem import Problem, prepare
-from spec.core.result import plan_problem
-from spec.core.scenario import parse_scenario
-from spec.planners import registry
-from spec.sim.loop import SimResult
-from spec.sim.loop import simulate as simulate_loop
-from spec.sim.scenario import SimScenario, parse_sim_scenario
-from pywrap import plan_warnings
-from pywrap.plan_warnings import warning, warnings_of
+from wxavoid.spec.core.constants import GATE_MPS
+from wxavoid.spec.core.json_text import loads
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.problem import Problem, prepare
+from wxavoid.spec.core.result import plan_problem
+from wxavoid.spec.core.scenario import parse_scenario
+from wxavoid.spec.planners import registry
+from wxavoid.spec.sim.loop import SimResult
+from wxavoid.spec.sim.loop import simulate as simulate_loop
+from wxavoid.spec.sim.scenario import SimScenario, parse_sim_scenario
+from wxavoid.pywrap import plan_warnings
+from wxavoid.pywrap.plan_warnings import warning, warnings_of
 
 ENGINES: tuple[str, ...] = ("c", "python")
 PACKAGE = "wxavoid"
@@ -48,7 +48,7 @@ __version__: str = _version()
 def c_engine(spec: str = "default", variant: str | None = None) -> Any:
     """This thread's CEngine for a spec (created on first use). The default build
     can be swapped for an instrumented one with WXA_C_VARIANT (e.g. cov, mcdc)."""
-    from pywrap.engine_c import CEngine
+    from wxavoid.pywrap.engine_c import CEngine
 
     if variant is None:
         variant = os.environ.get("WXA_C_VARIANT") or None
@@ -123,7 +123,7 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
     `scenario`: the scenario JSON as a dict (points and coordinates may be lists,
     tuples or numpy arrays; a cell an object or a (k, 2) array) or a path to a
     JSON file. `engine` ("c" or "python") runs A*; the other algorithms of
-    spec.planners.registry are Python only. Returns the result dict with a
+    wxavoid.spec.planners.registry are Python only. Returns the result dict with a
     `warnings` list (dicts with `code`, `field`, `message`; warnings=False leaves
     it out and saves the Python-side check, about 1 ms, when timing the C engine);
     with_provenance adds the `provenance` block; `policy` a DQL policy file for
@@ -180,11 +180,11 @@ def plan_arrays(source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: 
     count (`n_forecasts` (B,), `n_cells` (B, F), `n_vertices` (B, F, C) integers; the rest is padding);
     `params` and `speed_kt` as in a scenario, shared by all legs; no active or previous point.
     Out: a dict of arrays over the legs: `status` (the C status code, 0 = ok, name =
-    spec.core.errors.STATUS_NAMES[code]; a failed leg raises nothing and its other fields are 0),
+    wxavoid.spec.core.errors.STATUS_NAMES[code]; a failed leg raises nothing and its other fields are 0),
     `cost`, `through_weather`, `expanded`, `n`, `spacing_m`, `dt_s`, `n_path`, `n_planned`,
     `n_waypoints`, `path` (B, S, 2) and `path_nodes` (B, S, 2) with S the spec's largest
     grid side (rows from n_path on are 0) and `waypoint_index` (B, S). Leg b's plan is the one
-    pywrap.plan gives for the scenario of its arrays (plan's path[i] = path[b, i], waypoints =
+    wxavoid.pywrap.plan gives for the scenario of its arrays (plan's path[i] = path[b, i], waypoints =
     path[b, waypoint_index[b, :n_waypoints[b]]], planned = path[b, 1:1 + n_planned[b]]).
     Bad shapes or counts raise WxaError("bad_argument"); bad params as in plan."""
     _check_choice("spec", spec, SPECS)
@@ -195,13 +195,13 @@ def plan_arrays(source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: 
 def forecast(scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3, lead_s: float = 0.0,
              gate_mps: float = GATE_MPS, engine: str = "c", spec: str = "default") -> list[list[Any]]:
     """Thesis Alg. 7: `n` forecast weather sets from two scans `T_s` apart (lists of (k, 2)
-    arrays, metres), each `dT_s` further ahead, on the chosen engine (spec.core.forecast rules).
+    arrays, metres), each `dT_s` further ahead, on the chosen engine (wxavoid.spec.core.forecast rules).
     A bad input raises the same WxaError (code, field, message) on both engines, within the
     capacity of `spec` (its max_forecasts, max_cells, max_vertices)."""
     _check_choice("engine", engine, ENGINES)
     _check_choice("spec", spec, SPECS)
     if engine == "python":
-        from spec.core.forecast import forecast as py_forecast
+        from wxavoid.spec.core.forecast import forecast as py_forecast
 
         return py_forecast(scan1, scan2, T_s, dT_s, n=n, lead_s=lead_s, gate_mps=gate_mps, spec=SPECS[spec])
     return c_engine(spec).forecast(scan1, scan2, T_s, dT_s, n, lead_s, gate_mps)
@@ -211,7 +211,7 @@ def project(source: Any, target: Any, p: Any, inverse: bool = False, engine: str
             spec: str = "default") -> tuple[float, float]:
     """The leg's projection (lon/lat -> metres, or back with inverse=True) with the chosen engine."""
     if engine == "python":
-        from spec.core.frame import project as py_project
+        from wxavoid.spec.core.frame import project as py_project
 
         return py_project(source, target, p, SPECS[spec].earth_radius_m, inverse=inverse)
     if engine != "c":
@@ -235,7 +235,7 @@ def load_sim(scenario: SimScenario | ScenarioLike) -> tuple[SimScenario, list[di
 def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm: str = "astar",
              progress: Callable[[float], None] | None = None, policy: str | None = None) -> SimResult:
     """Fly a simulate scenario (a SimScenario, its JSON as a dict, or a path) in closed loop:
-    A* (and the forecast) on `engine`, or another planner of spec.planners (Python
+    A* (and the forecast) on `engine`, or another planner of wxavoid.spec.planners (Python
     references) by `algorithm`; `progress(fraction)` is called as the flight goes.
     `policy`: a DQL policy file for algorithm "dql". The result's `summary` holds the
     metrics and `warnings`; simulation_json() the JSON output."""

@@ -22,8 +22,8 @@ import time
 from dataclasses import replace
 from typing import Any, Callable
 
-from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import Problem, problem_of
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.problem import Problem, problem_of
 
 D_CORR = 18520.0
 LEG_M = 20.0 * D_CORR
@@ -84,15 +84,15 @@ def per_waypoint(fn: Callable[[Problem], dict[str, Any]]) -> Callable[[Problem],
             (ax, ay), (bx, by) = p.node_xy(*nodes[-1]), p.node_xy(c, r)
             q = replace(p, col0=c, row0=r, vh=(bx - ax, by - ay), q=None, radar=False)
             nodes.append((c, r))
-        from spec.planners.pathcost import grid_result
+        from wxavoid.spec.planners.pathcost import grid_result
 
         return grid_result(p, nodes, calls)
     return run
 
 
 def planners(solver: str, n_ext: int = 5) -> dict[str, Callable[[Problem], dict[str, Any]]]:
-    from spec.core import result as reference
-    from spec.planners import nlp, rrt_astar
+    from wxavoid.spec.core import result as reference
+    from wxavoid.spec.planners import nlp, rrt_astar
 
     opts = nlp.NlpOptions(n_ext=n_ext, solver=solver)
     return {"astar": reference.plan_problem, "rrt-astar": rrt_astar.plan_problem,
@@ -112,9 +112,9 @@ def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool, tick: Tic
             t, res = best_time(lambda: fn(p), repeat if name != "nlp" else 1, tick)
             row[name] = {"t": t, "cost": res["cost"], "through_weather": res["through_weather"]}
         if c_engine:
-            import pywrap
+            import wxavoid.pywrap
 
-            t, res = best_time(lambda: pywrap.plan(doc, engine="c"), repeat, tick)
+            t, res = best_time(lambda: wxavoid.pywrap.plan(doc, engine="c"), repeat, tick)
             row["astar-c"] = {"t": t, "cost": res["cost"], "through_weather": res["through_weather"]}
         rows.append(row)
     names = list(fns) + (["astar-c"] if c_engine else [])
@@ -126,7 +126,7 @@ def end_to_end(n_cases: int, repeat: int, solver: str, c_engine: bool, tick: Tic
 
 def next_sweep(n_cases: int, next_max: int, solver: str, tick: Tick = _nothing) -> dict[str, Any]:
     """§4.8 table: NLP end-to-end time for N_ext = 1 .. next_max."""
-    from spec.planners import nlp
+    from wxavoid.spec.planners import nlp
 
     probs = [problem(case(i, n_cases), tick) for i in range(n_cases)]
     means = []
@@ -160,8 +160,8 @@ def rrt_vs_astar(n_scenarios: int, seed: int, zeta_ts: tuple[float, ...] = (0.0,
     (node, heading) optimum; also Alg. 14 as printed (duplicates skipped)."""
     import numpy as np
 
-    from spec.core.astar import astar
-    from spec.planners.rrt_astar import search
+    from wxavoid.spec.core.astar import astar
+    from wxavoid.spec.planners.rrt_astar import search
 
     out = []
     for zt in zeta_ts:

@@ -29,7 +29,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from pywrap.campaign_run import run
+from wxavoid.pywrap.campaign_run import run
 
 Record = dict[str, Any]
 

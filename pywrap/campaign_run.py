@@ -1,8 +1,8 @@
-"""One campaign run: a pure function of its parameters (spec.sim.campaign), so any
+"""One campaign run: a pure function of its parameters (wxavoid.spec.sim.campaign), so any
 executor (in-process, Dask) gives the same record.
 
 record = run id and index, campaign, scenario name and digest, the varied
-parameters, engine, algorithm, every metric of spec.sim.loop.summarize (scalars),
+parameters, engine, algorithm, every metric of wxavoid.spec.sim.loop.summarize (scalars),
 `corridor_use` (largest |lateral offset| / d_corr), the optional JSBSim
 flight metrics (`fly = true`), the spec digest and the package version, and
 the timing fields of TIMING_FIELDS (the only fields that differ between
@@ -17,8 +17,8 @@ import time
 from importlib import metadata
 from typing import Any
 
-from spec.core.params import SPECS
-from spec.sim.campaign import METRICS
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.sim.campaign import METRICS
 
 TIMING_FIELDS: tuple[str, ...] = ("plan_time_mean_s", "plan_time_max_s", "wall_s")
 
@@ -37,7 +37,7 @@ def _velocity(fld: str, cell: dict[str, Any], towards: float | None, speed: floa
 
 def scenario_doc(params: dict[str, Any]) -> dict[str, Any]:
     """The sim scenario document of one run: the base (or storm `seed`) with the varied settings applied."""
-    from spec.sim.storms import random_storms
+    from wxavoid.spec.sim.storms import random_storms
 
     vary = params["vary"]
     doc = copy.deepcopy(params["base"]) if params.get("base") is not None else random_storms(vary["seed"], params["storms"])
@@ -75,8 +75,8 @@ def _version() -> str:
 
 def run(params: dict[str, Any]) -> dict[str, Any]:
     """Simulate one run and return its record (see the module docstring)."""
-    from pywrap.api import simulate
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.pywrap.api import simulate
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     t0 = time.perf_counter()
     st = params["settings"]
@@ -85,7 +85,7 @@ def run(params: dict[str, Any]) -> dict[str, Any]:
     res = simulate(scn, engine=st["engine"], algorithm=st["algorithm"])
     metrics = _metrics(res)
     if st.get("fly"):
-        from spec.sim.flight_metrics import fly_sim_result
+        from wxavoid.spec.sim.flight_metrics import fly_sim_result
 
         metrics.update(fly_sim_result(res, aircraft=st["aircraft"]))
     if params.get("metrics") is not None:

@@ -13,14 +13,14 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.constants import GATE_MPS
-from spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
-from spec.core.forecast import as_scan, check_arguments
-from spec.core.params import SPECS, Params
-from spec.core.result import format_result
-from spec.core.scenario import Scenario
+from wxavoid.spec.core.constants import GATE_MPS
+from wxavoid.spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
+from wxavoid.spec.core.forecast import as_scan, check_arguments
+from wxavoid.spec.core.params import SPECS, Params
+from wxavoid.spec.core.result import format_result
+from wxavoid.spec.core.scenario import Scenario
 
-from pywrap.errors_c import forecast_error, located_error
+from wxavoid.pywrap.errors_c import forecast_error, located_error
 
 _OBST = {"segment": 0, "node": 1}
 _NUM_TYPES = frozenset((int, float))
@@ -46,8 +46,8 @@ _U32_MAX = 0xFFFFFFFF
 
 
 def load_module(spec_name: str, variant: str | None = None) -> ModuleType:
-    """Import pywrap._wxa_<spec>[_<variant>] and check it was built from this spec."""
-    name = f"pywrap._wxa_{spec_name}" + (f"_{variant}" if variant else "")
+    """Import wxavoid.pywrap._wxa_<spec>[_<variant>] and check it was built from this spec."""
+    name = f"wxavoid.pywrap._wxa_{spec_name}" + (f"_{variant}" if variant else "")
     try:
         mod = importlib.import_module(name)
     except ImportError as exc:
@@ -154,7 +154,7 @@ class CEngine:
     def forecast(self, scan1: Any, scan2: Any, T_s: float, dT_s: float, n: int = 3,
                  lead_s: float = 0.0, gate_mps: float = GATE_MPS) -> list[list[np.ndarray]]:
         """wxa_forecast() on two scans of (k, 2) arrays (metres); the same contract, refusals and
-        located errors as spec.core.forecast.forecast with this core's spec."""
+        located errors as wxavoid.spec.core.forecast.forecast with this core's spec."""
         ffi, lib = self.mod.ffi, self.mod.lib
         if not hasattr(self, "_scans"):
             self._scans = ffi.new("wxa_weather_t[2]")
@@ -189,7 +189,7 @@ class CEngine:
         return out
 
     def project(self, source: Any, target: Any, p: Any, inverse: bool = False) -> tuple[float, float]:
-        """wxa_project / wxa_unproject of one point for the leg source -> target (spec.core.frame.project)."""
+        """wxa_project / wxa_unproject of one point for the leg source -> target (wxavoid.spec.core.frame.project)."""
         ffi, lib = self.mod.ffi, self.mod.lib
         pts = ffi.new("wxa_point_t[4]")
         for k, q in enumerate((source, target, p)):
@@ -216,7 +216,7 @@ class CEngine:
                tuple(sorted((repr(k), type(v).__name__, repr(v)) for k, v in over.items())) if over else ())
         hit = self._params_memo.get(key)
         if hit is None:
-            from spec.core.scenario import parse_scenario
+            from wxavoid.spec.core.scenario import parse_scenario
 
             probe: dict[str, Any] = {"source": [0.0, 0.0], "target": [0.0, 1.0], "forecasts": [], "params": over}
             if "speed_kt" in doc:
@@ -335,13 +335,13 @@ class CEngine:
         return self._result()
 
     def plan_doc(self, doc: Any) -> dict[str, Any]:
-        """pywrap.plan(doc, engine="c") without warnings in one pass (fill_doc, wxa_plan, bulk
+        """wxavoid.pywrap.plan(doc, engine="c") without warnings in one pass (fill_doc, wxa_plan, bulk
         result read); a doc the fast path does not decide, or a failed plan, goes the reference way."""
         res = self.try_plan_doc(doc)
         return self._plan_slow(doc) if res is None else res
 
     def _plan_slow(self, doc: Any) -> dict[str, Any]:
-        from spec.core.scenario import parse_scenario
+        from wxavoid.spec.core.scenario import parse_scenario
 
         return self.plan(parse_scenario(doc, self.spec))
 
@@ -368,7 +368,7 @@ class CEngine:
     def plan_arrays(self, source: Any, target: Any, cells: Any, n_cells: Any, n_vertices: Any, frame: str = "geo",
                     params: dict[str, Any] | None = None, speed_kt: Any = None,
                     n_forecasts: Any = None) -> dict[str, np.ndarray]:
-        """B legs with shared params, arrays in and out (pywrap.plan_arrays documents the layout):
+        """B legs with shared params, arrays in and out (wxavoid.pywrap.plan_arrays documents the layout):
         params and frame are set once, then the wrapper's C loop (ffi_build.BATCH_C) scatters each leg
         into the problem struct and runs wxa_plan into that leg's result struct, with no Python per
         leg; the outputs are decoded for the whole batch at the end. Shapes are checked here, values

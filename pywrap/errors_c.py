@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, count_message, field_text
-from spec.core.forecast import forecast_detail
-from spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
-from spec.core.scenario import Scenario
+from wxavoid.spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, count_message, field_text
+from wxavoid.spec.core.forecast import forecast_detail
+from wxavoid.spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
+from wxavoid.spec.core.scenario import Scenario
 
 
 def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -> str:

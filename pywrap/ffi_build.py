@@ -1,8 +1,8 @@
 """Build the cffi (API mode) extension of one spec against its static library.
 
-    python -m pywrap.ffi_build --spec default [--lib build/default/libwxa.a] [--variant asan]
+    python -m wxavoid.pywrap.ffi_build --spec default [--lib build/default/libwxa.a] [--variant asan]
 
-The extension is `pywrap._wxa_<spec>` (`_wxa_<spec>_<variant>` for a variant);
+The extension is `wxavoid.pywrap._wxa_<spec>` (`_wxa_<spec>_<variant>` for a variant);
 cffi checks the generated cdef against the generated header while compiling.
 
 `pip install .` builds the same extensions through cffi's setuptools integration
@@ -136,7 +136,7 @@ def install_ffi(spec: str) -> cffi.FFI:
     cdef, preamble = cdef_and_preamble(gen)
     ffi.cdef(cdef)
     ffi.set_source(
-        f"pywrap._wxa_{spec}",
+        f"wxavoid.pywrap._wxa_{spec}",
         preamble,
         sources=[str(rel / "wxa_planner.c")],
         include_dirs=[str(rel)],
@@ -153,7 +153,7 @@ def build(spec: str, lib: Path, variant: str | None, cflags: list[str], ldflags:
     cdef, preamble = cdef_and_preamble(gen)
     ffi.cdef(cdef)
     ffi.set_source(
-        f"pywrap.{name}",
+        f"wxavoid.pywrap.{name}",
         preamble,
         include_dirs=[str(gen)],
         extra_objects=[str(lib.resolve())],
@@ -200,7 +200,7 @@ def ffi_small() -> cffi.FFI:
 
 
 def ffi_large() -> cffi.FFI:
-    """setup.py's `cffi_modules` entry of the large spec (every spec in spec.core.params.SPECS is built)."""
+    """setup.py's `cffi_modules` entry of the large spec (every spec in wxavoid.spec.core.params.SPECS is built)."""
     return install_ffi("large")
 
 

@@ -1,9 +1,9 @@
-"""Where `wxavoid fly` gets its route from (-> spec.sim.flight_metrics.RouteContext).
+"""Where `wxavoid fly` gets its route from (-> wxavoid.spec.sim.flight_metrics.RouteContext).
 
-- a plan scenario (`wxavoid plan` input): planned with pywrap.plan, its
+- a plan scenario (`wxavoid plan` input): planned with wxavoid.pywrap.plan, its
   `waypoints` flown; its weather (the first forecast set) is static;
 - a sim scenario (has `weather`, `weather_xml` or `sim`): flown in closed
-  loop first (spec.sim.loop), then its flown waypoints;
+  loop first (wxavoid.spec.sim.loop), then its flown waypoints;
 - a sim result (`wxavoid simulate --json`: has `flown_waypoints`): those
   waypoints; it does not carry the weather, so pass the sim scenario it came
   from (`scenario_doc`) to check cells; without it only the corridor is checked.
@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.sim.flight_metrics import RouteContext, sim_context
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
+from wxavoid.spec.sim.flight_metrics import RouteContext, sim_context
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import DEFAULT_SPEC, KT_TO_MPS
 
 _PLAN_ONLY = ("active", "previous")
 _SIM_KEYS = ("weather", "weather_xml", "sim")
@@ -26,7 +26,7 @@ _SIM_KEYS = ("weather", "weather_xml", "sim")
 
 def _static_cells(doc: dict[str, Any], base_dir: Path | None) -> Any:
     """The plan scenario's weather as a sim scenario (first set, static)."""
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     keep = {k: v for k, v in doc.items() if k in ("source", "target", "speed_kt", "frame", "forecasts")}
     keep["params"] = {k: v for k, v in doc.get("params", {}).items() if k not in ("n_intent", "radar_rule")}
@@ -34,9 +34,9 @@ def _static_cells(doc: dict[str, Any], base_dir: Path | None) -> Any:
 
 
 def from_plan(doc: dict[str, Any], base_dir: Path | None, engine: str = "c") -> RouteContext:
-    import pywrap.api as pywrap
+    import wxavoid.pywrap.api as pywrap
 
-    res = pywrap.plan(doc, engine=engine)
+    res = wxavoid.pywrap.plan(doc, engine=engine)
     scn = _static_cells(doc, base_dir)
     wp = np.array(res["path"], dtype=np.float64) if doc.get("frame") == "local_m" else None
     if wp is None:
@@ -48,15 +48,15 @@ def from_plan(doc: dict[str, Any], base_dir: Path | None, engine: str = "c") -> 
 
 
 def from_sim_scenario(doc: dict[str, Any], base_dir: Path | None, engine: str = "c") -> RouteContext:
-    from pywrap.api import simulate
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.pywrap.api import simulate
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     return sim_context(simulate(parse_sim_scenario(doc, base_dir), engine=engine))
 
 
 def from_sim_result(doc: dict[str, Any], scenario_doc: dict[str, Any] | None, base_dir: Path | None) -> RouteContext:
     """A `simulate --json` result; weather and speed from `scenario_doc` when given."""
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     pts = np.array(doc["flown_waypoints"], dtype=np.float64)
     if pts.ndim != 2 or pts.shape[1] != 2 or len(pts) < 2:

@@ -1,5 +1,5 @@
 """The warnings of a plan (docs: README, "Warnings"): what a result says beside the route, the same
-for every engine and never part of the C or of spec.core. Computed from the plan's own parsed and
+for every engine and never part of the C or of wxavoid.spec.core. Computed from the plan's own parsed and
 prepared problem (`of_problem`), or, for a document the C fast path planned, from the document with
 no preparation when that can decide (`fast`)."""
 
@@ -11,10 +11,10 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.errors import WxaError
-from spec.core.params import SPECS, Params
-from spec.core.problem import Frames, Problem, frames_init, leg_grid, prepare
-from spec.core.scenario import Scenario
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import SPECS, Params
+from wxavoid.spec.core.problem import Frames, Problem, frames_init, leg_grid, prepare
+from wxavoid.spec.core.scenario import Scenario
 
 
 def warning(code: str, fld: str, message: str) -> dict[str, str]:

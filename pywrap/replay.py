@@ -3,7 +3,7 @@
 The scans are the truth: at every moment the weather is the scan nearest in
 time (its cells exist from the midpoint with the scan before to the midpoint
 with the scan after; a tie goes to the earlier scan), so the loop's own
-time in weather is counted as spec.ingest.scans.time_in_observed counts it.
+time in weather is counted as wxavoid.spec.ingest.scans.time_in_observed counts it.
 The sensors see that truth as the simulator's sensors do:
 
 - ground: each scan is delivered at its data time plus `latency_s`, every
@@ -11,14 +11,14 @@ The sensors see that truth as the simulator's sensors do:
 - radar: the truth (the scan nearest in time) cut to the radar's range and sector.
 - radar+ground: both.
 
-Forecast cells are grown by the real-weather margin (spec.core.timing.Margin,
+Forecast cells are grown by the real-weather margin (wxavoid.spec.core.timing.Margin,
 the same as `plan --scans`) unless another is given.
 
-Same loop, planner and forecaster as `wxavoid simulate` (spec.sim.loop), on
+Same loop, planner and forecaster as `wxavoid simulate` (wxavoid.spec.sim.loop), on
 either engine. The grid spacing is chosen as for `plan --scans`
-(spec.ingest.leg_plan.choose_grid) unless given. Cells are read in the leg's
+(wxavoid.spec.ingest.leg_plan.choose_grid) unless given. Cells are read in the leg's
 grid box plus a margin; a scan with more cells than the spec plans with keeps
-those nearest the leg (spec.ingest.cells_from_grid.select_cells)."""
+those nearest the leg (wxavoid.spec.ingest.cells_from_grid.select_cells)."""
 
 from __future__ import annotations
 
@@ -29,12 +29,12 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.params import SPECS
-from spec.core.timing import Margin
-from spec.ingest.geojson import iso_utc, round_deg
-from spec.ingest.leg_plan import Leg, cells_near_grid, choose_grid, near_cells
-from spec.ingest.scans import Exposure, ObservedScan, nearest_windows, time_in_observed
-from spec.sim.loop import SimResult
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.timing import Margin
+from wxavoid.spec.ingest.geojson import iso_utc, round_deg
+from wxavoid.spec.ingest.leg_plan import Leg, cells_near_grid, choose_grid, near_cells
+from wxavoid.spec.ingest.scans import Exposure, ObservedScan, nearest_windows, time_in_observed
+from wxavoid.spec.sim.loop import SimResult
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class ReplayResult:
         return time_in_observed(self.flown(), self.start, truth or self.scans, step_s)
 
     def json(self) -> dict[str, Any]:
-        from pywrap.api import simulation_json
+        from wxavoid.pywrap.api import simulation_json
 
         doc = simulation_json(self.run)
         doc["replay"] = {"start": iso_utc(self.start),
@@ -72,7 +72,7 @@ def replay_scenario(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], star
                     speed_kt: float | None = None,
                     margin: Margin = Margin()) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """The simulate scenario JSON of a replay, and what each scan's cell limit dropped."""
-    from spec.ingest.errors import BadArgumentError
+    from wxavoid.spec.ingest.errors import BadArgumentError
 
     ps = SPECS[spec]
     if len(scans) < 2:
@@ -113,7 +113,7 @@ def replay(leg_doc: dict[str, Any], scans: Sequence[ObservedScan], start: dateti
            speed_kt: float | None = None, progress: Callable[[float], None] | None = None,
            margin: Margin = Margin()) -> ReplayResult:
     """Fly the leg in closed loop from `start` through the observed scans (module docstring)."""
-    from pywrap.api import simulate
+    from wxavoid.pywrap.api import simulate
 
     scn, dropped = replay_scenario(leg_doc, scans, start, sensor, latency_s, spacing_m, spec, speed_kt, margin)
     run = simulate(scn, engine=engine, progress=progress)

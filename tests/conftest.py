@@ -23,6 +23,6 @@ def pytest_sessionfinish(session, exitstatus):
         import json
         import sys
 
-        mod = sys.modules.get("pywrap.engine_c")
+        mod = sys.modules.get("wxavoid.pywrap.engine_c")
         with open(out, "w") as f:
             json.dump(getattr(mod, "STATS", {}), f, indent=1, sort_keys=True)

@@ -1,8 +1,8 @@
 """wxavoid: on-board weather avoidance for remotely piloted aircraft.
 
-A thin facade over the project's parts (`spec`: the executable specification and
-the Python planners; `codegen`: the C generator; `pywrap`: the binding to the
-generated C core)::
+A thin facade over the project's parts (`wxavoid.spec`: the executable specification
+and the Python planners; `wxavoid.codegen`: the C generator; `wxavoid.pywrap`: the
+binding to the generated C core; the repository's folders spec/, codegen/, pywrap/)::
 
     import wxavoid
     res = wxavoid.plan("examples/thesis_4_11.json")          # or a dict; engine="c" | "python"
@@ -12,13 +12,38 @@ generated C core)::
 
 Bad input raises `wxavoid.WxaError` (a ValueError naming the field)."""
 
-from pywrap.api import (ENGINES, ScenarioLike, __version__, forecast, plan, plan_arrays, plan_many, provenance,
-                        simulate, simulation_json, warnings_of)
-from spec.core.errors import WxaError
-from spec.core.params import SPECS, PlannerSpec
+from __future__ import annotations
 
-__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "simulate", "simulation_json", "provenance", "warnings_of", "ENGINES", "SPECS",
-           "PlannerSpec", "ScenarioLike", "WxaError", "__version__"]
+import importlib
+from typing import TYPE_CHECKING, Any
+
+# Where each exported name lives. The facade resolves them on first use (PEP 562), so importing a room
+# (`wxavoid.spec.core`, `wxavoid.codegen`) does not load the binding, numpy or the C engines.
+_HOME = {
+    **dict.fromkeys(("ENGINES", "ScenarioLike", "__version__", "forecast", "plan", "plan_arrays", "plan_many",
+                     "provenance", "simulate", "simulation_json", "warnings_of"), "wxavoid.pywrap.api"),
+    "WxaError": "wxavoid.spec.core.errors",
+    "SPECS": "wxavoid.spec.core.params",
+    "PlannerSpec": "wxavoid.spec.core.params",
+}
+
+__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "simulate", "simulation_json", "provenance", "warnings_of",
+           "ENGINES", "SPECS", "PlannerSpec", "ScenarioLike", "WxaError", "__version__"]
+
+if TYPE_CHECKING:
+    from wxavoid.pywrap.api import (ENGINES, ScenarioLike, __version__, forecast, plan, plan_arrays, plan_many,
+                                    provenance, simulate, simulation_json, warnings_of)
+    from wxavoid.spec.core.errors import WxaError
+    from wxavoid.spec.core.params import SPECS, PlannerSpec
+
+
+def __getattr__(name: str) -> Any:
+    home = _HOME.get(name)
+    if home is None:
+        raise AttributeError(f"module 'wxavoid' has no attribute {name!r}")
+    value = getattr(importlib.import_module(home), name)
+    globals()[name] = value
+    return value
 
 
 def __dir__() -> list[str]:

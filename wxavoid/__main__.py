@@ -1,5 +1,5 @@
 import sys
 
-from pywrap.cli import main
+from wxavoid.pywrap.cli import main
 
 sys.exit(main())

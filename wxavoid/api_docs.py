@@ -1,6 +1,6 @@
 """The Python API reference (docs/api.md), made from the code: the signature and docstring of every
 name `wxavoid` exports, and the fields of a plan result and of a run's summary with their units
-(spec.core.result.RESULT_FIELDS, spec.sim.loop.SUMMARY_FIELDS, API_FIELDS below).
+(wxavoid.spec.core.result.RESULT_FIELDS, wxavoid.spec.sim.loop.SUMMARY_FIELDS, API_FIELDS below).
 
     python -m wxavoid.api_docs [--check]      # writes docs/api.md; --check: exit 1 when it is stale"""
 
@@ -11,12 +11,12 @@ import inspect
 import sys
 from pathlib import Path
 
-from spec.core.result import RESULT_FIELDS
-from spec.sim.loop import SUMMARY_FIELDS
+from wxavoid.spec.core.result import RESULT_FIELDS
+from wxavoid.spec.sim.loop import SUMMARY_FIELDS
 
 OUT = Path(__file__).resolve().parents[1] / "docs" / "api.md"   # the repository's docs/ (not installed)
 API_FIELDS: dict[str, str] = {
-    "warnings": "a list of {code, field, message}: what the result says beside the route (pywrap.plan_warnings); "
+    "warnings": "a list of {code, field, message}: what the result says beside the route (wxavoid.pywrap.plan_warnings); "
                 "left out with warnings=False",
     "provenance": "with_provenance=True: package, version, spec, spec_digest, engine, algorithm",
 }
@@ -57,10 +57,10 @@ def render() -> str:
              "(`_kt` knots, `_deg` degrees, `_kmh` km/h).", "", "## Functions and names", ""]
     for name in wxavoid.__all__:
         lines += _entry(name, getattr(wxavoid, name))
-    lines += ["## The result of `wxavoid.plan`", "", "From the core (both engines, spec.core.result.RESULT_FIELDS):", ""]
+    lines += ["## The result of `wxavoid.plan`", "", "From the core (both engines, wxavoid.spec.core.result.RESULT_FIELDS):", ""]
     lines += _table(RESULT_FIELDS) + ["", "Added by `wxavoid.plan` (wxavoid.api_docs.API_FIELDS):", ""]
     lines += _table(API_FIELDS)
-    lines += ["", "## The summary of `wxavoid.simulate` (`run.summary`, spec.sim.loop.SUMMARY_FIELDS)", ""]
+    lines += ["", "## The summary of `wxavoid.simulate` (`run.summary`, wxavoid.spec.sim.loop.SUMMARY_FIELDS)", ""]
     lines += _table(SUMMARY_FIELDS) + ["", "Added by `wxavoid.simulate` (wxavoid.api_docs.API_SUMMARY_FIELDS):", ""]
     lines += _table(API_SUMMARY_FIELDS) + [""]
     return "\n".join(lines)

@@ -10,9 +10,9 @@ import os
 import sys
 
 # Each subcommand module exposes register(sub) and sets `func` on its parser.
-SUBCOMMAND_MODULES: tuple[str, ...] = ("pywrap.cli.plan", "pywrap.cli.planners", "pywrap.cli.simulate",
-                                        "pywrap.cli.campaign", "pywrap.cli.fly", "pywrap.cli.weather",
-                                        "pywrap.cli.figures", "pywrap.cli.replay")
+SUBCOMMAND_MODULES: tuple[str, ...] = ("wxavoid.pywrap.cli.plan", "wxavoid.pywrap.cli.planners", "wxavoid.pywrap.cli.simulate",
+                                        "wxavoid.pywrap.cli.campaign", "wxavoid.pywrap.cli.fly", "wxavoid.pywrap.cli.weather",
+                                        "wxavoid.pywrap.cli.figures", "wxavoid.pywrap.cli.replay")
 EXIT_BROKEN_PIPE = 141          # 128 + SIGPIPE, what a C tool killed by SIGPIPE reports
 # An optional dependency's top-level module -> the extra that installs it (pyproject.toml).
 EXTRAS = {"shapely": "ingest", "h5py": "ingest", "pyproj": "ingest", "pyart": "ingest",
@@ -21,8 +21,8 @@ EXTRAS = {"shapely": "ingest", "h5py": "ingest", "pyproj": "ingest", "pyart": "i
 
 
 def _version() -> str:
-    from pywrap.api import PACKAGE, __version__
-    from spec.core.params import SPECS
+    from wxavoid.pywrap.api import PACKAGE, __version__
+    from wxavoid.spec.core.params import SPECS
 
     specs = ", ".join(f"{name} {spec.digest()}" for name, spec in sorted(SPECS.items()))
     return f"{PACKAGE} {__version__} (specs: {specs})"
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
         extra = EXTRAS.get((exc.name or "").split(".")[0])
         if extra is None:
             raise
-        from pywrap.cli.progress import print_error
+        from wxavoid.pywrap.cli.progress import print_error
 
         return print_error("missing_extra", f"wxavoid {a.cmd} needs {exc.name}: pip install 'wxavoid[{extra}]'")
     except BrokenPipeError:                 # `wxavoid ... | head`: the reader left; stop quietly

@@ -4,7 +4,7 @@
                      [--resume | --force] [--limit K] [--plot FIG.png] [--quiet]
 
 `--workers 1` runs in this process; N > 1 on a Dask LocalCluster of N
-processes; `--scheduler` on a running Dask cluster (see pywrap.campaign_exec for
+processes; `--scheduler` on a running Dask cluster (see wxavoid.pywrap.campaign_exec for
 Slurm/PBS). Records are journalled as they finish; `--resume` skips run ids
 already there; a journal that holds records is never overwritten without
 `--force`; `--limit K` stops after K new runs. Bad input: one line on
@@ -19,10 +19,10 @@ from pathlib import Path
 
 
 def _campaign(a: argparse.Namespace) -> int:
-    from spec.sim.campaign import load_campaign
-    from pywrap.campaign_exec import execute, journal_path
-    from spec.draw.charts import plot_campaign
-    from spec.sim.campaign_report import group_keys, summary_table
+    from wxavoid.spec.sim.campaign import load_campaign
+    from wxavoid.pywrap.campaign_exec import execute, journal_path
+    from wxavoid.spec.draw.charts import plot_campaign
+    from wxavoid.spec.sim.campaign_report import group_keys, summary_table
 
     try:
         out = Path(a.out or f"build/campaigns/{Path(a.campaign).stem}.jsonl")

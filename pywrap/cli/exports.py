@@ -1,5 +1,5 @@
 """Route exports of `wxavoid plan`, `replay` and `simulate`: --kml, --gpx, --waypoints-csv, --waypoints-json
-(spec.export.route_files). Exports are in lon/lat: a local-frame scenario makes the flag an error."""
+(wxavoid.spec.export.route_files). Exports are in lon/lat: a local-frame scenario makes the flag an error."""
 
 from __future__ import annotations
 
@@ -7,12 +7,12 @@ import argparse
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Union
 
-from spec.core.errors import WxaError
+from wxavoid.spec.core.errors import WxaError
 
 if TYPE_CHECKING:
-    from spec.export.route_files import ExportRoute
+    from wxavoid.spec.export.route_files import ExportRoute
 
-# (flag, attribute, writer in spec.export.route_files, help); the writers are imported only when used.
+# (flag, attribute, writer in wxavoid.spec.export.route_files, help); the writers are imported only when used.
 _EXPORTS: tuple[tuple[str, str, str, str], ...] = (
     ("--kml", "kml", "write_kml", ("write the route, its turn points (with ETAs) and any flown track as KML 2.2 "
                                    "(moves through weather in red)")),
@@ -45,7 +45,7 @@ def write_exports(a: argparse.Namespace, route: RouteSource) -> None:
     flags = requested(a)
     if not flags:
         return
-    from spec.export import route_files
+    from wxavoid.spec.export import route_files
 
     try:
         r = route() if callable(route) else route

@@ -1,4 +1,4 @@
-"""`wxavoid figures` and `wxavoid report`: the thesis's §4 suite (spec.report).
+"""`wxavoid figures` and `wxavoid report`: the thesis's §4 suite (wxavoid.spec.report).
 
     wxavoid figures [--case 4.2 ...] [--out build/figures] [--format png|pdf|svg] [--dpi 110] [--size 12x8]
                     [--profile fast|full]
@@ -27,13 +27,13 @@ def _size(text: str) -> tuple[float, float]:
 
 
 def _context(a: argparse.Namespace, out: Path) -> Any:
-    import pywrap
-    from spec.report import suite
+    import wxavoid.pywrap
+    from wxavoid.spec.report import suite
 
     solver = a.nlp_solver
     planners = suite.python_planners(solver)
-    planners["astar"] = lambda doc: pywrap.plan(doc, engine="c")
-    return suite.Context(planners, lambda scn, algorithm="astar": pywrap.simulate(scn, engine="c", algorithm=algorithm),
+    planners["astar"] = lambda doc: wxavoid.pywrap.plan(doc, engine="c")
+    return suite.Context(planners, lambda scn, algorithm="astar": wxavoid.pywrap.simulate(scn, engine="c", algorithm=algorithm),
                          out=out, profile=a.profile, dpi=a.dpi, size=a.size, ext="." + a.format, nlp_solver=solver)
 
 
@@ -42,7 +42,7 @@ def _progress(key: str, seconds: float) -> None:
 
 
 def _figures(a: argparse.Namespace) -> int:
-    from spec.report.report import run_cases
+    from wxavoid.spec.report.report import run_cases
 
     results = run_cases(_context(a, Path(a.out)), a.case, _progress)
     bad = 0
@@ -56,8 +56,8 @@ def _figures(a: argparse.Namespace) -> int:
 
 
 def _report(a: argparse.Namespace) -> int:
-    from spec.report.report import run_cases, write_report
-    from spec.report.table3 import table3_lines
+    from wxavoid.spec.report.report import run_cases, write_report
+    from wxavoid.spec.report.table3 import table3_lines
 
     out = Path(a.out)
     ctx = _context(a, out)

@@ -6,7 +6,7 @@
 Input: a plan scenario (planned, then flown), a sim scenario (flown in closed
 loop, then its waypoints by JSBSim) or a `wxavoid simulate --json` result
 (with --scenario, the sim scenario it came from, for the weather). Prints the
-turn check on paper (spec.sim.turns) at the scenario speed and at the aircraft's,
+turn check on paper (wxavoid.spec.sim.turns) at the scenario speed and at the aircraft's,
 and the flight's cross-track error, bank, cells and corridor. Bad input: one
 line on stderr, exit status 2."""
 
@@ -35,12 +35,12 @@ def _report(m: dict[str, Any], turn_lines: list[str]) -> str:
 
 
 def _fly(a: argparse.Namespace) -> int:
-    from spec.core.errors import WxaError
-    from spec.sim.flight import AIRCRAFT, KT
-    from spec.sim.flight_metrics import fly_context
-    from pywrap.flight_routes import route_context
-    from spec.sim.turns import check_turns
-    from spec.core.json_text import loads
+    from wxavoid.spec.core.errors import WxaError
+    from wxavoid.spec.sim.flight import AIRCRAFT, KT
+    from wxavoid.spec.sim.flight_metrics import fly_context
+    from wxavoid.pywrap.flight_routes import route_context
+    from wxavoid.spec.sim.turns import check_turns
+    from wxavoid.spec.core.json_text import loads
 
     try:
         doc = loads(Path(a.input).read_text(), a.input)
@@ -65,7 +65,7 @@ def _fly(a: argparse.Namespace) -> int:
         Path(a.json).write_text(json.dumps({**m, "turn_check": turns}, indent=1) + "\n")
         print(f"metrics          {a.json}")
     if a.plot:
-        from spec.draw.charts import plot_flight
+        from wxavoid.spec.draw.charts import plot_flight
 
         print(f"picture          {plot_flight(ctx, flight, a.plot)}")
     return 0
@@ -73,7 +73,7 @@ def _fly(a: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `fly` subcommand."""
-    from spec.sim.flight import AIRCRAFT
+    from wxavoid.spec.sim.flight import AIRCRAFT
 
     p = sub.add_parser("fly", help="fly a plan or a closed-loop run's waypoints with a JSBSim aircraft")
     p.add_argument("input", help="plan scenario, sim scenario or `simulate --json` result")

@@ -1,4 +1,4 @@
-"""`--html FILE`: the interactive map of a plan (spec.draw.html_map), with the reflectivity of the
+"""`--html FILE`: the interactive map of a plan (wxavoid.spec.draw.html_map), with the reflectivity of the
 newest radar file behind it when the plan was made from radar files (`--scans`)."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from spec.core.errors import WxaError
+from wxavoid.spec.core.errors import WxaError
 
 
 def add_html_option(p: Any) -> None:
@@ -22,8 +22,8 @@ def add_html_option(p: Any) -> None:
 
 def newest_radar_grid(paths: Sequence[str], site: str | None = None) -> Any:
     """The grid of the newest radar file among `paths` (cell GeoJSON skipped; None: no radar file)."""
-    from spec.ingest.formats import read_grid
-    from spec.ingest.scans import GEOJSON_SUFFIXES
+    from wxavoid.spec.ingest.formats import read_grid
+    from wxavoid.spec.ingest.scans import GEOJSON_SUFFIXES
 
     grids = [read_grid(p, None, site) for p in paths if Path(p).suffix.lower() not in GEOJSON_SUFFIXES]
     return max(grids, key=lambda g: g.time) if grids else None
@@ -32,8 +32,8 @@ def newest_radar_grid(paths: Sequence[str], site: str | None = None) -> Any:
 def radar_field_for(a: argparse.Namespace, view: Any, scan_paths: Sequence[str]) -> Any:
     """The reflectivity field of the newest radar file among `scan_paths`, cropped to the view's box
     (None: no radar file, or a local-frame plan)."""
-    from spec.draw.field import field_of_grid
-    from spec.ingest import IngestError
+    from wxavoid.spec.draw.field import field_of_grid
+    from wxavoid.spec.ingest import IngestError
 
     if view.frame != "geo" or not scan_paths:
         return None
@@ -48,7 +48,7 @@ def write_html_for(a: argparse.Namespace, view: Any, field: Any = None, flown: A
     """Write `a.html` (nothing without --html); a map that cannot be made names the flag."""
     if not getattr(a, "html", None):
         return
-    from spec.draw.html_map import write_html
+    from wxavoid.spec.draw.html_map import write_html
 
     try:
         write_html(a.html, view, field, flown=flown, tiles=getattr(a, "html_tiles", None))

@@ -1,7 +1,7 @@
 """What `wxavoid plan`, `replay` and `simulate` write besides their printout, in one place: the
 map (--plot), the animation (--gif, runs), the interactive page (--html), the route exports
 (--kml, --gpx, --waypoints-csv, --waypoints-json) and the route GeoJSON (plan). The view of the
-plan or run (spec.export.view, spec.export.run_view) and the radar field are made once and every
+plan or run (wxavoid.spec.export.view, wxavoid.spec.export.run_view) and the radar field are made once and every
 output is drawn from them; a file that cannot be written is a WxaError naming its flag."""
 
 from __future__ import annotations
@@ -11,9 +11,9 @@ from collections.abc import Callable
 from datetime import datetime
 from typing import Any, Sequence
 
-from pywrap.cli.exports import add_export_options, requested, write_exports
-from pywrap.cli.html_opt import add_html_option, radar_field_for, write_html_for
-from spec.core.errors import WxaError
+from wxavoid.pywrap.cli.exports import add_export_options, requested, write_exports
+from wxavoid.pywrap.cli.html_opt import add_html_option, radar_field_for, write_html_for
+from wxavoid.spec.core.errors import WxaError
 
 
 def add_output_options(p: argparse.ArgumentParser, run: bool) -> None:
@@ -46,18 +46,18 @@ def write_plan_outputs(a: argparse.Namespace, res: dict[str, Any], doc: Any,
                        scan_paths: Sequence[str] = ()) -> None:
     """Every output asked for of one plan (`res` of wxavoid.plan for the scenario `doc` it planned)."""
     if getattr(a, "geojson", None):
-        from spec.ingest.geojson import dump, route_geojson
+        from wxavoid.spec.ingest.geojson import dump, route_geojson
 
         _drawn("--geojson", a.geojson, lambda: dump(route_geojson(res, doc), a.geojson))
     if not (getattr(a, "plot", None) or getattr(a, "html", None) or requested(a)):
         return
-    from spec.export.route_files import ExportRoute
-    from spec.export.view import plan_view
+    from wxavoid.spec.export.route_files import ExportRoute
+    from wxavoid.spec.export.view import plan_view
 
     view = plan_view(res, doc)
     field = radar_field_for(a, view, scan_paths) if (a.plot or getattr(a, "html", None)) else None
     if a.plot:
-        from spec.draw.maps import plan_map
+        from wxavoid.spec.draw.maps import plan_map
 
         _drawn("--plot", a.plot, lambda: plan_map(a.plot, view, field))
     write_html_for(a, view, field)
@@ -65,20 +65,20 @@ def write_plan_outputs(a: argparse.Namespace, res: dict[str, Any], doc: Any,
 
 
 def write_run_outputs(a: argparse.Namespace, run: Any, start: datetime | None, title: str) -> list[str]:
-    """Every output asked for of one closed-loop run (spec.sim.loop.SimResult); the lines to print."""
+    """Every output asked for of one closed-loop run (wxavoid.spec.sim.loop.SimResult); the lines to print."""
     lines = []
     if getattr(a, "plot", None):
-        from spec.draw.runs import run_figure
+        from wxavoid.spec.draw.runs import run_figure
 
         _drawn("--plot", a.plot, lambda: run_figure(a.plot, run, start=start, title=title))
         lines.append(f"picture          {a.plot}")
     if getattr(a, "gif", None):
-        from spec.draw.runs import run_animation
+        from wxavoid.spec.draw.runs import run_animation
 
         _drawn("--gif", a.gif, lambda: run_animation(a.gif, run, start=start, title=title))
         lines.append(f"animation        {a.gif}")
     if getattr(a, "html", None) or requested(a):
-        from spec.export.run_view import flown_track, run_view
+        from wxavoid.spec.export.run_view import flown_track, run_view
 
         if run.scenario.frame != "geo":
             flag = "--html" if getattr(a, "html", None) else requested(a)[0]
@@ -93,6 +93,6 @@ def write_run_outputs(a: argparse.Namespace, run: Any, start: datetime | None, t
 def _run_route(view: Any, track: Any, name: str) -> Any:
     import dataclasses
 
-    from spec.export.route_files import ExportRoute
+    from wxavoid.spec.export.route_files import ExportRoute
 
     return dataclasses.replace(ExportRoute.from_plan_view(view, track=track), name=name)

@@ -17,30 +17,30 @@ import sys
 import time
 from typing import Any
 
-from pywrap.cli.weather import add_plan_options, plan_from_scans, plan_with_weather, write_route
-from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
-from spec.core.errors import WxaError
-from spec.core.params import SPECS
+from wxavoid.pywrap.cli.weather import add_plan_options, plan_from_scans, plan_with_weather, write_route
+from wxavoid.pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import SPECS
 
 
 def _read(name: str) -> dict[str, Any]:
     """The scenario argument: a path, or '-' for a JSON document on stdin."""
-    from pywrap.api import load_document
+    from wxavoid.pywrap.api import load_document
 
     if name != "-":
         return load_document(name)[0]
-    from spec.core.json_text import loads
+    from wxavoid.spec.core.json_text import loads
 
     return loads(sys.stdin.read(), "-")
 
 
 def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
-    """pywrap.plan, with a bar over the NLP's planning steps (the one planner that takes seconds),
+    """wxavoid.pywrap.plan, with a bar over the NLP's planning steps (the one planner that takes seconds),
     fed by the planner's own progress hook."""
-    import pywrap
+    import wxavoid.pywrap
 
     if a.algorithm != "nlp":
-        return pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
+        return wxavoid.pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
                            policy=a.policy)
 
     with bar("nlp: planning steps", show=enabled(a.quiet), unit="step") as b:
@@ -48,7 +48,7 @@ def _run(a: argparse.Namespace, scenario: Any) -> dict[str, Any]:
             b.total = most
             b.update(done - b.n)
 
-        res = pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
+        res = wxavoid.pywrap.plan(scenario, engine=a.engine, spec=a.spec, algorithm=a.algorithm, with_provenance=True,
                           policy=a.policy, progress=step)
         finish(b)
     return res
@@ -96,7 +96,7 @@ def _plan(a: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `plan` subcommand."""
-    from spec.planners.registry import ALGORITHMS
+    from wxavoid.spec.planners.registry import ALGORITHMS
 
     p = sub.add_parser("plan", help="plan one scenario", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -13,7 +13,7 @@ import json
 import time
 from typing import Any
 
-from pywrap.cli.progress import bar, enabled, finish
+from wxavoid.pywrap.cli.progress import bar, enabled, finish
 
 
 def _hidden(text: str) -> tuple[int, ...]:
@@ -69,7 +69,7 @@ def _evaluate(dql: Any, policy: Any, cfg: Any, a: argparse.Namespace) -> list[st
 
 
 def _train_dql(a: argparse.Namespace) -> int:
-    from spec.planners import dql
+    from wxavoid.spec.planners import dql
 
     from dataclasses import replace
 
@@ -94,7 +94,7 @@ def _train_dql(a: argparse.Namespace) -> int:
     print(f"mean reward per move over the last {len(tail)} log points: {sum(tail) / max(len(tail), 1):.2f}; "
           + (f"positive from move {log.moves[at]} on" if at is not None else "NOT positive at the end"))
     if a.plot:
-        from spec.draw.charts import plot_training
+        from wxavoid.spec.draw.charts import plot_training
 
         plot_training(log, a.plot, f"DQL training, {sizes}, seed {cfg.seed}")
         print(f"plot: {a.plot}")
@@ -109,13 +109,13 @@ def _train_dql(a: argparse.Namespace) -> int:
 
 def _bench(a: argparse.Namespace) -> int:
     """bench_planners.run with a counter of planning problems and timed calls; provenance in its JSON."""
-    from pywrap import bench_planners
+    from wxavoid.pywrap import bench_planners
 
     with bar("bench-planners", show=enabled(a.quiet), unit="step") as b:
         code = bench_planners.run(a, tick=lambda: b.update(1))
         finish(b)
     if a.json:
-        from pywrap.api import provenance
+        from wxavoid.pywrap.api import provenance
 
         with open(a.json) as fh:
             out = json.load(fh)
@@ -130,7 +130,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     t = sub.add_parser("train-dql", help="train the DQL agent (thesis §4.12) and report its success rate")
     t.add_argument("--obs", choices=("global", "local"), default="global",
                    help="observation: global = the thesis's §4.12 state (one grid side); local = the egocentric "
-                        "window that plans any grid (defaults of spec.planners.dql.LOCAL_CONFIG, the shipped "
+                        "window that plans any grid (defaults of wxavoid.spec.planners.dql.LOCAL_CONFIG, the shipped "
                         "dql_policy_local.npz)")
     t.add_argument("--iterations", type=int, default=None, help="training iterations (default 3000, the thesis's; "
                                                                   "local: 2500)")
@@ -147,7 +147,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(func=_train_dql)
 
-    from pywrap import bench_planners
+    from wxavoid.pywrap import bench_planners
 
     b = sub.add_parser("bench-planners", help="time A*, RRT-A* and NLP end to end (thesis §4.8, §4.9)")
     bench_planners.add_arguments(b)

@@ -1,4 +1,4 @@
-"""`wxavoid replay`: the closed loop flown through a real sequence of scans (pywrap.replay).
+"""`wxavoid replay`: the closed loop flown through a real sequence of scans (wxavoid.pywrap.replay).
 
     wxavoid replay LEG.json --scans FILE... --start ISO [--speed-kt 180] [--sensor ground|radar|radar+ground]
                    [--latency-s 0] [--spacing-km X] [--engine c|python] [--quiet] [--json OUT.json] [--plot OUT.png]
@@ -18,21 +18,21 @@ import argparse
 import json
 from typing import Any
 
-from pywrap.cli.outputs import add_output_options, write_run_outputs
-from pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
-from pywrap.cli.simulate import _report
-from pywrap.cli.weather import add_margin_options, margin_of
-from pywrap.cli.argtypes import non_negative, number, positive
-from spec.core.errors import WxaError
+from wxavoid.pywrap.cli.outputs import add_output_options, write_run_outputs
+from wxavoid.pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
+from wxavoid.pywrap.cli.simulate import _report
+from wxavoid.pywrap.cli.weather import add_margin_options, margin_of
+from wxavoid.pywrap.cli.argtypes import non_negative, number, positive
+from wxavoid.spec.core.errors import WxaError
 
 
 def _run(a: argparse.Namespace) -> Any:
-    from pywrap.cli.plan import _read
-    from pywrap.replay import replay
-    from spec.core.params import SPECS
-    from spec.ingest import IngestError
-    from spec.ingest.crop import leg_bbox
-    from spec.ingest.scans import parse_start, read_scans
+    from wxavoid.pywrap.cli.plan import _read
+    from wxavoid.pywrap.replay import replay
+    from wxavoid.spec.core.params import SPECS
+    from wxavoid.spec.ingest import IngestError
+    from wxavoid.spec.ingest.crop import leg_bbox
+    from wxavoid.spec.ingest.scans import parse_start, read_scans
 
     try:
         doc = _read(a.leg)
@@ -78,7 +78,7 @@ def _replay(a: argparse.Namespace) -> int:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `replay` subcommand."""
-    from spec.sim.sensors import SENSORS
+    from wxavoid.spec.sim.sensors import SENSORS
 
     p = sub.add_parser("replay", help="closed loop through a real sequence of radar scans", description=__doc__,
                        formatter_class=argparse.RawDescriptionHelpFormatter)

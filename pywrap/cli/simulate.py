@@ -18,13 +18,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from pywrap.cli.outputs import add_output_options, write_run_outputs
-from pywrap.cli.progress import bar, finish, print_error, print_warnings
-from pywrap.cli.argtypes import number, positive
-from spec.core.errors import WxaError
-from spec.planners.registry import ALGORITHMS
-from spec.sim.scenario import SimScenario
-from spec.sim.sensors import SENSORS
+from wxavoid.pywrap.cli.outputs import add_output_options, write_run_outputs
+from wxavoid.pywrap.cli.progress import bar, finish, print_error, print_warnings
+from wxavoid.pywrap.cli.argtypes import number, positive
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.planners.registry import ALGORITHMS
+from wxavoid.spec.sim.scenario import SimScenario
+from wxavoid.spec.sim.sensors import SENSORS
 
 LONG_RUN_STEPS = 400     # by default, a progress bar is shown for runs longer than this (on a terminal)
 
@@ -56,7 +56,7 @@ def _report(s: dict[str, Any], timings: bool) -> str:
 
 def _show_bar(a: argparse.Namespace, scn: SimScenario) -> bool:
     """--progress/--no-progress win; --quiet or a non-terminal stderr: none; else on long runs."""
-    from spec.sim.loop import default_step, leg_grid
+    from wxavoid.spec.sim.loop import default_step, leg_grid
 
     if a.progress is not None or a.quiet or not sys.stderr.isatty():
         return bool(a.progress)
@@ -67,7 +67,7 @@ def _show_bar(a: argparse.Namespace, scn: SimScenario) -> bool:
 
 def _fly(a: argparse.Namespace) -> Any:
     """Load, configure and fly the scenario (with its progress bar); the SimResult."""
-    from pywrap.api import load_sim, simulate
+    from wxavoid.pywrap.api import load_sim, simulate
 
     scn, warns = load_sim(a.scenario)
     scn = scn.with_config(sensor=a.sensor, n_intent=a.intent, step_s=a.step, gain_k=a.gain,
@@ -83,7 +83,7 @@ def _fly(a: argparse.Namespace) -> Any:
 
 
 def _simulate(a: argparse.Namespace) -> int:
-    from pywrap.api import simulation_json
+    from wxavoid.pywrap.api import simulation_json
 
     try:
         res = _fly(a)

@@ -19,9 +19,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from pywrap.cli.argtypes import non_negative, number, positive
-from spec.core.errors import WxaError
-from spec.core.params import DEFAULT_SPEC
+from wxavoid.pywrap.cli.argtypes import non_negative, number, positive
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import DEFAULT_SPEC
 
 
 def _fail(code: str, message: str) -> int:
@@ -31,9 +31,9 @@ def _fail(code: str, message: str) -> int:
 
 
 def _read_json(path: str, what: str) -> Any:
-    from spec.ingest.errors import BadArgumentError
+    from wxavoid.spec.ingest.errors import BadArgumentError
 
-    from spec.core.json_text import loads
+    from wxavoid.spec.core.json_text import loads
 
     try:
         return loads(Path(path).read_text(), path)
@@ -44,8 +44,8 @@ def _read_json(path: str, what: str) -> Any:
 
 
 def _options(a: argparse.Namespace) -> Any:
-    from spec.ingest.cells_from_grid import CellOptions
-    from spec.ingest.crop import leg_bbox, parse_bbox
+    from wxavoid.spec.ingest.cells_from_grid import CellOptions
+    from wxavoid.spec.ingest.crop import leg_bbox, parse_bbox
 
     bbox = parse_bbox(a.bbox) if a.bbox else None
     if a.leg:
@@ -57,9 +57,9 @@ def _options(a: argparse.Namespace) -> Any:
 def _cells(a: argparse.Namespace) -> int:
     import dataclasses
 
-    from spec.ingest import IngestError, read_grid
-    from spec.ingest.cells_from_grid import grid_cells, nodata_cells, select_cells
-    from spec.ingest.geojson import cell_feature, dump, gap_feature, iso_utc
+    from wxavoid.spec.ingest import IngestError, read_grid
+    from wxavoid.spec.ingest.cells_from_grid import grid_cells, nodata_cells, select_cells
+    from wxavoid.spec.ingest.geojson import cell_feature, dump, gap_feature, iso_utc
 
     try:
         opt = _options(a)             # validates the leg file when given
@@ -102,13 +102,13 @@ def _cells(a: argparse.Namespace) -> int:
 
 
 def _forecast(a: argparse.Namespace) -> int:
-    import pywrap
-    from spec.ingest import IngestError
-    from spec.ingest.forecast_cells import forecast_collection
-    from spec.ingest.geojson import dump, load
+    import wxavoid.pywrap
+    from wxavoid.spec.ingest import IngestError
+    from wxavoid.spec.ingest.forecast_cells import forecast_collection
+    from wxavoid.spec.ingest.geojson import dump, load
 
     def engine(s1: Any, s2: Any, t_s: float, dt_s: float, n: int = 3, lead_s: float = 0.0) -> Any:
-        return pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=a.engine)
+        return wxavoid.pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=a.engine)
 
     try:
         doc = forecast_collection(load(a.scan1), load(a.scan2), a.lead_s, a.dt_s, a.n, engine)
@@ -124,11 +124,11 @@ def _forecast(a: argparse.Namespace) -> int:
 def plan_with_weather(a: argparse.Namespace, doc: Any, plan_fn: Any) -> tuple[dict[str, Any], dict[str, Any]]:
     """`wxavoid plan SCENARIO --weather FILE`: the scenario with `forecasts` from a cell/forecast GeoJSON
     (grouped by `set`), planned; each set's time checked against its columns' ETAs (read once)."""
-    from spec.core.params import KT_TO_MPS, SPECS
-    from spec.ingest import IngestError
-    from spec.ingest.geojson import load, weather_sets
-    from spec.ingest.leg_plan import given_sets_warnings
-    from spec.ingest.scans import parse_start
+    from wxavoid.spec.core.params import KT_TO_MPS, SPECS
+    from wxavoid.spec.ingest import IngestError
+    from wxavoid.spec.ingest.geojson import load, weather_sets
+    from wxavoid.spec.ingest.leg_plan import given_sets_warnings
+    from wxavoid.spec.ingest.scans import parse_start
 
     if not isinstance(doc, dict):
         raise WxaError("bad_scenario", "scenario", "must be a JSON object")
@@ -148,26 +148,26 @@ def plan_with_weather(a: argparse.Namespace, doc: Any, plan_fn: Any) -> tuple[di
 
 
 def write_route(a: argparse.Namespace, res: dict[str, Any], doc: Any) -> None:
-    """The outputs of `wxavoid plan` (pywrap.cli.outputs): --geojson, --plot, --html, the exports."""
-    from pywrap.cli.outputs import write_plan_outputs
+    """The outputs of `wxavoid plan` (wxavoid.pywrap.cli.outputs): --geojson, --plot, --html, the exports."""
+    from wxavoid.pywrap.cli.outputs import write_plan_outputs
 
     write_plan_outputs(a, res, doc, getattr(a, "scans", None) or ())
 
 
 def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[dict[str, Any], dict[str, Any]]:
     """`wxavoid plan LEG.json --scans FILE...`: radar files or cell GeoJSON straight to a route
-    (spec.ingest.leg_plan: one time rule, the grid chosen for the cells, nothing silent)."""
-    import pywrap
-    from spec.core.params import SPECS
-    from spec.ingest import IngestError
-    from spec.ingest.crop import leg_bbox
-    from spec.ingest.leg_plan import Leg, plan_from_scans as run
-    from spec.ingest.scans import parse_start, read_scans
+    (wxavoid.spec.ingest.leg_plan: one time rule, the grid chosen for the cells, nothing silent)."""
+    import wxavoid.pywrap
+    from wxavoid.spec.core.params import SPECS
+    from wxavoid.spec.ingest import IngestError
+    from wxavoid.spec.ingest.crop import leg_bbox
+    from wxavoid.spec.ingest.leg_plan import Leg, plan_from_scans as run
+    from wxavoid.spec.ingest.scans import parse_start, read_scans
 
     spec = SPECS[a.spec]
 
     def forecaster(s1: Any, s2: Any, t_s: float, dt_s: float, n: int = 3, lead_s: float = 0.0) -> Any:
-        return pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=a.engine, spec=a.spec)
+        return wxavoid.pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=a.engine, spec=a.spec)
 
     try:
         leg = Leg.of(leg_doc, spec)
@@ -183,8 +183,8 @@ def plan_from_scans(a: argparse.Namespace, leg_doc: Any, plan_fn: Any) -> tuple[
 
 
 def add_margin_options(p: Any) -> None:
-    """--cell-margin-km and --margin-growth-mps: how far forecast cells are grown (spec.core.timing.Margin)."""
-    from spec.core.timing import MARGIN_BASE_M, MARGIN_GROWTH_MPS
+    """--cell-margin-km and --margin-growth-mps: how far forecast cells are grown (wxavoid.spec.core.timing.Margin)."""
+    from wxavoid.spec.core.timing import MARGIN_BASE_M, MARGIN_GROWTH_MPS
 
     p.add_argument("--cell-margin-km", type=non_negative("km"), default=MARGIN_BASE_M / 1000.0,
                    help=f"forecast cells grown by this at lead 0, km (default {MARGIN_BASE_M / 1000.0:g})")
@@ -195,7 +195,7 @@ def add_margin_options(p: Any) -> None:
 
 def margin_of(a: argparse.Namespace) -> Any:
     """The Margin the flags ask for (a bad value names its flag)."""
-    from spec.core.timing import Margin
+    from wxavoid.spec.core.timing import Margin
 
     for flag, v in (("--cell-margin-km", a.cell_margin_km), ("--margin-growth-mps", a.margin_growth_mps)):
         if not (math.isfinite(v) and v >= 0.0):
@@ -205,7 +205,7 @@ def margin_of(a: argparse.Namespace) -> Any:
 
 def add_plan_options(p: argparse.ArgumentParser) -> None:
     """The weather options of `wxavoid plan`."""
-    from spec.core.timing import HORIZON_S
+    from wxavoid.spec.core.timing import HORIZON_S
 
     p.add_argument("--weather", help="cells or forecast GeoJSON: replaces the scenario's forecasts (sets by `set`)")
     w = p.add_argument_group("planning from observed scans (--scans)")
@@ -225,14 +225,14 @@ def add_plan_options(p: argparse.ArgumentParser) -> None:
     w.add_argument("--threshold-dbz", type=number("dBZ"), default=40.0, help="weather threshold, dBZ (default 40)")
     w.add_argument("--site", help="NEXRAD ICAO override for files without a site position")
     p.add_argument("--geojson", help="write the route, turn points and cells as GeoJSON")
-    from pywrap.cli.outputs import add_output_options
+    from wxavoid.pywrap.cli.outputs import add_output_options
 
     add_output_options(p, run=False)        # --plot, --html, --kml, --gpx, --waypoints-csv/-json
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add the `cells` and `forecast` subcommands."""
-    from spec.ingest.formats import FORMATS
+    from wxavoid.spec.ingest.formats import FORMATS
 
     c = sub.add_parser("cells", help="radar files (ODIM HDF5, NEXRAD Level II/III) -> convex cells GeoJSON")
     c.add_argument("inputs", nargs="+", metavar="INPUT")

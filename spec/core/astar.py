@@ -10,9 +10,9 @@ import heapq
 import math
 from dataclasses import dataclass
 
-from spec.core.constants import SQRT2, TWIST
-from spec.core.cells import point_in_cell, segment_touches_cell
-from spec.core.problem import Problem, in_target_cone
+from wxavoid.spec.core.constants import SQRT2, TWIST
+from wxavoid.spec.core.cells import point_in_cell, segment_touches_cell
+from wxavoid.spec.core.problem import Problem, in_target_cone
 
 START = 3
 

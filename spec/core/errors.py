@@ -62,7 +62,7 @@ class WxaError(ValueError):
 
 # Fields an input error is located at (WXA-REQ-032): the C core's wxa_error_t.field, index =
 # WXA_FIELD_* code. The parameter names are those of PARAM_RANGES, then the three integer ones
-# (tests/core/test_budgets.py checks the list against spec.core.params).
+# (tests/core/test_budgets.py checks the list against wxavoid.spec.core.params).
 # The last ten are wxa_forecast's (its arguments T_s, dT_s, lead_s, gate_mps, n; scan k = 1, 2 and
 # its cells and vertices; the velocity of a scan-2 cell; vertex i of cell c of output set k).
 FIELD_NAMES: tuple[str, ...] = (
@@ -102,7 +102,7 @@ def field_text(field: str, k: int = 0, c: int = 0, i: int = 0, axis: int = AXIS_
     return _FORECAST_TEXT[field](k, c, i, ax) if field in _FORECAST_TEXT else f"{field}{ax}"
 
 
-# wxa_forecast's fields, named as spec.core.forecast.forecast's arguments (k: the scan, 1 or 2, of
+# wxa_forecast's fields, named as wxavoid.spec.core.forecast.forecast's arguments (k: the scan, 1 or 2, of
 # the scan fields; the output set, 0-based, of out_vertex).
 _FORECAST_TEXT = {
     "t_s": lambda k, c, i, ax: "T_s",

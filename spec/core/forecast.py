@@ -70,9 +70,9 @@ from typing import NoReturn
 
 import numpy as np
 
-from spec.core.constants import GATE_MPS
-from spec.core.errors import AXIS_NONE, WxaError, count_message, field_text
-from spec.core.params import PlannerSpec
+from wxavoid.spec.core.constants import GATE_MPS
+from wxavoid.spec.core.errors import AXIS_NONE, WxaError, count_message, field_text
+from wxavoid.spec.core.params import PlannerSpec
 
 MAX_FORECASTS = 3
 

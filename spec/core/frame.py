@@ -4,7 +4,7 @@ geo (lon, lat degrees) --AEQD--> local (x east, y north, metres)
 local --rotation--> leg frame (x right of track, y along track, origin at source).
 
 Every formula here is mirrored operation by operation in the generated C, so
-the two agree bit for bit; the trigonometry is spec.core.trig's (WXA-REQ-036, the
+the two agree bit for bit; the trigonometry is wxavoid.spec.core.trig's (WXA-REQ-036, the
 same operations in both, no libm), the rest +, -, *, / and sqrt, never numpy."""
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from spec.core.constants import DEG2RAD, RAD2DEG
-from spec.core.trig import asin, atan2, sin_cos
-from spec.core.errors import WxaError
-from spec.core.params import LOCAL_COORD_LIMIT_M
+from wxavoid.spec.core.constants import DEG2RAD, RAD2DEG
+from wxavoid.spec.core.trig import asin, atan2, sin_cos
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M
 
 
 @dataclass(frozen=True)
@@ -106,7 +106,7 @@ def project(source: tuple[float, float], target: tuple[float, float], p: tuple[f
             inverse: bool = False) -> tuple[float, float]:
     """The projection wxa_plan uses for a geo leg source->target (AEQD at its great-circle midpoint,
     WXA-REQ-034): lon/lat degrees -> metres, or back with inverse=True (C: wxa_project / wxa_unproject),
-    so forecasts (metres, spec.core.forecast) and plans (lon/lat) run on the same data. Checks in this
+    so forecasts (metres, wxavoid.spec.core.forecast) and plans (lon/lat) run on the same data. Checks in this
     order: source, target (finite, |lon| <= 180, |lat| <= 90), then p (the same, or finite metres within
     the local coordinate limit for inverse): ValueError naming the argument (C: nonfinite /
     coordinate_range)."""

@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from spec.core.errors import WxaError
+from wxavoid.spec.core.errors import WxaError
 
 
 def loads(text: str | bytes, name: str) -> Any:

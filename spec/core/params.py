@@ -15,9 +15,9 @@ import tomllib
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
-from spec.core.errors import WxaError
+from wxavoid.spec.core.errors import WxaError
 
-from spec.core.constants import KT_TO_MPS, NM_TO_M
+from wxavoid.spec.core.constants import KT_TO_MPS, NM_TO_M
 
 
 @dataclass(frozen=True)
@@ -134,7 +134,7 @@ class PlannerSpec:
 
     def digest(self) -> str:
         """Short content hash of the spec and the requirement table."""
-        from spec.core.requirements import REQUIREMENTS
+        from wxavoid.spec.core.requirements import REQUIREMENTS
 
         payload = {"spec": asdict(self), "requirements": [(r.rid, r.text) for r in REQUIREMENTS],
                    "param_ranges": {k: asdict(v) for k, v in PARAM_RANGES.items()}}

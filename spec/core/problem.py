@@ -6,11 +6,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from spec.core.cells import Cell, drop_closing_vertex, make_cell
-from spec.core.errors import WxaError, count_message
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import LOCAL_COORD_LIMIT_M, Params, PlannerSpec
-from spec.core.scenario import Scenario, parse_scenario
+from wxavoid.spec.core.cells import Cell, drop_closing_vertex, make_cell
+from wxavoid.spec.core.errors import WxaError, count_message
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, Params, PlannerSpec
+from wxavoid.spec.core.scenario import Scenario, parse_scenario
 
 
 @dataclass(frozen=True)

@@ -1,14 +1,14 @@
-"""The result JSON of the reference A* (spec.core.astar): its path, intent, turn points, cost and
+"""The result JSON of the reference A* (wxavoid.spec.core.astar): its path, intent, turn points, cost and
 grid as the dict both engines return (WXA-REQ-022, -023), and scenario dict -> result dict."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from spec.core.astar import astar
-from spec.core.constants import SQRT2
-from spec.core.params import PlannerSpec
-from spec.core.problem import Problem, problem_of
+from wxavoid.spec.core.astar import astar
+from wxavoid.spec.core.constants import SQRT2
+from wxavoid.spec.core.params import PlannerSpec
+from wxavoid.spec.core.problem import Problem, problem_of
 
 
 def turn_points(nodes: tuple[tuple[int, int], ...]) -> list[int]:
@@ -28,7 +28,7 @@ def column_time(d: float, speed_mps: float) -> float:
 
 
 RESULT_FIELDS: dict[str, str] = {
-    "status": "\"ok\" (an error raises instead: spec.core.errors.WxaError, the C's status code)",
+    "status": "\"ok\" (an error raises instead: wxavoid.spec.core.errors.WxaError, the C's status code)",
     "path": "every node of the route, active node to target: [lon, lat] degrees (frame geo) or [x, y] m (local_m)",
     "path_nodes": "the same nodes as [column, row] of the grid (column 0 at the source, row (n-1)/2 on the track)",
     "planned": "the intent: the first n_intent nodes after the active one, as in `path` (WXA-REQ-022)",

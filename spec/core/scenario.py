@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.errors import WxaError
-from spec.core.params import KT_TO_MPS, Params, PlannerSpec
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import KT_TO_MPS, Params, PlannerSpec
 
 FRAMES = ("geo", "local_m")
 _KNOWN_KEYS = {"source", "target", "forecasts", "active", "previous", "speed_kt", "params", "frame"}

@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from spec.core.constants import SQRT2
+from wxavoid.spec.core.constants import SQRT2
 
 HORIZON_S = 3600.0      # s: how far after its data time an Alg. 7 extrapolation of 15-min composites is trusted
 MARGIN_BASE_M = 2000.0  # m: margin of a forecast cell at lead 0 (one 2 km composite pixel)

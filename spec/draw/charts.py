@@ -7,9 +7,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.draw.figure import pyplot, save
-from spec.draw.style import FLOWN_COLOUR, ROUTE_COLOURS, TRUTH_COLOUR
-from spec.sim.campaign_report import PLOTTED, groups
+from wxavoid.spec.draw.figure import pyplot, save
+from wxavoid.spec.draw.style import FLOWN_COLOUR, ROUTE_COLOURS, TRUTH_COLOUR
+from wxavoid.spec.sim.campaign_report import PLOTTED, groups
 
 
 def plot_campaign(records: list[dict[str, Any]], keys: list[str], path: str | Path, title: str = "") -> Path:
@@ -34,9 +34,9 @@ def plot_campaign(records: list[dict[str, Any]], keys: list[str], path: str | Pa
 
 
 def plot_flight(ctx: Any, flight: Any, path: str | Path, title: str = "") -> Path:
-    """A flight (spec.sim.flight) against its route (spec.sim.flight_metrics.RouteContext): map in
+    """A flight (wxavoid.spec.sim.flight) against its route (wxavoid.spec.sim.flight_metrics.RouteContext): map in
     lon/lat (the route's own projection), and the cross-track error over time."""
-    from spec.sim.flight_metrics import cross_track
+    from wxavoid.spec.sim.flight_metrics import cross_track
 
     plt = pyplot()
 

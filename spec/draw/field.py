@@ -1,7 +1,7 @@
 """The radar reflectivity field behind a map: one radar file's grid cut to a lon/lat box, and that
 field as a transparent PNG for a web map (Leaflet's image overlay on Web Mercator).
 
-Any grid spec.ingest reads works (ODIM composites, NEXRAD polar sweeps): the field keeps the
+Any grid wxavoid.spec.ingest reads works (ODIM composites, NEXRAD polar sweeps): the field keeps the
 rectangular block of pixels (rows x cols of the file) whose centres fall in the box, with their
 centres and the mesh of pixel edges between them (for matplotlib's pcolormesh)."""
 
@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from spec.draw.style import DBZ_BOUNDS, DBZ_COLOURS
-from spec.ingest.grid import ReflectivityGrid
+from wxavoid.spec.draw.style import DBZ_BOUNDS, DBZ_COLOURS
+from wxavoid.spec.ingest.grid import ReflectivityGrid
 
 Bbox = tuple[float, float, float, float]      # lon_min, lat_min, lon_max, lat_max, degrees
 KM_PER_DEG = 111.32
@@ -122,8 +122,8 @@ def field_of_grid(grid: ReflectivityGrid, bbox: Bbox, margin_km: float = 20.0) -
 
 
 def radar_field(path: str | Path, bbox: Bbox, site: str | None = None, margin_km: float = 20.0) -> Field | None:
-    """The reflectivity of one radar file (any format spec.ingest reads) in `bbox` plus `margin_km`."""
-    from spec.ingest.formats import read_grid
+    """The reflectivity of one radar file (any format wxavoid.spec.ingest reads) in `bbox` plus `margin_km`."""
+    from wxavoid.spec.ingest.formats import read_grid
 
     return field_of_grid(read_grid(path, None, site), bbox, margin_km)
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from spec.draw.style import FONT, PDF_METADATA, PNG_METADATA, SVG_METADATA
+from wxavoid.spec.draw.style import FONT, PDF_METADATA, PNG_METADATA, SVG_METADATA
 
 
 def pyplot() -> Any:

@@ -1,5 +1,5 @@
 """Maps of a plan in lon/lat (Cartopy, azimuthal equidistant about the leg's midpoint): coastlines
-and borders (offline, spec.draw.basemap), the radar field behind the cells with its dBZ bar, each
+and borders (offline, wxavoid.spec.draw.basemap), the radar field behind the cells with its dBZ bar, each
 forecast set labelled with its valid time, the corridor, the route with its moves coloured by
 what the planner judged they meet, ETAs at the turn points, a scale bar and a title that says
 what, where and when."""
@@ -12,11 +12,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from spec.draw import basemap
-from spec.draw.figure import pyplot, save
-from spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, DBZ_BOUNDS, DBZ_COLOURS,
+from wxavoid.spec.draw import basemap
+from wxavoid.spec.draw.figure import pyplot, save
+from wxavoid.spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, DBZ_BOUNDS, DBZ_COLOURS,
                              LEG_COLOUR, ROUTE_COLOURS, TRUTH_COLOUR, set_colour)
-from spec.export.view import PlanView, WeatherSet
+from wxavoid.spec.export.view import PlanView, WeatherSet
 
 Bbox = tuple[float, float, float, float]
 
@@ -29,9 +29,9 @@ def _crs() -> Any:
 
 def projection(source: Sequence[float], target: Sequence[float]) -> Any:
     """Azimuthal equidistant about the leg's great-circle midpoint, the centre of the planner's own
-    projection (spec.core.frame.Aeqd.at_midpoint): distances from it true, shapes true near it."""
-    from spec.core.frame import Aeqd
-    from spec.core.params import DEFAULT_SPEC
+    projection (wxavoid.spec.core.frame.Aeqd.at_midpoint): distances from it true, shapes true near it."""
+    from wxavoid.spec.core.frame import Aeqd
+    from wxavoid.spec.core.params import DEFAULT_SPEC
 
     ccrs = _crs()
     src, dst = (float(source[0]), float(source[1])), (float(target[0]), float(target[1]))
@@ -66,7 +66,7 @@ def draw_field(ax: Any, field: Any) -> Any:
 
 
 def _valid(s: WeatherSet, view: PlanView) -> str:
-    """A set's legend entry (spec.export.view.WeatherSet.label)."""
+    """A set's legend entry (wxavoid.spec.export.view.WeatherSet.label)."""
     return s.label
 
 
@@ -133,7 +133,7 @@ def draw_route(ax: Any, view: PlanView, etas: bool = True) -> None:
 
 
 def _short(view: PlanView, t_s: float) -> str:
-    """A turn point's ETA as the maps label it (spec.export.view.PlanView.hhmm)."""
+    """A turn point's ETA as the maps label it (wxavoid.spec.export.view.PlanView.hhmm)."""
     return view.hhmm(t_s)
 
 

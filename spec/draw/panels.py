@@ -14,9 +14,9 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.core.problem import problem_of
-from spec.draw.figure import pyplot, save as save_figure
+from wxavoid.spec.core.params import DEFAULT_SPEC, PlannerSpec
+from wxavoid.spec.core.problem import problem_of
+from wxavoid.spec.draw.figure import pyplot, save as save_figure
 
 STYLES = {  # planner -> (colour, line style, marker)
     "astar": ("tab:blue", "-", "o"),

@@ -4,7 +4,7 @@ A cell moves, so one picture of the weather at one moment lies about the rest of
 The run's picture therefore has
 - an overview in which every cell is drawn where it was when the aircraft passed it (its
   closest approach), labelled with that time, and the flown track red exactly where the
-  simulator's own judge (spec.sim.metrics.Metrics.inside_intervals) counts time in weather;
+  simulator's own judge (wxavoid.spec.sim.metrics.Metrics.inside_intervals) counts time in weather;
 - small multiples, one per replan (evenly chosen when there are more than fit): the true
   weather at that moment, the weather sets the planner was given, the plan it made, the track
   flown so far and the aircraft.
@@ -19,13 +19,13 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from spec.draw import basemap
-from spec.draw.figure import pyplot, save
-from spec.draw.maps import outlines
-from spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, FLOWN_COLOUR, ROUTE_COLOURS,
+from wxavoid.spec.draw import basemap
+from wxavoid.spec.draw.figure import pyplot, save
+from wxavoid.spec.draw.maps import outlines
+from wxavoid.spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, FLOWN_COLOUR, ROUTE_COLOURS,
                              TRUTH_COLOUR, set_colour)
-from spec.sim.loop import PlanRecord, SimResult
-from spec.export.run_view import corridor_local, in_weather, passing
+from wxavoid.spec.sim.loop import PlanRecord, SimResult
+from wxavoid.spec.export.run_view import corridor_local, in_weather, passing
 
 Out = Callable[[np.ndarray], np.ndarray]
 
@@ -139,7 +139,7 @@ def _overview(ra: RunAxes, res: SimResult, start: datetime | None) -> None:
 
 
 def _replan(ra: RunAxes, res: SimResult, plan: PlanRecord, start: datetime | None) -> None:
-    from spec.sim.weather import snapshot
+    from wxavoid.spec.sim.weather import snapshot
 
     ra.corridor()
     for j, ring in enumerate(snapshot(res.scenario.cells, plan.t_s)):
@@ -215,7 +215,7 @@ def run_animation(out: str | Path, res: SimResult, start: datetime | None = None
     """Write a GIF of the run: the true weather, the plan in force and the track, every `frame_s` s."""
     from matplotlib.animation import PillowWriter
 
-    from spec.sim.weather import snapshot
+    from wxavoid.spec.sim.weather import snapshot
 
     plt = pyplot()
     fig = plt.figure(figsize=(8.0, 6.0))

@@ -40,8 +40,8 @@ from typing import Any
 
 import numpy as np
 
-from spec.export.view import PlanView
-from spec.ingest.geojson import DEG_DECIMALS, round_deg
+from wxavoid.spec.export.view import PlanView
+from wxavoid.spec.ingest.geojson import DEG_DECIMALS, round_deg
 
 KML_NS = "http://www.opengis.net/kml/2.2"
 GPX_NS = "http://www.topografix.com/GPX/1/1"
@@ -213,14 +213,14 @@ def _geod() -> Any:
 
 
 def lon7(lon: float) -> float:
-    """A longitude rounded to 1e-7 deg (spec.ingest.geojson.round_deg), in [-180, 180) (GPX's range:
+    """A longitude rounded to 1e-7 deg (wxavoid.spec.ingest.geojson.round_deg), in [-180, 180) (GPX's range:
     180 is -180)."""
     r = round_deg(lon)
     return r - 360.0 if r >= 180.0 else r
 
 
 def lat7(lat: float) -> float:
-    """A latitude rounded to 1e-7 deg (spec.ingest.geojson.round_deg)."""
+    """A latitude rounded to 1e-7 deg (wxavoid.spec.ingest.geojson.round_deg)."""
     return round_deg(lat)
 
 

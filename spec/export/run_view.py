@@ -1,10 +1,10 @@
-"""A closed-loop run (spec.sim.loop.SimResult) as every picture and export shows it, true in time.
+"""A closed-loop run (wxavoid.spec.sim.loop.SimResult) as every picture and export shows it, true in time.
 
 - `in_weather`: the pieces of the flown track inside weather exactly as the simulator counts its
-  time in weather (spec.sim.metrics: per step, the union over the cells);
+  time in weather (wxavoid.spec.sim.metrics: per step, the union over the cells);
 - `passing`: every cell where it was when the aircraft passed it (its closest approach);
 - `reach_times`: when each flown waypoint was reached;
-- `run_view`: the run as a PlanView (spec.export.view) of what was flown: the flown waypoints as
+- `run_view`: the run as a PlanView (wxavoid.spec.export.view) of what was flown: the flown waypoints as
   turn points with their times, each leg between them judged by the simulator's own count, and
   the weather as the aircraft met it, so a map or an export of a run and of a plan are one code."""
 
@@ -16,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.export.view import Move, PlanView, TurnPoint, WeatherSet
-from spec.sim.loop import SimResult
-from spec.sim.metrics import Metrics, merged
+from wxavoid.spec.export.view import Move, PlanView, TurnPoint, WeatherSet
+from wxavoid.spec.sim.loop import SimResult
+from wxavoid.spec.sim.metrics import Metrics, merged
 
 Piece = tuple[np.ndarray, np.ndarray, float, float]      # a, b (local m), t0_s, seconds inside
 

@@ -1,8 +1,8 @@
-"""One plan as every picture and every export shows it, computed once (spec.draw, spec.export).
+"""One plan as every picture and every export shows it, computed once (wxavoid.spec.draw, wxavoid.spec.export).
 
 From the result of `wxavoid.plan` and the scenario it was planned for: each move of the route
 with its times after the start and the planner's own weather judgement of it
-(spec.core.astar.weather_between against the set in force), the turn points with their times
+(wxavoid.spec.core.astar.weather_between against the set in force), the turn points with their times
 and heading changes, the weather sets with their valid times, the corridor, and the words of
 a title (what was planned, where, when, from which weather)."""
 
@@ -15,12 +15,12 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from spec.core.astar import weather_between
-from spec.core.constants import RAD2DEG
-from spec.core.params import SPECS, PlannerSpec
-from spec.core.problem import Problem, problem_of
-from spec.core.result import turn_points
-from spec.core.timing import set_of_column
+from wxavoid.spec.core.astar import weather_between
+from wxavoid.spec.core.constants import RAD2DEG
+from wxavoid.spec.core.params import SPECS, PlannerSpec
+from wxavoid.spec.core.problem import Problem, problem_of
+from wxavoid.spec.core.result import turn_points
+from wxavoid.spec.core.timing import set_of_column
 
 Point = tuple[float, float]
 
@@ -169,7 +169,7 @@ def on_grid(nodes: Sequence[Sequence[Any]] | None, path: Sequence[Any]) -> bool:
 def route_moves(p: Problem, path: Sequence[Sequence[float]], nodes: Sequence[Sequence[int]] | None = None) -> list[Move]:
     """The route's moves with their times (length / speed, from the active node) and the planner's
     weather test of each against the set in force at its end column: on the grid, at the nodes'
-    own leg-frame coordinates (exactly the planner's test, spec.core.astar.weather_on_move);
+    own leg-frame coordinates (exactly the planner's test, wxavoid.spec.core.astar.weather_on_move);
     off the grid (RRT-A*, NLP), at the path's points projected to the leg frame."""
     out, t = [], 0.0
     n_sets = max(1, len(p.forecasts))
@@ -191,7 +191,7 @@ def route_moves(p: Problem, path: Sequence[Sequence[float]], nodes: Sequence[Seq
 
 def turn_points_of(moves: Sequence[Move], p: Problem, nodes: Sequence[Sequence[int]] | None) -> list[TurnPoint]:
     """The route's ends and every point where its heading changes, with the change (+ right). On the
-    grid (A*'s `path_nodes`) the points are the planner's own waypoints (spec.core.result.turn_points)
+    grid (A*'s `path_nodes`) the points are the planner's own waypoints (wxavoid.spec.core.result.turn_points)
     and the changes are exact multiples of 45°; an off-grid path (RRT-A*, NLP) turns where its
     direction in the leg frame changes."""
     if not moves:

@@ -3,7 +3,7 @@ grid extent plus a margin.
 
 The leg's grid (README "Rules shared by both engines") spans x in
 +-(n-1)/2*d laterally and y in [0, L] along the leg, in the planner's own
-frame (spec.core.frame: AEQD at the leg's midpoint, then the leg frame). Its
+frame (wxavoid.spec.core.frame: AEQD at the leg's midpoint, then the leg frame). Its
 boundary, widened by the margin on every side, is sampled and mapped back to
 lon/lat; the box is the lon/lat bounds of those samples."""
 
@@ -14,11 +14,11 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.ingest.errors import BadArgumentError
-from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.core.problem import leg_grid
-from spec.core.scenario import spacing_request
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.ingest.errors import BadArgumentError
+from wxavoid.spec.core.params import DEFAULT_SPEC, PlannerSpec
+from wxavoid.spec.core.problem import leg_grid
+from wxavoid.spec.core.scenario import spacing_request
 
 Bbox = tuple[float, float, float, float]
 MARGIN_M = 20000.0

@@ -1,8 +1,8 @@
 """Forecast of lon/lat cells from two scans (Alg. 7, spec/core/forecast.py).
 
 The cells of both scans are projected with the project's own spherical AEQD
-(spec.core.frame.Aeqd) centred on the middle of their lon/lat bounds, forecast in
-metres by a forecaster with spec.core.forecast.forecast's signature (the Python
+(wxavoid.spec.core.frame.Aeqd) centred on the middle of their lon/lat bounds, forecast in
+metres by a forecaster with wxavoid.spec.core.forecast.forecast's signature (the Python
 reference by default; the CLI passes the C one), and mapped back. The scan
 interval is the difference of the scans' `time` properties."""
 
@@ -14,10 +14,10 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.frame import Aeqd
-from spec.ingest.errors import GeoJSONError
-from spec.ingest.geojson import CellFeature, collection, iso_utc, parse_time, polygon_feature
-from spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.frame import Aeqd
+from wxavoid.spec.ingest.errors import GeoJSONError
+from wxavoid.spec.ingest.geojson import CellFeature, collection, iso_utc, parse_time, polygon_feature
+from wxavoid.spec.core.params import DEFAULT_SPEC
 
 Forecaster = Callable[..., list[list[np.ndarray]]]
 
@@ -52,8 +52,8 @@ def to_lonlat(aeqd: Aeqd, ring: np.ndarray) -> tuple[list[float], list[float]]:
 def forecast_collection(scan1: Sequence[CellFeature], scan2: Sequence[CellFeature], lead_s: float, dt_s: float,
                         n: int = 3, forecaster: Forecaster | None = None) -> dict[str, Any]:
     """FeatureCollection of forecast sets 1..n for t2 + lead_s + set*dt_s."""
-    from spec.core.forecast import forecast as py_forecast
-    from spec.core.forecast import velocities
+    from wxavoid.spec.core.forecast import forecast as py_forecast
+    from wxavoid.spec.core.forecast import velocities
 
     if not scan2:
         raise GeoJSONError("scan2.features", "holds no cell: nothing to forecast")

@@ -14,8 +14,8 @@ import re
 import zlib
 from pathlib import Path
 
-from spec.ingest.errors import CorruptFileError, UnknownFormatError
-from spec.ingest.grid import ReflectivityGrid
+from wxavoid.spec.ingest.errors import CorruptFileError, UnknownFormatError
+from wxavoid.spec.ingest.grid import ReflectivityGrid
 
 FORMATS: tuple[str, ...] = ("odim", "nexrad2", "nexrad3")
 HDF5_MAGIC = b"\x89HDF\r\n\x1a\n"
@@ -68,9 +68,9 @@ def read_grid(path: str | Path, format: str | None = None, site: str | None = No
     if fmt not in FORMATS:
         raise UnknownFormatError("format", f"{fmt!r} not one of {FORMATS}")
     if fmt == "odim":
-        from spec.ingest.odim import read_odim
+        from wxavoid.spec.ingest.odim import read_odim
 
         return read_odim(path)
-    from spec.ingest.nexrad import read_nexrad
+    from wxavoid.spec.ingest.nexrad import read_nexrad
 
     return read_nexrad(path, 2 if fmt == "nexrad2" else 3, site)

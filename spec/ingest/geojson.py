@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.errors import WxaError
-from spec.core.json_text import loads
-from spec.ingest.errors import GeoJSONError
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.json_text import loads
+from wxavoid.spec.ingest.errors import GeoJSONError
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
 NOT_CELL_KINDS = ("coverage_gap",)     # features that describe the data, not weather

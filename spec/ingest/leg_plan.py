@@ -2,7 +2,7 @@
 
     scans (radar files or cell GeoJSON) + leg + start time
       -> grid spacing (given, or chosen for the cells at hand)
-      -> set windows (spec.core.timing: when each weather set is flown)
+      -> set windows (wxavoid.spec.core.timing: when each weather set is flown)
       -> Alg. 7 from the newest two scans, each set the cells' hull over its window,
          counted from the newest scan's data time (its age included)
       -> the plan scenario, and a report of what was used and what was not.
@@ -27,17 +27,17 @@ from typing import Any
 import numpy as np
 import shapely
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import KT_TO_MPS, PlannerSpec
-from spec.core.problem import leg_grid
-from spec.core.scenario import SPACING_KEY, spacing_request
-from spec.core.timing import HORIZON_S, Margin, clearance_m, move_window, set_of_column, set_windows
-from spec.ingest.cells_from_grid import RadarCell, select_cells
-from spec.ingest.errors import BadArgumentError
-from spec.ingest.geojson import CellFeature, iso_utc
-from spec.ingest.reduce import reduce_outward
-from spec.ingest.scans import ObservedScan, cell_dbz
-from spec.sim.sets import Columns, Source, weather_sets
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import KT_TO_MPS, PlannerSpec
+from wxavoid.spec.core.problem import leg_grid
+from wxavoid.spec.core.scenario import SPACING_KEY, spacing_request
+from wxavoid.spec.core.timing import HORIZON_S, Margin, clearance_m, move_window, set_of_column, set_windows
+from wxavoid.spec.ingest.cells_from_grid import RadarCell, select_cells
+from wxavoid.spec.ingest.errors import BadArgumentError
+from wxavoid.spec.ingest.geojson import CellFeature, iso_utc
+from wxavoid.spec.ingest.reduce import reduce_outward
+from wxavoid.spec.ingest.scans import ObservedScan, cell_dbz
+from wxavoid.spec.sim.sets import Columns, Source, weather_sets
 
 AUTO_MIN_SPACING_M = 5000.0     # m: about 2.5 OPERA pixels; a 45° turn at 180 kt and 3°/s needs ~1.4 km
 SCAN_INTERVAL_FALLBACK_S = 900.0
@@ -262,7 +262,7 @@ def route_exposure(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any]:
 
 def route_clearance(wp: WeatherPlan, result: dict[str, Any]) -> dict[str, Any] | None:
     """The first move of the route that passes nearer the cells of the set in force than
-    spec.core.timing.clearance_m at the move's latest ETA: its time after the start, its column, the
+    wxavoid.spec.core.timing.clearance_m at the move's latest ETA: its time after the start, its column, the
     distance and the clearance wanted; None when the whole route keeps its clearance."""
     polys = _set_polygons(wp)
     for k, column, seg, t in _moves(wp, result):
@@ -359,7 +359,7 @@ def given_sets_warnings(cells: Sequence[CellFeature], result: dict[str, Any], st
     """`plan --weather`: each given set's `time` against the ETAs of the columns it judges (start: --start,
     else the forecast's `data_time`, else the earliest time given). A set that does not cover its
     columns' ETAs is flagged, not silently used."""
-    from spec.ingest.geojson import parse_time
+    from wxavoid.spec.ingest.geojson import parse_time
 
     times: dict[int, list[datetime]] = {}
     for c in cells:

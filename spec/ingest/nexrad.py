@@ -19,9 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.ingest.errors import BadArgumentError, CorruptFileError, IngestError
-from spec.ingest.grid import LonLat, ReflectivityGrid
-from spec.ingest.sites import clean_icao, site_position, site_table
+from wxavoid.spec.ingest.errors import BadArgumentError, CorruptFileError, IngestError
+from wxavoid.spec.ingest.grid import LonLat, ReflectivityGrid
+from wxavoid.spec.ingest.sites import clean_icao, site_position, site_table
 
 EARTH_RADIUS_M = 6371008.8
 K_EFFECTIVE = 4.0 / 3.0

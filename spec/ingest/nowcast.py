@@ -4,8 +4,8 @@ A forecast is a boolean mask on the observation grid: cell polygons are
 rasterised by pixel centre (a centre on the boundary counts as covered).
 Hit rate = covered observed pixels / observed pixels (pixels >= threshold);
 false-alarm area = covered pixels that are not observed, km^2. The two-scan
-forecast is the project's Alg. 7 (spec.core.forecast.forecast) in the project's
-AEQD frame, as spec.ingest.forecast_cells does for GeoJSON."""
+forecast is the project's Alg. 7 (wxavoid.spec.core.forecast.forecast) in the project's
+AEQD frame, as wxavoid.spec.ingest.forecast_cells does for GeoJSON."""
 
 from __future__ import annotations
 
@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 import shapely
 
-from spec.ingest.cells_from_grid import RadarCell
-from spec.ingest.forecast_cells import frame_for, to_lonlat, to_metres
+from wxavoid.spec.ingest.cells_from_grid import RadarCell
+from wxavoid.spec.ingest.forecast_cells import frame_for, to_lonlat, to_metres
 
 
 @dataclass(frozen=True)
@@ -52,7 +52,7 @@ def polygons(cells: Sequence[RadarCell]) -> list[shapely.Polygon]:
 def alg7_forecast(scan1: Sequence[RadarCell], scan2: Sequence[RadarCell], t_s: float, dt_s: float,
                   n: int = 3) -> list[list[shapely.Polygon]]:
     """Alg. 7 forecast sets 1..n (t2 + k*dt_s) of lon/lat cells, as polygons."""
-    from spec.core.forecast import forecast
+    from wxavoid.spec.core.forecast import forecast
 
     aeqd = frame_for(scan1, scan2)
     sets = forecast(to_metres(aeqd, scan1), to_metres(aeqd, scan2), t_s, dt_s, n=n, gate_mps=40.0)

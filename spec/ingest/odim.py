@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from spec.ingest.errors import CorruptFileError
-from spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges, rain_rate_to_dbz
+from wxavoid.spec.ingest.errors import CorruptFileError
+from wxavoid.spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges, rain_rate_to_dbz
 
 DBZ_QUANTITIES = ("DBZH", "DBZ", "TH", "DBZV")
 RATE_QUANTITIES = ("RATE",)

@@ -22,9 +22,9 @@ from typing import Any
 import numpy as np
 import shapely
 
-from spec.ingest.cells_from_grid import Bbox, CellOptions, RadarCell, cells_from_grid
-from spec.ingest.errors import BadArgumentError, NoCellsError, OutsideBboxError
-from spec.ingest.geojson import CellFeature, load, parse_time
+from wxavoid.spec.ingest.cells_from_grid import Bbox, CellOptions, RadarCell, cells_from_grid
+from wxavoid.spec.ingest.errors import BadArgumentError, NoCellsError, OutsideBboxError
+from wxavoid.spec.ingest.geojson import CellFeature, load, parse_time
 
 GEOJSON_SUFFIXES = (".geojson", ".json")
 
@@ -52,7 +52,7 @@ def _from_radar(cell: RadarCell, time: str, threshold_dbz: float, source: str) -
 
 
 def _geojson_scan(path: str) -> ObservedScan:
-    from spec.ingest.forecast_cells import scan_time
+    from wxavoid.spec.ingest.forecast_cells import scan_time
 
     cells = load(path)
     weather = [c for c in cells if c.props.get("kind", "cell") == "cell"]
@@ -60,9 +60,9 @@ def _geojson_scan(path: str) -> ObservedScan:
 
 
 def read_scan(path: str, opt: CellOptions, site: str | None = None) -> ObservedScan:
-    """One scan from a radar file (any format spec.ingest reads) or a cell GeoJSON (one `time`)."""
-    from spec.ingest.formats import read_grid
-    from spec.ingest.geojson import iso_utc
+    """One scan from a radar file (any format wxavoid.spec.ingest reads) or a cell GeoJSON (one `time`)."""
+    from wxavoid.spec.ingest.formats import read_grid
+    from wxavoid.spec.ingest.geojson import iso_utc
 
     if Path(path).suffix.lower() in GEOJSON_SUFFIXES:
         return _geojson_scan(path)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 from functools import cache
 
-from spec.ingest.errors import BadArgumentError
+from wxavoid.spec.ingest.errors import BadArgumentError
 
 FEET_M = 0.3048
 ICAO = re.compile(r"^[A-Z]{4}$")

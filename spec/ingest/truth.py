@@ -3,7 +3,7 @@
 A route (lon/lat turn points or nodes) is flown at constant speed from its
 start time along straight lines of the planner's frame; the flown track is
 judged every 20 s against the observed scans nearest in time
-(spec.ingest.scans.time_in_observed). The straight leg, persistence (the
+(wxavoid.spec.ingest.scans.time_in_observed). The straight leg, persistence (the
 newest scan alone, kept where it was), the one-shot plan from the newest two
 scans, and the closed loop (`wxavoid replay`) are measured the same way."""
 
@@ -15,8 +15,8 @@ from datetime import datetime
 
 import numpy as np
 
-from spec.core.frame import Aeqd
-from spec.ingest.scans import Exposure, ObservedScan, time_in_observed
+from wxavoid.spec.core.frame import Aeqd
+from wxavoid.spec.ingest.scans import Exposure, ObservedScan, time_in_observed
 
 
 def flown_track(points: Sequence[Sequence[float]], aeqd: Aeqd, speed_mps: float,

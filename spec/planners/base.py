@@ -1,20 +1,20 @@
 """The one interface every planner implements, and what planners share.
 
-A planner maps a validated Problem (spec.core.problem) to the result dict of
-spec.core.result.format_result: `plan(problem) -> result`. Costs are always
-those of docs/design.md (Cost), computed by spec.core.astar's functions (through
-spec.planners.pathcost for paths found by other means)."""
+A planner maps a validated Problem (wxavoid.spec.core.problem) to the result dict of
+wxavoid.spec.core.result.format_result: `plan(problem) -> result`. Costs are always
+those of docs/design.md (Cost), computed by wxavoid.spec.core.astar's functions (through
+wxavoid.spec.planners.pathcost for paths found by other means)."""
 
 from __future__ import annotations
 
 from dataclasses import replace
 from typing import Any, Protocol
 
-from spec.core.problem import Problem
+from wxavoid.spec.core.problem import Problem
 
 
 class Planner(Protocol):
-    """`plan(problem) -> result dict` (spec.core.result.format_result's shape)."""
+    """`plan(problem) -> result dict` (wxavoid.spec.core.result.format_result's shape)."""
 
     def __call__(self, problem: Problem) -> dict[str, Any]: ...
 

@@ -45,14 +45,14 @@ from typing import Any, Callable
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from spec.core.astar import astar
-from spec.planners.dql_env import ACTIONS, GridEnv, LocalGridEnv, local_size
-from spec.core.errors import WxaError
-from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.planners.base import static_weather
-from spec.planners.pathcost import grid_result
-from spec.core.problem import Problem
-from spec.core.problem import problem_of as core_problem_of
+from wxavoid.spec.core.astar import astar
+from wxavoid.spec.planners.dql_env import ACTIONS, GridEnv, LocalGridEnv, local_size
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.params import DEFAULT_SPEC, PlannerSpec
+from wxavoid.spec.planners.base import static_weather
+from wxavoid.spec.planners.pathcost import grid_result
+from wxavoid.spec.core.problem import Problem
+from wxavoid.spec.core.problem import problem_of as core_problem_of
 
 EPS_END = 0.05
 DEFAULT_POLICY = Path(__file__).with_name("data") / "dql_policy_n7.npz"          # §4.12: the thesis's 7x7 state

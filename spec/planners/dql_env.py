@@ -28,9 +28,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.astar import in_radar_shadow, successors, weather_on_move, weather_set
-from spec.core.cells import point_in_cell
-from spec.core.problem import Problem
+from wxavoid.spec.core.astar import in_radar_shadow, successors, weather_on_move, weather_set
+from wxavoid.spec.core.cells import point_in_cell
+from wxavoid.spec.core.problem import Problem
 
 ACTIONS = (0, -1, 1)          # row change of action 0 (0 deg), 1 (+45 deg), 2 (-45 deg)
 FREE, WEATHER, TARGET, AGENT = 0, 1, 2, 3
@@ -144,7 +144,7 @@ class LocalGridEnv(GridEnv):
         return super().step(action)
 
     def observation(self) -> np.ndarray:
-        from spec.core.problem import in_target_cone
+        from wxavoid.spec.core.problem import in_target_cone
 
         p, n, h = self.p, self.p.n, self.half
         win = np.zeros((self.n_cols, 2 * h + 1))

@@ -61,9 +61,9 @@ from typing import Any, Callable, Sequence
 import numpy as np
 from scipy.optimize import NonlinearConstraint, minimize
 
-from spec.core.cells import Cell
-from spec.planners.pathcost import grid_result, polyline_hits, polyline_result
-from spec.core.problem import Problem, in_target_cone
+from wxavoid.spec.core.cells import Cell
+from wxavoid.spec.planners.pathcost import grid_result, polyline_hits, polyline_result
+from wxavoid.spec.core.problem import Problem, in_target_cone
 
 SQRT2 = math.sqrt(2.0)
 DPL_SMOOTH = 1.0e-3      # units of d

@@ -4,7 +4,7 @@ Grid paths (every move 0 deg or +-45 deg between grid nodes) are costed with
 A*'s own `move_cost`, so that a path found by another planner costs exactly
 what A* would charge for it. Off-grid polylines (NLP without the
 standardization constraints) use the same formula generalised to any move:
-spec.core.astar.edge_cost with spec.core.astar.twist, with move k
+wxavoid.spec.core.astar.edge_cost with wxavoid.spec.core.astar.twist, with move k
 (1-based, counted from the active node) judged against forecast min(k, F)."""
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ from __future__ import annotations
 import math
 from typing import Any, Sequence
 
-from spec.core.astar import START, edge_cost, in_radar_shadow, move_cost, twist, weather_between, weather_on_move
-from spec.core.problem import Problem
-from spec.core.result import column_time, format_result, turn_points
+from wxavoid.spec.core.astar import START, edge_cost, in_radar_shadow, move_cost, twist, weather_between, weather_on_move
+from wxavoid.spec.core.problem import Problem
+from wxavoid.spec.core.result import column_time, format_result, turn_points
 
 
 def grid_path_cost(p: Problem, nodes: Sequence[tuple[int, int]]) -> tuple[float, bool]:

@@ -1,7 +1,7 @@
 """The planner registry: one interface, four algorithms (thesis Table 3).
 
 Each entry maps a validated Problem to the result dict of
-spec.core.result.format_result. What each algorithm supports follows Table 3:
+wxavoid.spec.core.result.format_result. What each algorithm supports follows Table 3:
 - forecasts ("address moving weather"): A*, RRT-A* and NLP use forecast
   min(k, F) for the node k steps ahead; DQL was not trained for moving weather
   and sees only the first weather set (its result is still judged, cost and
@@ -15,9 +15,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from spec.core.params import DEFAULT_SPEC, PlannerSpec
-from spec.core.problem import Problem, problem_of
-from spec.planners.base import Planner
+from wxavoid.spec.core.params import DEFAULT_SPEC, PlannerSpec
+from wxavoid.spec.core.problem import Problem, problem_of
+from wxavoid.spec.planners.base import Planner
 
 
 @dataclass(frozen=True)
@@ -34,19 +34,19 @@ class PlannerInfo:
 
 
 def _astar(p: Problem) -> dict[str, Any]:
-    from spec.core.result import plan_problem
+    from wxavoid.spec.core.result import plan_problem
 
     return plan_problem(p)
 
 
 def _rrt_astar(p: Problem) -> dict[str, Any]:
-    from spec.planners.rrt_astar import plan_problem
+    from wxavoid.spec.planners.rrt_astar import plan_problem
 
     return plan_problem(p)
 
 
 def _nlp(p: Problem, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
-    from spec.planners.nlp import plan_problem
+    from wxavoid.spec.planners.nlp import plan_problem
 
     res = plan_problem(p, progress=progress)
     res["planned"] = res["path"][1:2]               # one waypoint per call (Table 3)
@@ -54,7 +54,7 @@ def _nlp(p: Problem, progress: Callable[[int, int], None] | None = None) -> dict
 
 
 def _dql(p: Problem, policy: str | None = None) -> dict[str, Any]:
-    from spec.planners.dql import load_policy, plan_problem
+    from wxavoid.spec.planners.dql import load_policy, plan_problem
 
     return plan_problem(p, policy=None if policy is None else load_policy(policy))
 
@@ -76,7 +76,7 @@ def planner(name: str) -> PlannerInfo:
 
 def plan(doc: Any, algorithm: str = "astar", spec: PlannerSpec = DEFAULT_SPEC,
          policy: str | None = None, progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
-    """Plan one scenario dict; bad input raises WxaError, as spec.core.result.plan.
+    """Plan one scenario dict; bad input raises WxaError, as wxavoid.spec.core.result.plan.
     `policy`: a DQL policy file (.npz) instead of the shipped one (algorithm dql only).
     `progress(done, max)`: called after each planning step of the planner that takes seconds (NLP);
     the others finish in milliseconds and do not call it."""
@@ -94,7 +94,7 @@ def _checked(algorithm: str, policy: str | None) -> PlannerInfo:
 
 def plan_prepared(problem: Problem, algorithm: str = "astar", policy: str | None = None,
                   progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
-    """plan() for a problem already prepared (spec.core.problem.prepare)."""
+    """plan() for a problem already prepared (wxavoid.spec.core.problem.prepare)."""
     info = _checked(algorithm, policy)
     if policy is not None:
         return _dql(problem, policy)

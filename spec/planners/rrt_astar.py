@@ -41,7 +41,7 @@ Errata fixed:
 
 The search state is the node alone (one parent per node), so with zeta_t > 0
 the result can cost more than A*'s (node, heading) optimum; the reported cost
-is that of the returned path, evaluated as A* would (spec.planners.pathcost)."""
+is that of the returned path, evaluated as A* would (wxavoid.spec.planners.pathcost)."""
 
 from __future__ import annotations
 
@@ -50,9 +50,9 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from spec.core.astar import edge_cost, twist, weather_between
-from spec.planners.pathcost import grid_path_cost, grid_result
-from spec.core.problem import Problem, in_target_cone
+from wxavoid.spec.core.astar import edge_cost, twist, weather_between
+from wxavoid.spec.planners.pathcost import grid_path_cost, grid_result
+from wxavoid.spec.core.problem import Problem, in_target_cone
 
 SEED = None                      # no random numbers: the sampling is deterministic (see the docstring)
 DUP_TOL = 1.0e-6                 # duplicate-node tolerance, units of d

@@ -1,6 +1,6 @@
 """Metrics of one planned path, as the thesis's §4.2-§4.3 compare them.
 
-A result (spec.core.result.format_result) holds `path_nodes` in grid
+A result (wxavoid.spec.core.result.format_result) holds `path_nodes` in grid
 coordinates [col, row] (fractional for off-grid NLP paths); with the grid
 spacing d and mid = (n - 1) / 2 the leg-frame point is x = (row - mid) d
 (lateral), y = col d (along track)."""

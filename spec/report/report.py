@@ -12,12 +12,12 @@ import time
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from spec.report.suite import CaseResult, Context, case_4_1, case_4_2, case_4_3, case_4_10
+from wxavoid.spec.report.suite import CaseResult, Context, case_4_1, case_4_2, case_4_3, case_4_10
 
 
 def cases() -> dict[str, Callable[[Context], CaseResult]]:
-    from spec.report.sim_cases import case_4_4, case_4_5, case_4_6, case_4_11
-    from spec.report.timing import case_4_8_9, case_4_12, case_dql_generalisation
+    from wxavoid.spec.report.sim_cases import case_4_4, case_4_5, case_4_6, case_4_11
+    from wxavoid.spec.report.timing import case_4_8_9, case_4_12, case_dql_generalisation
 
     return {"4.1": case_4_1, "4.2": case_4_2, "4.3": case_4_3, "4.4": case_4_4, "4.5": case_4_5, "4.6": case_4_6,
             "4.8": case_4_8_9, "4.10": case_4_10, "4.11": case_4_11, "4.12": case_4_12,

@@ -1,4 +1,4 @@
-"""§4.4-§4.7 and §4.11: the closed-loop cases (spec.sim), flown with the
+"""§4.4-§4.7 and §4.11: the closed-loop cases (wxavoid.spec.sim), flown with the
 simulator passed in (`Context.simulate(scn, algorithm=...)`)."""
 
 from __future__ import annotations
@@ -6,12 +6,12 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
-from spec.draw.panels import plot_curves
-from spec.draw.runs import run_figure
-from spec.report.suite import CaseResult, Context, load
-from spec.sim.scenario import parse_sim_scenario
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import DEFAULT_SPEC, KT_TO_MPS
+from wxavoid.spec.draw.panels import plot_curves
+from wxavoid.spec.draw.runs import run_figure
+from wxavoid.spec.report.suite import CaseResult, Context, load
+from wxavoid.spec.sim.scenario import parse_sim_scenario
 
 
 def _fly(ctx: Context, doc: dict[str, Any], **cfg: Any) -> Any:

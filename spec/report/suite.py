@@ -20,24 +20,24 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import problem_of
-from spec.planners.pathcost import grid_path_cost
-from spec.report.measure import path_metrics
-from spec.draw.panels import Panel, plot_panels
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.problem import problem_of
+from wxavoid.spec.planners.pathcost import grid_path_cost
+from wxavoid.spec.report.measure import path_metrics
+from wxavoid.spec.draw.panels import Panel, plot_panels
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
 PlanFn = Callable[[dict[str, Any]], dict[str, Any]]
-SimFn = Callable[..., Any]          # (SimScenario, algorithm="astar") -> spec.sim.loop.SimResult
+SimFn = Callable[..., Any]          # (SimScenario, algorithm="astar") -> wxavoid.spec.sim.loop.SimResult
 
 
 def python_planners(nlp_solver: str = "trust-constr") -> dict[str, PlanFn]:
-    """Every registered planner on the Python reference (spec.planners.registry);
+    """Every registered planner on the Python reference (wxavoid.spec.planners.registry);
     NLP with the given solver ("slsqp" is the fast profile's)."""
-    from spec.planners.nlp import NlpOptions
-    from spec.planners.nlp import plan_problem as nlp_plan
-    from spec.planners.registry import ALGORITHMS, plan
+    from wxavoid.spec.planners.nlp import NlpOptions
+    from wxavoid.spec.planners.nlp import plan_problem as nlp_plan
+    from wxavoid.spec.planners.registry import ALGORITHMS, plan
 
     out: dict[str, PlanFn] = {name: (lambda doc, name=name: plan(doc, name)) for name in ALGORITHMS}
     def nlp(doc: dict[str, Any]) -> dict[str, Any]:
@@ -185,8 +185,8 @@ def case_4_2(ctx: Context) -> CaseResult:
 # ---------------------------------------------------------------- §4.3
 
 def case_4_3(ctx: Context) -> CaseResult:
-    from spec.planners.nlp import NlpOptions
-    from spec.planners.nlp import plan_problem as nlp_plan
+    from wxavoid.spec.planners.nlp import NlpOptions
+    from wxavoid.spec.planners.nlp import plan_problem as nlp_plan
 
     spec = load("4_03_nlp_standardization")
     r = CaseResult("4_03_nlp_standardization", "4.3", spec["title"], "wxavoid figures --case 4.3",

@@ -2,7 +2,7 @@
 
 On seeded random problems (local frame, d = d_corr): optimality (cost gap to
 A*'s optimum, and A*'s and every planner's gap to a brute force over all
-forward grid paths costed by spec.planners.pathcost on 7x7 grids),
+forward grid paths costed by wxavoid.spec.planners.pathcost on 7x7 grids),
 completeness (runs whose path does not end at the target), time complexity
 (exponent of a power law fitted to the time against the grid side n),
 standardization (share of moves that are 0°/±45° grid moves), radar range
@@ -19,11 +19,11 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from spec.core.astar import in_radar_shadow
-from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import problem_of
-from spec.planners.pathcost import grid_path_cost
-from spec.report.report import markdown_table
+from wxavoid.spec.core.astar import in_radar_shadow
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.problem import problem_of
+from wxavoid.spec.planners.pathcost import grid_path_cost
+from wxavoid.spec.report.report import markdown_table
 
 D = 18520.0
 THESIS = {  # Table 3 as printed
@@ -160,7 +160,7 @@ def rows(m: dict[str, dict[str, Any]], runs: int) -> list[dict[str, Any]]:
 def table3_lines(ctx: Any) -> list[str]:
     runs = 100 if ctx.full else 20
     sides = (7, 11, 15, 21) if ctx.full else (7, 11, 15)
-    from spec.report.suite import python_planners
+    from wxavoid.spec.report.suite import python_planners
 
     m = measure(ctx.planners, runs, sides, timers=python_planners(ctx.nlp_solver))
     lines = ["## Table 3, regenerated", "",

@@ -12,10 +12,10 @@ from typing import Any
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import problem_of
-from spec.draw.panels import figure, plot_curves, plot_panels, save, Panel
-from spec.report.suite import CaseResult, Context, load
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.problem import problem_of
+from wxavoid.spec.draw.panels import figure, plot_curves, plot_panels, save, Panel
+from wxavoid.spec.report.suite import CaseResult, Context, load
 
 
 def ellipse_case(leg: dict[str, Any], i: int, cases: int) -> dict[str, Any]:
@@ -46,10 +46,10 @@ def linear_fit(xs: list[float], ys: list[float]) -> tuple[float, float, float]:
 
 
 def case_4_8_9(ctx: Context) -> CaseResult:
-    from spec.core.result import plan_problem as astar_plan
-    from spec.planners.nlp import NlpOptions
-    from spec.planners.nlp import plan_problem as nlp_plan
-    from spec.planners.rrt_astar import plan_problem as rrt_plan
+    from wxavoid.spec.core.result import plan_problem as astar_plan
+    from wxavoid.spec.planners.nlp import NlpOptions
+    from wxavoid.spec.planners.nlp import plan_problem as nlp_plan
+    from wxavoid.spec.planners.rrt_astar import plan_problem as rrt_plan
 
     spec = load("4_08_time_complexity")
     r = CaseResult("4_08_time_complexity", "4.8, 4.9", spec["title"], "wxavoid report (full profile)",
@@ -109,7 +109,7 @@ def case_4_8_9(ctx: Context) -> CaseResult:
 
 
 def case_4_12(ctx: Context) -> CaseResult:
-    from spec.planners import dql
+    from wxavoid.spec.planners import dql
 
     spec = load("4_12_dql_training")
     cfgd = dict(spec["config"])
@@ -155,7 +155,7 @@ def case_4_12(ctx: Context) -> CaseResult:
 
 def case_dql_generalisation(ctx: Context) -> CaseResult:
     """One egocentric policy on n = 7, 21 (§4.11's grid) and 65: success where A* avoids weather, cost gap."""
-    from spec.planners import dql
+    from wxavoid.spec.planners import dql
 
     r = CaseResult("dql_generalisation", "4.12+", "DQL generalises: one local-window policy on any grid",
                    "wxavoid report (full profile: 500 held-out scenarios per n)",

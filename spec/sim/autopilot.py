@@ -2,7 +2,7 @@
 
 Lateral: fly-by waypoint switching -- the active segment advances when the
 along-track distance left to its end waypoint falls below the anticipation
-distance R·tan(Δ/2) of the coming turn (spec.sim.turns, at the nominal bank) --
+distance R·tan(Δ/2) of the coming turn (wxavoid.spec.sim.turns, at the nominal bank) --
 then a cross-track vector field (intercept angle up to 45°) gives a track
 command, and the track error a bank command, limited to the bank limit.
 Bank -> aileron is a PD loop on roll angle and rate.
@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spec.sim.turns import anticipation
+from wxavoid.spec.sim.turns import anticipation
 
 
 def wrap_pi(a: float) -> float:

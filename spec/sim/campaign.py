@@ -10,7 +10,7 @@
     aircraft = "c172x"
 
     [storms]                          # instead of `scenario`: a random-storm generator
-    cells = [1, 4]                    # (spec.sim.storms; the varied `seed` picks the storm)
+    cells = [1, 4]                    # (wxavoid.spec.sim.storms; the varied `seed` picks the storm)
 
     [grid]                            # every combination of these
     forecast = [true, false]
@@ -36,10 +36,10 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.errors import WxaError
-from spec.core.json_text import loads
-from spec.planners.registry import ALGORITHMS
-from spec.sim.sensors import SENSORS
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.json_text import loads
+from wxavoid.spec.planners.registry import ALGORITHMS
+from wxavoid.spec.sim.sensors import SENSORS
 
 ENGINES = ("c", "python")
 # what a campaign may vary, with the type check of one value
@@ -84,7 +84,7 @@ class Campaign:
         return digest(src)
 
     def runs(self) -> list[dict[str, Any]]:
-        """Every run's parameters, in campaign order (the input of pywrap.campaign_run.run)."""
+        """Every run's parameters, in campaign order (the input of wxavoid.pywrap.campaign_run.run)."""
         n_zip = len(next(iter(self.zipped.values()))) if self.zipped else 1
         zip_rows = [{k: v[i] for k, v in self.zipped.items()} for i in range(n_zip)]
         grid_rows = [dict(zip(self.grid, combo)) for combo in itertools.product(*self.grid.values())]
@@ -166,7 +166,7 @@ def _fixed(c: dict[str, Any]) -> dict[str, Any]:
         _check_value(f"campaign.{key}", key, fixed[key])
     if not isinstance(fixed["fly"], bool):
         raise ValueError("campaign.fly: must be true or false")
-    from spec.sim.flight import AIRCRAFT
+    from wxavoid.spec.sim.flight import AIRCRAFT
 
     if fixed["aircraft"] not in AIRCRAFT:
         raise ValueError(f"campaign.aircraft: {fixed['aircraft']!r} not one of {sorted(AIRCRAFT)}")
@@ -186,8 +186,8 @@ def _metrics(c: dict[str, Any]) -> tuple[str, ...] | None:
 
 
 def _base(c: dict[str, Any], doc: dict[str, Any], base_dir: Path) -> tuple[dict | None, dict | None]:
-    from spec.sim.scenario import parse_sim_scenario
-    from spec.sim.storms import check_storms
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
+    from wxavoid.spec.sim.storms import check_storms
 
     if ("scenario" in c) == ("storms" in doc):
         raise ValueError("campaign.scenario: give either a base scenario file or a [storms] table (not both)")

@@ -2,17 +2,17 @@
 
 The aircraft (a model the `jsbsim` wheel ships, e.g. c172x) starts trimmed at
 the first waypoint, on the first segment's course, at its cruise airspeed and
-altitude (AIRCRAFT), and is flown by spec.sim.autopilot: fly-by waypoint
+altitude (AIRCRAFT), and is flown by wxavoid.spec.sim.autopilot: fly-by waypoint
 switching with turn anticipation, bank limit 25°, altitude and airspeed hold.
-Guidance works in the leg's local metric frame (spec.core.frame.Aeqd): JSBSim's
+Guidance works in the leg's local metric frame (wxavoid.spec.core.frame.Aeqd): JSBSim's
 geodetic latitude/longitude are projected each control step and its true
 track is rotated by the local convergence of the meridians.
 
 Speed: a light aircraft cruises at ~100 kt, not the scenario's 180 kt. The
 route is flown at the aircraft's cruise speed (turn radius ~0.6 km at 25°
-instead of ~1.9 km: spec.sim.turns gives both); cells are evaluated at scenario
+instead of ~1.9 km: wxavoid.spec.sim.turns gives both); cells are evaluated at scenario
 time, i.e. the flown distance divided by the scenario speed, as if the
-aircraft kept the plan's timetable (spec.sim.flight_metrics).
+aircraft kept the plan's timetable (wxavoid.spec.sim.flight_metrics).
 Rates: the flight model runs at 30 Hz, the autopilot at 15 Hz (60/20 Hz fly
 the §4.11 route alike, twice as slowly); JSBSim then runs some 500 times
 faster than real time here, a 350 km leg at 100 kt (~1.9 h) in ~15 s.
@@ -27,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from spec.sim.autopilot import FlyBy, Gains, Holds
-from spec.core.frame import Aeqd
+from wxavoid.spec.sim.autopilot import FlyBy, Gains, Holds
+from wxavoid.spec.core.frame import Aeqd
 
 FT = 0.3048
 KT = 1852.0 / 3600.0

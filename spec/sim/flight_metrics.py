@@ -1,10 +1,10 @@
-"""How a JSBSim flight (spec.sim.flight) compares with the planned route.
+"""How a JSBSim flight (wxavoid.spec.sim.flight) compares with the planned route.
 
 - cross-track error: distance of each flown sample to the planned polyline;
   its maximum and RMS over time;
 - max bank;
 - weather: the flown track and the planned route are both scored by
-  spec.sim.metrics.Metrics (exact segment/cell clipping), at scenario time
+  wxavoid.spec.sim.metrics.Metrics (exact segment/cell clipping), at scenario time
   t = flown distance / scenario speed (the plan's timetable: moving cells are
   where the plan expected them when the aircraft gets there);
 - corridor: largest violation of the flown track and of the plan, and whether
@@ -19,10 +19,10 @@ from typing import Any
 
 import numpy as np
 
-from spec.sim.flight import KT, Flight, fly_route
-from spec.core.frame import Aeqd, LegFrame
-from spec.sim.metrics import Metrics
-from spec.sim.weather import MovingCell
+from wxavoid.spec.sim.flight import KT, Flight, fly_route
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.sim.metrics import Metrics
+from wxavoid.spec.sim.weather import MovingCell
 
 CORRIDOR_TOL_M = 1.0
 
@@ -89,8 +89,8 @@ def fly_context(ctx: RouteContext, aircraft: str = "c172x") -> tuple[Flight, dic
 
 
 def sim_context(res: Any) -> RouteContext:
-    """The RouteContext of a spec.sim.loop.SimResult: its flown waypoints, weather and corridor."""
-    from spec.core.params import DEFAULT_SPEC, SPECS
+    """The RouteContext of a wxavoid.spec.sim.loop.SimResult: its flown waypoints, weather and corridor."""
+    from wxavoid.spec.core.params import DEFAULT_SPEC, SPECS
 
     scn = res.scenario
     aeqd = scn.aeqd if scn.aeqd is not None else Aeqd.at_midpoint((0.0, 0.0), (0.0, 0.0), DEFAULT_SPEC.earth_radius_m)

@@ -1,6 +1,6 @@
 """The closed loop (thesis Alg. 6 with §3.1.2 forecasts and §3.6 intent).
 
-Frame: everything runs in the leg's local metric frame (spec.sim.scenario);
+Frame: everything runs in the leg's local metric frame (wxavoid.spec.sim.scenario);
 each replan sends the planner (a function given to `simulate`) a `local_m`
 scenario, so the C and the Python engine are driven identically and, as they
 agree bit for bit, fly the same trajectory.
@@ -32,14 +32,14 @@ One run:
    time by (now - data time) + ETA(start node) + k·ΔT, ETA along the frozen
    chain.
    Which observations give the velocities depends on the sensor
-   (spec.sim.tracking, docs/forecast_sensors.md): the two scans (truth); the
+   (wxavoid.spec.sim.tracking, docs/forecast_sensors.md): the two scans (truth); the
    last two distinct ground snapshots, 15 min apart (ground); for radar views
    cut by the coverage, the motion of the boundary really seen (radar); the
    ground's cells and velocities with the radar's current views (radar+ground).
    Each group is one forecaster call, extrapolated from its own data time.
-5. Sets by the one time rule (sim.sweep, default on; spec.sim.sets, the same
+5. Sets by the one time rule (sim.sweep, default on; wxavoid.spec.sim.sets, the same
    function as `plan --scans`): set k < F holds every cell swept over the
-   window in which the move into column k can be flown (spec.core.timing,
+   window in which the move into column k can be flown (wxavoid.spec.core.timing,
    both ends of the window) and clipped to that column's strip; set F does the
    same per group of the remaining columns, so no column is judged against the
    weather of another time. Each cell is grown by sim.margin_m +
@@ -68,19 +68,19 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.frame import LegFrame
-from spec.core.params import SPECS
-from spec.core.problem import leg_grid as grid_of
-from spec.core.scenario import spacing_request
-from spec.core.result import column_time
-from spec.sim.sensors import Scan, make_sensor, radar_of
-from spec.sim.tracking import Tracks, observe
-from spec.sim.metrics import Metrics, heading_changes, max_track_error
-from spec.core.constants import KMH_TO_MPS
-from spec.core.timing import Margin
-from spec.sim.scenario import SimScenario
-from spec.sim.sets import Columns, Source, weather_sets
-from spec.sim.weather import fit_all
+from wxavoid.spec.core.frame import LegFrame
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.problem import leg_grid as grid_of
+from wxavoid.spec.core.scenario import spacing_request
+from wxavoid.spec.core.result import column_time
+from wxavoid.spec.sim.sensors import Scan, make_sensor, radar_of
+from wxavoid.spec.sim.tracking import Tracks, observe
+from wxavoid.spec.sim.metrics import Metrics, heading_changes, max_track_error
+from wxavoid.spec.core.constants import KMH_TO_MPS
+from wxavoid.spec.core.timing import Margin
+from wxavoid.spec.sim.scenario import SimScenario
+from wxavoid.spec.sim.sets import Columns, Source, weather_sets
+from wxavoid.spec.sim.weather import fit_all
 
 Point = tuple[float, float]
 
@@ -179,9 +179,9 @@ def default_step(grid: dict[str, Any], speed_mps: float) -> float:
 
 
 PlanFn = Callable[[dict[str, Any]], dict[str, Any]]
-"""A planner: plan-scenario dict (frame local_m) -> result dict (spec.core.result.format_result)."""
+"""A planner: plan-scenario dict (frame local_m) -> result dict (wxavoid.spec.core.result.format_result)."""
 ForecastFn = Callable[..., list[list[np.ndarray]]]
-"""A forecaster with the signature of spec.core.forecast.forecast (Alg. 7)."""
+"""A forecaster with the signature of wxavoid.spec.core.forecast.forecast (Alg. 7)."""
 
 
 class _Loop:
@@ -235,7 +235,7 @@ class _Loop:
     def weather_sets(self, s1: Scan, s2: Scan, now: float, start: Waypoint, eta_start: float,
                      dt_col: float) -> Callable[[Margin], list[list[np.ndarray]]]:
         """The planner's weather for a margin: forecast off, the cells as observed; on, one forecaster
-        call per Motion of spec.sim.tracking (point 4), the sets made by spec.sim.sets (point 5) or,
+        call per Motion of wxavoid.spec.sim.tracking (point 4), the sets made by wxavoid.spec.sim.sets (point 5) or,
         sweep off, the forecasts for start + kΔT. The scans are observed once (the radar's tracks are
         updated once per replan); only the sets are made again for each margin tried."""
         if not self.cfg.forecast:
@@ -390,8 +390,8 @@ def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
              progress: Callable[[float], None] | None = None, engine: str = "", algorithm: str = "") -> SimResult:
     """Fly one scenario in closed loop with the given planner and forecaster; see the module docstring.
 
-    `engine` and `algorithm` only label the result; pywrap.simulate builds planner and
-    forecaster for an engine (c | python) and an algorithm of spec.planners."""
+    `engine` and `algorithm` only label the result; wxavoid.pywrap.simulate builds planner and
+    forecaster for an engine (c | python) and an algorithm of wxavoid.spec.planners."""
     cfg = scn.config
     loop = _Loop(scn, planner, forecaster)
     leg = loop.leg
@@ -419,13 +419,13 @@ def simulate(scn: SimScenario, planner: PlanFn, forecaster: ForecastFn,
 SUMMARY_FIELDS: dict[str, str] = {
     "status": "\"arrived\" or \"timeout\" (sim.max_time_s, default 3 × the leg's flight time + 1 h)",
     "engine": "the engine that planned: \"c\" or \"python\"",
-    "algorithm": "the planner (spec.planners.registry)",
-    "sensor": "truth | radar | ground | radar+ground (spec.sim.sensors)",
+    "algorithm": "the planner (wxavoid.spec.planners.registry)",
+    "sensor": "truth | radar | ground | radar+ground (wxavoid.spec.sim.sensors)",
     "forecast": "true when the planner was given Alg. 7 forecasts, false: the cells as seen",
     "n_intent": "waypoints frozen and reported ahead, count",
     "step_s": "the simulation step T, s",
     "flight_time_s": "source to target (or to the timeout), s",
-    "time_in_weather_s": "time the track spent inside the true cells, s (spec.sim.metrics)",
+    "time_in_weather_s": "time the track spent inside the true cells, s (wxavoid.spec.sim.metrics)",
     "distance_in_weather_m": "time_in_weather_s × the speed, m",
     "cell_entries": "entries into a true cell, count",
     "entries": "each entry: cell index, t_s (s) and where (the scenario's frame)",
@@ -438,7 +438,7 @@ SUMMARY_FIELDS: dict[str, str] = {
     "max_track_error_m": "largest distance of the track from the flown waypoints' polyline, m",
     "plans": "replans, count (the first plan included)",
     "plans_through_weather": "plans whose route met their weather sets, count",
-    "plans_margin_reduced": "plans made below the full margin (spec.core.timing.Margin.ladder), count",
+    "plans_margin_reduced": "plans made below the full margin (wxavoid.spec.core.timing.Margin.ladder), count",
     "plan_time_s": "wall-clock per plan, s: mean, max, per_call (left out of the JSON unless asked for)",
     "blind_waypoints": "radar sensors: new waypoints outside the radar's coverage when frozen, count; else null",
     "grid": "the grid planned on: n, spacing_m (m), dt_s (s), as the plan result's",

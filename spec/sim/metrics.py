@@ -22,8 +22,8 @@ import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from spec.core.frame import LegFrame
-from spec.sim.weather import MovingCell, segment_interval
+from wxavoid.spec.core.frame import LegFrame
+from wxavoid.spec.sim.weather import MovingCell, segment_interval
 
 if TYPE_CHECKING:
     import numpy as np

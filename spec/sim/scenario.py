@@ -27,17 +27,17 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.constants import GATE_MPS, KMH_TO_MPS
-from spec.core.json_text import loads
-from spec.core.errors import WxaError
-from spec.core.scenario import bad as _bad
-from spec.core.scenario import check_keys, number, point
-from spec.core.frame import Aeqd
-from spec.core.params import KT_TO_MPS, SPECS
-from spec.sim.sensors import SENSORS
-from spec.core.cells import make_cell
-from spec.sim.weather import MovingCell, circle_ring, convex_clean, make_moving_cell
-from spec.sim.weather_xml import read_weather_xml
+from wxavoid.spec.core.constants import GATE_MPS, KMH_TO_MPS
+from wxavoid.spec.core.json_text import loads
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.scenario import bad as _bad
+from wxavoid.spec.core.scenario import check_keys, number, point
+from wxavoid.spec.core.frame import Aeqd
+from wxavoid.spec.core.params import KT_TO_MPS, SPECS
+from wxavoid.spec.sim.sensors import SENSORS
+from wxavoid.spec.core.cells import make_cell
+from wxavoid.spec.sim.weather import MovingCell, circle_ring, convex_clean, make_moving_cell
+from wxavoid.spec.sim.weather_xml import read_weather_xml
 
 _TOP_KEYS = {"source", "target", "speed_kt", "frame", "params", "weather", "weather_xml", "forecasts", "sim",
              "name", "description"}
@@ -59,9 +59,9 @@ class SimConfig:
     ground_period_s: float = 900.0
     ground_phase_s: float = 0.0
     ground_latency_s: float = 0.0    # s from a ground snapshot's data time to its delivery
-    sweep: bool = True               # set k holds the cells over the moves it judges (spec.sim.sets); off: at k·ΔT
+    sweep: bool = True               # set k holds the cells over the moves it judges (wxavoid.spec.sim.sets); off: at k·ΔT
     margin_m: float = 0.0            # m: forecast cells grown by margin_m + margin_growth_mps x lead (sweep on)
-    margin_growth_mps: float = 0.0   # m/s: growth of the margin per second of lead (real weather: spec.core.timing)
+    margin_growth_mps: float = 0.0   # m/s: growth of the margin per second of lead (real weather: wxavoid.spec.core.timing)
     gate_kmh: float = GATE_MPS / KMH_TO_MPS  # forecast matching gate, km/h (144)
     max_time_s: float | None = None  # default: 3 x direct-leg time + 1 h
     spec: str = "default"

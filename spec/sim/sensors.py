@@ -19,10 +19,10 @@ those cells describe (the forecast measures velocities over data times).
           (`arc_step_deg` per edge), i.e. the radar sees slightly less than
           the true disc sector, never more. Cells cut by the coverage's edge
           are flagged `partial`: their centroids move with the coverage, not
-          with the weather (spec.sim.tracking estimates their velocity from
+          with the weather (wxavoid.spec.sim.tracking estimates their velocity from
           the part of the boundary really seen).
 - radar+ground: both on board: the radar's scan, with the ground service's
-          scan beside it (`Scan.ground`); spec.sim.tracking fuses them.
+          scan beside it (`Scan.ground`); wxavoid.spec.sim.tracking fuses them.
 
 A ground scan carries the snapshot before it (`Scan.earlier`, `period_s`
 older): a receiver keeps the last two snapshots, and Alg. 7 needs two distinct
@@ -37,7 +37,7 @@ from typing import Protocol
 
 import numpy as np
 
-from spec.sim.weather import MovingCell, clip_convex, signed_area, snapshot
+from wxavoid.spec.sim.weather import MovingCell, clip_convex, signed_area, snapshot
 
 SENSORS = ("radar", "ground", "truth", "radar+ground")
 

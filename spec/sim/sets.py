@@ -3,7 +3,7 @@
 The planner judges the move into column j ahead of its active node against set
 min(j, F) (WXA-REQ-018). Each set is made for the columns it judges:
 
-- the move into column j is flown within spec.core.timing.move_window(j, j);
+- the move into column j is flown within wxavoid.spec.core.timing.move_window(j, j);
 - set k < F holds, for column k, every cell swept over that window (the hull of
   its forecast positions at both ends, each grown by the margin of its lead)
   and clipped to column k's strip of the leg, (c0 + k - 1)·d <= y <= (c0 + k)·d;
@@ -15,8 +15,8 @@ Leads count from each source's data time (the age of the data included). A
 source is one forecaster call (Alg. 7 on two observations, or persistence with
 no earlier observation). Rings are in the leg's metric frame; the caller maps
 them to the planner's frame. The same function makes the sets of
-`wxavoid plan --scans` (spec.ingest.leg_plan) and of every replan of the closed
-loop (spec.sim.loop)."""
+`wxavoid plan --scans` (wxavoid.spec.ingest.leg_plan) and of every replan of the closed
+loop (wxavoid.spec.sim.loop)."""
 
 from __future__ import annotations
 
@@ -26,12 +26,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spec.core.frame import LegFrame
-from spec.core.timing import Margin, move_window
-from spec.sim.weather import clip_convex, convex_clean, signed_area
+from wxavoid.spec.core.frame import LegFrame
+from wxavoid.spec.core.timing import Margin, move_window
+from wxavoid.spec.sim.weather import clip_convex, convex_clean, signed_area
 
 Forecaster = Callable[..., list[list[np.ndarray]]]
-"""Alg. 7 with the signature of spec.core.forecast.forecast."""
+"""Alg. 7 with the signature of wxavoid.spec.core.forecast.forecast."""
 
 _OCTAGON = np.array([(math.cos(a), math.sin(a)) for a in np.arange(8) * (math.pi / 4.0) + math.pi / 8.0])
 _OCTAGON_SCALE = 1.0 / math.cos(math.pi / 8.0)   # the octagon circumscribes the unit circle

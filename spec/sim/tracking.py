@@ -1,7 +1,7 @@
 """What the aircraft makes of its scans before forecasting (docs/design.md, Time and forecasts; docs/forecast_sensors.md).
 
 The forecast itself is always the forecaster given to the loop (Alg. 7: C
-`wxa_forecast` or spec.core.forecast), called once per `Motion`: cells seen at
+`wxa_forecast` or wxavoid.spec.core.forecast), called once per `Motion`: cells seen at
 one data time with the observations that give their velocities. This module
 only decides, per sensor, which observations those are:
 
@@ -30,9 +30,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from spec.core.forecast import match, velocities
-from spec.sim.sensors import Scan
-from spec.sim.weather import clip_convex, signed_area
+from wxavoid.spec.core.forecast import match, velocities
+from wxavoid.spec.sim.sensors import Scan
+from wxavoid.spec.sim.weather import clip_convex, signed_area
 
 N_DIRECTIONS = 72          # support directions probed, 5° apart
 EDGE_MARGIN_M = 100.0      # a support point this close to the coverage's edge may be the edge's, not the cell's
@@ -204,7 +204,7 @@ def fused(s1: Scan, s2: Scan, now: float, gate_mps: float, tracks: Tracks) -> Ob
 
 
 def observe(sensor: str, s1: Scan, s2: Scan, now: float, gate_mps: float, tracks: Tracks) -> Observed:
-    """The plan's observations for the forecaster, by sensor name (spec.sim.sensors.SENSORS)."""
+    """The plan's observations for the forecaster, by sensor name (wxavoid.spec.sim.sensors.SENSORS)."""
     if sensor == "ground":
         return ground_snapshots(s2)
     if sensor == "radar":

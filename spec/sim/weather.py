@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spec.core.cells import make_cell
+from wxavoid.spec.core.cells import make_cell
 
 MIN_EDGE_M = 1.0          # vertices closer than this are merged
 MIN_TURN_SIN = 1e-6       # a vertex must turn by more than this (sin of the angle)

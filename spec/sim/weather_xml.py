@@ -20,7 +20,7 @@ from xml.parsers import expat
 
 import numpy as np
 
-from spec.core.frame import Aeqd
+from wxavoid.spec.core.frame import Aeqd
 
 MAX_BYTES = 4 * 1024 * 1024
 MAX_POLYGONS = 4096
@@ -225,8 +225,8 @@ def write_weather_xml(w: WeatherSnapshot) -> str:
 def snapshot_from_rings(rings: list[np.ndarray], aeqd: Aeqd, time_s: float | None = None) -> WeatherSnapshot:
     """Local-frame rings (metres) -> a snapshot in lon/lat, with Area and CG computed
     in the local frame (shoelace area in km^2, area centroid projected back)."""
-    from spec.core.forecast import centroid
-    from spec.sim.weather import signed_area
+    from wxavoid.spec.core.forecast import centroid
+    from wxavoid.spec.sim.weather import signed_area
 
     polys = []
     for ring in rings:

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-import pywrap
-from spec.core.errors import FIELD_CODE, STATUS_CODE
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec.core.errors import FIELD_CODE, STATUS_CODE
+from wxavoid.spec.core.params import SPECS
 
 MISMATCH = STATUS_CODE["abi_mismatch"]
 
@@ -15,7 +15,7 @@ MISMATCH = STATUS_CODE["abi_mismatch"]
 @pytest.mark.req("WXA-REQ-035")
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_wrong_digest_or_size_answers_abi_mismatch_and_writes_nothing(spec):
-    eng = pywrap.c_engine(spec)
+    eng = wxavoid.pywrap.c_engine(spec)
     ffi, lib = eng.mod.ffi, eng.mod.lib
     pb, ws, res = eng.problem, eng.workspace, eng.result
     sizes = (ffi.sizeof("wxa_problem_t"), ffi.sizeof("wxa_workspace_t"), ffi.sizeof("wxa_result_t"))

@@ -11,9 +11,9 @@ import sys
 import pytest
 from hypothesis import given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import SPECS
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
@@ -27,7 +27,7 @@ def _codes(doc, spec="default"):
     out, located = [], []
     for engine in ("c", "python"):
         with pytest.raises(WxaError) as info:
-            pywrap.plan(doc, engine=engine, spec=spec)
+            wxavoid.pywrap.plan(doc, engine=engine, spec=spec)
         out.append(info.value.code)
         located.append((info.value.field, str(info.value)))
     assert located[0] == located[1]
@@ -105,9 +105,9 @@ def test_bad_cell_shape_is_located_in_a_later_set_and_cell_on_every_spec(spec, n
     scn = _with(forecasts=[[good, good], [good, bad, later], [later]])
     assert _codes(scn, spec) == [code, code]
     with pytest.raises(WxaError) as info:
-        pywrap.plan(scn, engine="c", spec=spec)
+        wxavoid.pywrap.plan(scn, engine="c", spec=spec)
     assert info.value.field == "forecasts[1][1]"
-    assert pywrap.plan(_with(forecasts=[[good, good], [good, good]]), engine="c", spec=spec)["status"] == "ok"
+    assert wxavoid.pywrap.plan(_with(forecasts=[[good, good], [good, good]]), engine="c", spec=spec)["status"] == "ok"
 
 
 @pytest.mark.req("WXA-REQ-005")
@@ -115,9 +115,9 @@ def test_closing_vertex_is_dropped_and_orientation_is_free():
     ring = _cell([-D, D, D, -D], [3 * D, 3 * D, 5 * D, 5 * D])
     closed = _cell(ring["x"] + ring["x"][:1], ring["y"] + ring["y"][:1])
     cw = _cell(ring["x"][::-1], ring["y"][::-1])
-    results = [pywrap.plan(_with(forecasts=[[c]]), engine=e) for c in (ring, closed, cw) for e in ("c", "python")]
+    results = [wxavoid.pywrap.plan(_with(forecasts=[[c]]), engine=e) for c in (ring, closed, cw) for e in ("c", "python")]
     assert all(r == results[0] for r in results)
-    assert results[0]["path_nodes"] != pywrap.plan(_with(forecasts=[[]]))["path_nodes"]
+    assert results[0]["path_nodes"] != wxavoid.pywrap.plan(_with(forecasts=[[]]))["path_nodes"]
 
 
 CORRUPTIONS = ("nan", "inf", "huge", "drop_vertex", "dup_vertex", "reflex", "swap_params", "zero_leg")
@@ -162,7 +162,7 @@ def test_both_engines_name_the_same_first_error_for_random_corruptions(doc):
     outcomes = []
     for engine in ("c", "python"):
         try:
-            outcomes.append(pywrap.plan(doc, engine=engine))
+            outcomes.append(wxavoid.pywrap.plan(doc, engine=engine))
         except WxaError as exc:
             outcomes.append((exc.code, exc.field, str(exc)))
     assert outcomes[0] == outcomes[1]
@@ -181,7 +181,7 @@ def test_cli_bad_input_exits_nonzero_with_one_line(tmp_path, text, code):
     f = tmp_path / "s.json"
     f.write_text(text)
     for engine in ("c", "python"):
-        r = subprocess.run([sys.executable, "-m", "pywrap", "plan", str(f), "--engine", engine],
+        r = subprocess.run([sys.executable, "-m", "wxavoid.pywrap", "plan", str(f), "--engine", engine],
                            capture_output=True, text=True, timeout=60)
         assert r.returncode != 0
         assert len(r.stderr.strip().splitlines()) == 1 and code in r.stderr
@@ -189,7 +189,7 @@ def test_cli_bad_input_exits_nonzero_with_one_line(tmp_path, text, code):
 
 
 def test_cli_plans_the_example():
-    r = subprocess.run([sys.executable, "-m", "pywrap", "plan", "examples/thesis_4_11.json"],
+    r = subprocess.run([sys.executable, "-m", "wxavoid.pywrap", "plan", "examples/thesis_4_11.json"],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 0
     res = json.loads(r.stdout)

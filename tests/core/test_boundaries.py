@@ -8,9 +8,9 @@ import math
 
 import pytest
 
-import pywrap
-from spec import WxaError
-from spec.core.params import PARAM_RANGES, SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import PARAM_RANGES, SPECS
 
 SPEC = SPECS["default"]
 D = 18520.0
@@ -29,7 +29,7 @@ def _both(doc, spec="default"):
     out = []
     for engine in ("c", "python"):
         try:
-            out.append(pywrap.plan(doc, engine=engine, spec=spec))
+            out.append(wxavoid.pywrap.plan(doc, engine=engine, spec=spec))
         except WxaError as exc:
             out.append((exc.code, exc.field, str(exc)))    # the same field and message (WXA-REQ-032)
     assert out[0] == out[1]
@@ -149,7 +149,7 @@ def test_exactly_the_maximum_counts_are_accepted(spec_name):
 @pytest.mark.req("WXA-REQ-001")
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_null_pointers_answer_null_pointer_and_touch_nothing(spec):
-    eng = pywrap.c_engine(spec)
+    eng = wxavoid.pywrap.c_engine(spec)
     ffi, lib = eng.mod.ffi, eng.mod.lib
     code = lib.WXA_STATUS_COUNT
     assert ffi.string(lib.wxa_status_name(1)).decode() == "null_pointer"

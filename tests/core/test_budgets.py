@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-import pywrap
-from spec.core.errors import FIELD_NAMES
-from spec.core.params import PARAM_RANGES, SPECS
+import wxavoid.pywrap
+from wxavoid.spec.core.errors import FIELD_NAMES
+from wxavoid.spec.core.params import PARAM_RANGES, SPECS
 
 GEN = Path(__file__).resolve().parents[2] / "c_core" / "generated"
 
@@ -23,7 +23,7 @@ def _macros(spec: str) -> dict[str, int]:
 @pytest.mark.req("WXA-REQ-033")
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_header_sizes_are_the_compilers_sizeof(spec):
-    ffi = pywrap.c_engine(spec).mod.ffi           # cffi compiled the header: its sizeof is the compiler's
+    ffi = wxavoid.pywrap.c_engine(spec).mod.ffi           # cffi compiled the header: its sizeof is the compiler's
     m = _macros(spec)
     for key, t in (("PROBLEM", "wxa_problem_t"), ("WORKSPACE", "wxa_workspace_t"), ("RESULT", "wxa_result_t"),
                    ("WEATHER", "wxa_weather_t")):

@@ -11,12 +11,12 @@ import pytest
 from hypothesis import assume, event, given, strategies as st
 from shapely.geometry import MultiPoint
 
-import pywrap
-from spec import WxaError
-from spec.core.cells import Cell, convex_hull, hull_cell, make_cell, orient, point_in_cell, ring_shape
-from spec.core.params import SPECS
-from spec.core.problem import frames_init, problem_of
-from spec.core.scenario import parse_scenario
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.cells import Cell, convex_hull, hull_cell, make_cell, orient, point_in_cell, ring_shape
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.problem import frames_init, problem_of
+from wxavoid.spec.core.scenario import parse_scenario
 
 D_CORR = 18520.0
 
@@ -28,7 +28,7 @@ def spec_name(request):
 
 def _run(doc, engine, spec):
     try:
-        return pywrap.plan(doc, engine=engine, spec=spec)
+        return wxavoid.pywrap.plan(doc, engine=engine, spec=spec)
     except WxaError as exc:
         return {"status": exc.code, "field": exc.field}
 

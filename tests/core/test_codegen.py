@@ -14,10 +14,10 @@ from pathlib import Path
 import jinja2
 import pytest
 
-from codegen import codegen_version, template_files
-from codegen.generate import OUTPUTS, c_double, render, trace
-from spec.core.params import SPECS, PlannerSpec
-from spec.core.requirements import REQ_BY_ID
+from wxavoid.codegen import codegen_version, template_files
+from wxavoid.codegen.generate import OUTPUTS, c_double, render, trace
+from wxavoid.spec.core.params import SPECS, PlannerSpec
+from wxavoid.spec.core.requirements import REQ_BY_ID
 from tests.evidence.trace import trace_comment
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -88,9 +88,9 @@ def resolve(dotted: str) -> object:
 
 
 def test_trace_names_the_mirrored_python_function():
-    assert trace("WXA-REQ-010", mirrors="spec.core.problem.grid_side") == \
-        "/* Implements: WXA-REQ-010\n * mirrors: spec.core.problem.grid_side */"
-    assert trace("WXA-REQ-010", mirrors=("spec.a", "spec.b")).endswith(" * mirrors: spec.a, spec.b */")
+    assert trace("WXA-REQ-010", mirrors="wxavoid.spec.core.problem.grid_side") == \
+        "/* Implements: WXA-REQ-010\n * mirrors: wxavoid.spec.core.problem.grid_side */"
+    assert trace("WXA-REQ-010", mirrors=("wxavoid.spec.a", "wxavoid.spec.b")).endswith(" * mirrors: wxavoid.spec.a, wxavoid.spec.b */")
     for bad in ("grid_side", "os.path", "spec..x", ()):
         with pytest.raises(ValueError, match="mirrors"):
             trace("WXA-REQ-010", mirrors=bad)
@@ -142,7 +142,7 @@ def test_constants_round_trip_exactly():
 
 def test_generator_cli_check_detects_drift(tmp_path):
     out = tmp_path / "gen"
-    run = [sys.executable, "-m", "codegen.generate", "--spec", "small", "--out", str(out)]
+    run = [sys.executable, "-m", "wxavoid.codegen.generate", "--spec", "small", "--out", str(out)]
     assert subprocess.run(run, cwd=ROOT).returncode == 0
     assert subprocess.run(run + ["--check"], cwd=ROOT).returncode == 0
     (out / "wxa_planner.c").write_text("/* edited */\n")
@@ -151,7 +151,7 @@ def test_generator_cli_check_detects_drift(tmp_path):
 
 def test_spec_sizes_cover_real_use():
     spec = SPECS["default"]
-    from spec.core.problem import grid_side
+    from wxavoid.spec.core.problem import grid_side
     assert grid_side(1000e3, spec.d_corr_m, spec) is not None     # 1000 km legs at 10 NM
     assert spec.max_vertices >= 37 and spec.max_cells >= 36         # 36-vertex hulls (+ closing), dozens of cells
 

@@ -7,15 +7,15 @@ import math
 import pytest
 from hypothesis import event, given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import SPECS
 from tests.support.strategies import scenarios
 
 
 def _run(doc, engine, spec):
     try:
-        return pywrap.plan(doc, engine=engine, spec=spec)
+        return wxavoid.pywrap.plan(doc, engine=engine, spec=spec)
     except WxaError as exc:
         return {"status": exc.code}
 

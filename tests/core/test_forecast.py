@@ -1,4 +1,4 @@
-"""spec.core.forecast (Alg. 7): centroid, matching, velocities, extrapolation."""
+"""wxavoid.spec.core.forecast (Alg. 7): centroid, matching, velocities, extrapolation."""
 
 from __future__ import annotations
 
@@ -11,12 +11,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-import spec.core.forecast as fc
-from spec.core.errors import WxaError
-from spec.core.forecast import centroid, forecast, match, velocities
-from spec.core.params import SPECS
+import wxavoid.spec.core.forecast as fc
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.forecast import centroid, forecast, match, velocities
+from wxavoid.spec.core.params import SPECS
 from tests.support.strategies import convex_cells
-from spec.sim.weather import circle_ring
+from wxavoid.spec.sim.weather import circle_ring
 
 def test_centroid_of_known_shapes() -> None:
     sq = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]])

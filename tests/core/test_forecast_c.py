@@ -1,4 +1,4 @@
-"""wxa_forecast (C core) ≡ spec.core.forecast (Python reference), bit for bit."""
+"""wxa_forecast (C core) ≡ wxavoid.spec.core.forecast (Python reference), bit for bit."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import SPECS
 
 finite = st.floats(-2e5, 2e5, allow_nan=False)
 
@@ -31,7 +31,7 @@ def scan(draw, max_cells):
 
 def _outcome(engine, *args, **kw):
     try:
-        return ("ok", pywrap.forecast(*args, engine=engine, **kw))
+        return ("ok", wxavoid.pywrap.forecast(*args, engine=engine, **kw))
     except WxaError as e:
         return ("error", (e.code, e.field, str(e)))
 
@@ -39,7 +39,7 @@ def _outcome(engine, *args, **kw):
 def _error(engine, *args, **kw):
     """The (code, field, message) a forecast raises on `engine`."""
     with pytest.raises(WxaError) as info:
-        pywrap.forecast(*args, engine=engine, **kw)
+        wxavoid.pywrap.forecast(*args, engine=engine, **kw)
     return info.value.code, info.value.field, str(info.value)
 
 
@@ -120,7 +120,7 @@ def test_c_forecast_rejects_bad_cells_and_counts(name):
 @pytest.mark.req("WXA-REQ-001")
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_c_forecast_null_pointers(spec):
-    eng = pywrap.c_engine(spec)
+    eng = wxavoid.pywrap.c_engine(spec)
     ffi, lib = eng.mod.ffi, eng.mod.lib
     w = ffi.new("wxa_weather_t[4]")
     fp = ffi.new("wxa_forecast_params_t *")
@@ -140,11 +140,11 @@ def test_c_forecast_degenerate_ring_uses_the_vertex_mean(spec):
     flat1 = np.array([[0.0, 0.0], [1000.0, 0.0], [2000.0, 0.0]])          # zero area: centroid = vertex mean
     flat2 = flat1 + np.array([300.0, 400.0])
     for engine in ("c", "python"):
-        out = pywrap.forecast([flat1], [flat2], 100.0, 50.0, n=2, engine=engine, spec=spec)
+        out = wxavoid.pywrap.forecast([flat1], [flat2], 100.0, 50.0, n=2, engine=engine, spec=spec)
         # mean moved by (300, 400) in 100 s: 3, 4 m/s; horizon 2 is 100 s ahead
         assert np.allclose(out[1][0], flat2 + np.array([300.0, 400.0]), rtol=0, atol=1e-9)
-    a = pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="c", spec=spec)
-    b = pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="python", spec=spec)
+    a = wxavoid.pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="c", spec=spec)
+    b = wxavoid.pywrap.forecast([flat1], [flat2], 100.0, 50.0, engine="python", spec=spec)
     assert all(x.tobytes() == y.tobytes() for ca, cb in zip(a, b) for x, y in zip(ca, cb))
 
 
@@ -177,7 +177,7 @@ def test_c_forecast_checks_each_component_and_stops_at_the_first_bad_cell(spec, 
     s1, s2 = [ring, calm], ([moving, calm] if bad_first else [calm, moving])
     got = _same_error(s1, s2, T, dT, n=1, gate_mps=math.inf, spec=spec)
     assert got[:2] == ("forecast_nonfinite", what.format(c=0 if bad_first else 1))
-    ok = pywrap.forecast(s1, [calm], T, dT, n=1, gate_mps=math.inf, spec=spec)   # the calm cell alone is fine
+    ok = wxavoid.pywrap.forecast(s1, [calm], T, dT, n=1, gate_mps=math.inf, spec=spec)   # the calm cell alone is fine
     assert all(np.array_equal(ws[0], calm) for ws in ok)
 
 

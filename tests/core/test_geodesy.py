@@ -19,8 +19,8 @@ import math
 import numpy as np
 from geographiclib.geodesic import Geodesic
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import DEFAULT_SPEC
 
 LEG_BOUND = 0.006
 PAIR_BOUND = 0.008

@@ -8,9 +8,9 @@ import math
 import pytest
 from hypothesis import assume, given, strategies as st
 
-import pywrap
-from spec.core.astar import astar, move_cost, weather_on_move, START
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec.core.astar import astar, move_cost, weather_on_move, START
+from wxavoid.spec.core.params import SPECS
 from tests.support import oracle
 from tests.support.strategies import problem_or_none, scenarios
 
@@ -49,7 +49,7 @@ def test_astar_cost_is_the_brute_force_minimum(doc):
     best = min(_reference_path_cost(p, nodes) for nodes in paths)
     assert math.isclose(plan.cost, best, rel_tol=1e-12)
     # the C engine reports the same optimum
-    assert math.isclose(pywrap.plan(doc, engine="c")["cost"], best, rel_tol=1e-12)
+    assert math.isclose(wxavoid.pywrap.plan(doc, engine="c")["cost"], best, rel_tol=1e-12)
 
 
 @pytest.mark.req("WXA-REQ-013", "WXA-REQ-014", "WXA-REQ-015", "WXA-REQ-017", "WXA-REQ-018", "WXA-REQ-019")
@@ -58,7 +58,7 @@ def test_reported_cost_matches_independent_cost_model(data):
     doc = data.draw(scenarios(SPEC, max_cells=8))
     p = _problem(doc)
     assume(p is not None)
-    res = pywrap.plan(doc, engine="c")
+    res = wxavoid.pywrap.plan(doc, engine="c")
     nodes = [tuple(n) for n in res["path_nodes"]]
     cost, hit = oracle.path_cost(p, nodes)
     assert math.isclose(res["cost"], cost, rel_tol=1e-9)

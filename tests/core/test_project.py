@@ -1,4 +1,4 @@
-"""wxa_project / wxa_unproject (C) ≡ spec.core.frame.project (Python), bit for bit (WXA-REQ-034):
+"""wxa_project / wxa_unproject (C) ≡ wxavoid.spec.core.frame.project (Python), bit for bit (WXA-REQ-034):
 the frame an FMS runs wxa_forecast in is the one wxa_plan uses for a geo leg."""
 
 from __future__ import annotations
@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.errors import STATUS_CODE
-from spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.errors import STATUS_CODE
+from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
 
 lon = st.floats(-180.0, 180.0)
 lat = st.floats(-90.0, 90.0)
@@ -24,8 +24,8 @@ pt = st.tuples(lon, lat)
 @given(src=pt, dst=pt, p=pt, m=st.tuples(st.floats(-2e7, 2e7), st.floats(-2e7, 2e7)))
 def test_c_projection_equals_python_bit_for_bit(spec, src, dst, p, m):
     for q, inverse in ((p, False), (m, True)):
-        a = pywrap.project(src, dst, q, inverse=inverse, engine="c", spec=spec)
-        b = pywrap.project(src, dst, q, inverse=inverse, engine="python", spec=spec)
+        a = wxavoid.pywrap.project(src, dst, q, inverse=inverse, engine="c", spec=spec)
+        b = wxavoid.pywrap.project(src, dst, q, inverse=inverse, engine="python", spec=spec)
         assert np.array(a).tobytes() == np.array(b).tobytes()
 
 
@@ -37,18 +37,18 @@ def test_forecast_in_the_projected_frame_plans_like_the_geo_plan(spec):
     src, dst = (9.2, 47.5), (12.0, 50.0)
     ring = [(10.4, 48.6), (10.8, 48.6), (10.8, 48.9), (10.4, 48.9)]
     geo = {"source": list(src), "target": list(dst), "forecasts": [[{"lon": [q[0] for q in ring], "lat": [q[1] for q in ring]}]]}
-    xy = [pywrap.project(src, dst, q, spec=spec) for q in ring]
-    s_xy, t_xy = pywrap.project(src, dst, src, spec=spec), pywrap.project(src, dst, dst, spec=spec)
+    xy = [wxavoid.pywrap.project(src, dst, q, spec=spec) for q in ring]
+    s_xy, t_xy = wxavoid.pywrap.project(src, dst, src, spec=spec), wxavoid.pywrap.project(src, dst, dst, spec=spec)
     local = {"frame": "local_m", "source": list(s_xy), "target": list(t_xy),
              "forecasts": [[{"x": [q[0] for q in xy], "y": [q[1] for q in xy]}]]}
     try:
-        a = pywrap.plan(geo, spec=spec)
+        a = wxavoid.pywrap.plan(geo, spec=spec)
     except WxaError as exc:
         assert exc.code == "leg_too_long" and spec == "small"
         return
-    b = pywrap.plan(local, spec=spec)
+    b = wxavoid.pywrap.plan(local, spec=spec)
     assert a["cost"] == b["cost"] and a["expanded"] == b["expanded"] and a["path_nodes"] == b["path_nodes"]
-    back = [pywrap.project(src, dst, q, inverse=True, spec=spec) for q in b["path"]]
+    back = [wxavoid.pywrap.project(src, dst, q, inverse=True, spec=spec) for q in b["path"]]
     assert np.allclose(back, a["path"], rtol=0, atol=1e-9)
 
 
@@ -63,7 +63,7 @@ def test_forecast_in_the_projected_frame_plans_like_the_geo_plan(spec):
 def test_bad_points_give_the_same_status(args, code):
     for engine in ("c", "python"):
         with pytest.raises(WxaError) as info:
-            pywrap.project(*args[:3], inverse=args[3], engine=engine)
+            wxavoid.pywrap.project(*args[:3], inverse=args[3], engine=engine)
         assert info.value.code == code
 
 
@@ -94,13 +94,13 @@ def test_every_coordinate_is_checked_at_its_limits_by_both_engines(spec, inverse
     for v, code in cases:
         for engine in ("c", "python"):
             with pytest.raises(WxaError) as info:
-                pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine=engine, spec=spec)
+                wxavoid.pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine=engine, spec=spec)
             assert info.value.code == code, (engine, v)
         with pytest.raises(WxaError, match=rf"^{('source', 'target', 'p')[which]}\[{axis}\]: "):
-            pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="python", spec=spec)
+            wxavoid.pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="python", spec=spec)
     for v in (-lim, lim):
-        a = pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="c", spec=spec)
-        b = pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="python", spec=spec)
+        a = wxavoid.pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="c", spec=spec)
+        b = wxavoid.pywrap.project(*_points(which, axis, v, inverse), inverse=inverse, engine="python", spec=spec)
         assert np.array(a).tobytes() == np.array(b).tobytes()
 
 
@@ -113,10 +113,10 @@ def test_x_is_checked_before_y_and_source_before_target_and_p(spec, x, y, code):
     and p are bad in another way, which must not win)."""
     for engine in ("c", "python"):
         with pytest.raises(WxaError) as info:
-            pywrap.project((x, y), (math.inf, 0.0), (0.0, 1e3), engine=engine, spec=spec)
+            wxavoid.pywrap.project((x, y), (math.inf, 0.0), (0.0, 1e3), engine=engine, spec=spec)
         assert info.value.code == code
         with pytest.raises(WxaError) as info:
-            pywrap.project(_GOOD[0], (x, y), (500.0, 0.0), engine=engine, spec=spec)
+            wxavoid.pywrap.project(_GOOD[0], (x, y), (500.0, 0.0), engine=engine, spec=spec)
         assert info.value.code == code
 
 
@@ -124,7 +124,7 @@ def test_x_is_checked_before_y_and_source_before_target_and_p(spec, x, y, code):
 @pytest.mark.parametrize("spec", sorted(SPECS))
 def test_c_projection_null_pointers(spec):
     """wxa_project / wxa_unproject answer null_pointer for each of their four pointers and write nothing."""
-    eng = pywrap.c_engine(spec)
+    eng = wxavoid.pywrap.c_engine(spec)
     ffi, lib = eng.mod.ffi, eng.mod.lib
     pts = ffi.new("wxa_point_t[4]")
     pts[0].x, pts[0].y, pts[1].x, pts[1].y = *_GOOD[0], *_GOOD[1]

@@ -8,9 +8,9 @@ import math
 import pytest
 from hypothesis import assume, given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import SPECS
 from tests.support import oracle
 from tests.support.strategies import problem_or_none, scenarios
 
@@ -23,7 +23,7 @@ def _problem(doc):
 
 def _plan(doc, engine="c"):
     try:
-        return pywrap.plan(doc, engine=engine)
+        return wxavoid.pywrap.plan(doc, engine=engine)
     except WxaError:
         return None
 
@@ -69,7 +69,7 @@ def test_a_path_exists_with_source_and_target_inside_cells(data):
         cells.append({key[0]: [q[0] for q in ring], key[1]: [q[1] for q in ring]})
     doc["forecasts"] = [cells]
     for engine in ("c", "python"):
-        res = pywrap.plan(doc, engine=engine)
+        res = wxavoid.pywrap.plan(doc, engine=engine)
         assert res["status"] == "ok" and res["through_weather"] is True
         assert res["path_nodes"][-1] == [p.n - 1, p.mid]
 
@@ -157,11 +157,11 @@ def test_radar_rule_forbids_a_90_degree_turn_after_a_45_degree_one():
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, L], "forecasts": [[
         {"x": [0.5 * d, 3 * d, 3 * d, 0.5 * d], "y": [2.6 * d, 2.6 * d, 5 * d, 5 * d]}]],
         "active": [d, d], "previous": [0.0, 0.0], "params": {"zeta_t": 0.5, "zeta_c": 0.1}}
-    on = pywrap.plan(doc, engine="c")
-    off = pywrap.plan({**doc, "params": {**doc["params"], "radar_rule": False}}, engine="c")
+    on = wxavoid.pywrap.plan(doc, engine="c")
+    off = wxavoid.pywrap.plan({**doc, "params": {**doc["params"], "radar_rule": False}}, engine="c")
     assert off["path_nodes"][1][1] - off["path_nodes"][0][1] == -1          # 90 deg turn left
     assert on["path_nodes"][1][1] - on["path_nodes"][0][1] == 0             # straight on
-    assert on == pywrap.plan(doc, engine="python")
+    assert on == wxavoid.pywrap.plan(doc, engine="python")
 
 
 @pytest.mark.req("WXA-REQ-025")

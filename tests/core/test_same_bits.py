@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
-import pywrap
-from spec import WxaError
-from spec.core import trig
-from spec.core.errors import STATUS_CODE
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core import trig
+from wxavoid.spec.core.errors import STATUS_CODE
 from tests.evidence.common import FLAGS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -93,7 +93,7 @@ def expected(n_trig: int, n_plans: int) -> str:
         doc = {"source": list(src), "target": list(dst),
                "forecasts": [[{"lon": [p[0] for p in ring], "lat": [p[1] for p in ring]}]]}
         try:
-            r = pywrap.plan(doc, engine="python", spec="default")
+            r = wxavoid.pywrap.plan(doc, engine="python", spec="default")
         except WxaError as exc:
             out.append(_line("plan", i, STATUS_CODE[exc.code]))
         else:
@@ -102,9 +102,9 @@ def expected(n_trig: int, n_plans: int) -> str:
             vals += [float(c) for p in r["path"] for c in p]
             vals += [len(r["waypoints"])] + [float(c) for p in r["waypoints"] for c in p]
             out.append(_line("plan", *vals))
-        q = pywrap.project(src, dst, ring[0], engine="python", spec="default")
+        q = wxavoid.pywrap.project(src, dst, ring[0], engine="python", spec="default")
         out.append(_line("proj", i, 0, ring[0][0], ring[0][1], *q))
-        q = pywrap.project(src, dst, (ux, uy), inverse=True, engine="python", spec="default")
+        q = wxavoid.pywrap.project(src, dst, (ux, uy), inverse=True, engine="python", spec="default")
         out.append(_line("unproj", i, 0, ux, uy, *q))
     return "\n".join(out) + "\n"
 

@@ -1,5 +1,5 @@
 """Spec files (TOML): the shipped specs are spec/specs/*.toml, a user spec is any such file
-(`python -m codegen.generate --spec-file`, `make SPEC_FILE=...`); every key is checked by name."""
+(`python -m wxavoid.codegen.generate --spec-file`, `make SPEC_FILE=...`); every key is checked by name."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ import dataclasses
 
 import pytest
 
-from codegen.generate import main as generate_main
-from codegen.generate import render
-from spec.core.params import SPEC_DIR, SPECS, PlannerSpec, spec_from_dict, spec_from_toml
+from wxavoid.codegen.generate import main as generate_main
+from wxavoid.codegen.generate import render
+from wxavoid.spec.core.params import SPEC_DIR, SPECS, PlannerSpec, spec_from_dict, spec_from_toml
 
 
 def test_shipped_specs_are_the_toml_files():

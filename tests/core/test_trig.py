@@ -1,4 +1,4 @@
-"""spec.core.trig (WXA-REQ-036): its constants are what their derivation gives, it is within 1 ulp of
+"""wxavoid.spec.core.trig (WXA-REQ-036): its constants are what their derivation gives, it is within 1 ulp of
 mpmath over its domain, returns NaN outside it, and the generated C's static trig_* functions (reached
 through a cffi probe compiled from the generated default core with the core's flags) give the same bits."""
 
@@ -17,10 +17,10 @@ import mpmath as mp
 import pytest
 from hypothesis import given, strategies as st
 
-import pywrap
-from codegen.generate import render
-from spec.core import trig
-from spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
+import wxavoid.pywrap
+from wxavoid.codegen.generate import render
+from wxavoid.spec.core import trig
+from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
 from tests.evidence.common import FLAGS
 from tests.support import trig_accuracy, trig_remez
 
@@ -220,9 +220,9 @@ def test_the_pole_unprojects_to_exactly_90_degrees_on_both_engines(spec):
     (the branch of trig.asin where sqrt(1 - a^2) = 0), the same bits on both engines."""
     radius = SPECS[spec].earth_radius_m
     p = (0.0, radius * (math.pi / 2.0))
-    got = {e: pywrap.project((-1.0, 0.0), (1.0, 0.0), p, inverse=True, engine=e, spec=spec) for e in ("c", "python")}
+    got = {e: wxavoid.pywrap.project((-1.0, 0.0), (1.0, 0.0), p, inverse=True, engine=e, spec=spec) for e in ("c", "python")}
     assert got["c"] == got["python"]
     assert got["c"][1] == 90.0 and trig.asin(1.0) == math.pi / 2.0
     # and back: the pole projects onto the point it came from, within the projection's rounding
-    back = pywrap.project((-1.0, 0.0), (1.0, 0.0), got["c"], engine="c", spec=spec)
+    back = wxavoid.pywrap.project((-1.0, 0.0), (1.0, 0.0), got["c"], engine="c", spec=spec)
     assert back[0] == pytest.approx(0.0, abs=1e-6) and back[1] == pytest.approx(p[1], rel=1e-12)

@@ -1,4 +1,4 @@
-"""The interactive HTML map (spec.draw.html_map, `plan --html`) of a real OPERA case, checked in a
+"""The interactive HTML map (wxavoid.spec.draw.html_map, `plan --html`) of a real OPERA case, checked in a
 real browser: headless Chromium opens the file with the network unused, the test counts the
 layers in the page's DOM and looks at a screenshot; and the page asks for nothing from the network
 and is the same bytes for the same plan."""
@@ -17,14 +17,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import pywrap
-from pywrap.cli import parser
-from pywrap.cli.html_opt import radar_field_for
-from pywrap.cli.weather import plan_from_scans
-from spec.draw.field import field_png, radar_field
-from spec.draw.html_map import leaflet_assets, page, set_name, write_html
-from spec.draw.style import ROUTE_COLOURS
-from spec.export.view import PlanView, plan_view
+import wxavoid.pywrap
+from wxavoid.pywrap.cli import parser
+from wxavoid.pywrap.cli.html_opt import radar_field_for
+from wxavoid.pywrap.cli.weather import plan_from_scans
+from wxavoid.spec.draw.field import field_png, radar_field
+from wxavoid.spec.draw.html_map import leaflet_assets, page, set_name, write_html
+from wxavoid.spec.draw.style import ROUTE_COLOURS
+from wxavoid.spec.export.view import PlanView, plan_view
 from tests.ingest.common import FIXTURES
 
 SCANS = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("181500", "183000")]
@@ -61,7 +61,7 @@ def plan(tmp_path_factory: pytest.TempPathFactory) -> tuple[PlanView, object]:
     leg = tmp / "leg.json"
     leg.write_text(json.dumps(LEG))
     a = parser().parse_args(["plan", str(leg), "--scans", *SCANS, "--quiet"])
-    res, doc = plan_from_scans(a, LEG, lambda d: pywrap.plan(d, engine=a.engine, spec=a.spec, with_provenance=True))
+    res, doc = plan_from_scans(a, LEG, lambda d: wxavoid.pywrap.plan(d, engine=a.engine, spec=a.spec, with_provenance=True))
     view = plan_view(res, doc)
     return view, radar_field_for(a, view, SCANS)
 
@@ -210,7 +210,7 @@ def test_plan_html_writes_the_same_page_from_the_cli(plan, tmp_path):
     """`wxavoid plan LEG --scans ... --html` draws the newest radar file behind the plan."""
     view, field = plan
     (tmp_path / "leg.json").write_text(json.dumps(LEG))
-    out = subprocess.run([sys.executable, "-m", "pywrap.cli", "plan", "leg.json", "--scans", *SCANS[::-1],
+    out = subprocess.run([sys.executable, "-m", "wxavoid.pywrap.cli", "plan", "leg.json", "--scans", *SCANS[::-1],
                           "--quiet", "--html", "route.html"], check=False, capture_output=True, text=True, cwd=tmp_path,
                          env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert out.returncode == 0, out.stderr

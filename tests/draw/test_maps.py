@@ -1,4 +1,4 @@
-"""The plotting room (spec.draw) and the one view of a plan (spec.export.view): the view says what
+"""The plotting room (wxavoid.spec.draw) and the one view of a plan (wxavoid.spec.export.view): the view says what
 the planner judged, the maps are the same bytes for the same input, the coastlines come offline,
 and a closed-loop picture shows exactly the time in weather the simulator reports."""
 
@@ -12,10 +12,10 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings
 
-import pywrap
-from spec.core.params import SPECS
-from spec.draw import basemap
-from spec.export.view import plan_view
+import wxavoid.pywrap
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.draw import basemap
+from wxavoid.spec.export.view import plan_view
 from tests.support.strategies import problem_or_none, scenarios
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -28,7 +28,7 @@ def test_the_view_judges_every_move_as_the_planner_did(doc):
     """The view's moves meet weather exactly when the planner says its route does (no radar here,
     so through_weather is the weather test alone), and its times are length / speed."""
     assume(problem_or_none(doc, SPEC) is not None)
-    res = pywrap.plan(doc, engine="c")
+    res = wxavoid.pywrap.plan(doc, engine="c")
     v = plan_view(res, doc)
     assert any(m.weather for m in v.moves) == res["through_weather"]
     assert len(v.moves) == len(res["path"]) - 1
@@ -43,9 +43,9 @@ def test_the_view_judges_every_move_as_the_planner_did(doc):
 
 def test_the_corridor_is_the_cleared_one_when_the_plan_sets_its_spacing():
     doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
-    a = plan_view(pywrap.plan(doc), doc)
+    a = plan_view(wxavoid.pywrap.plan(doc), doc)
     doc2 = {**doc, "params": {**doc.get("params", {}), "spacing_m": 20000.0}}
-    b = plan_view(pywrap.plan(doc2), doc2)
+    b = plan_view(wxavoid.pywrap.plan(doc2), doc2)
     assert a.d_corr_m == b.d_corr_m == SPEC.d_corr_m
     np.testing.assert_allclose(a.corridor[0], b.corridor[0], atol=1e-9)
 
@@ -68,10 +68,10 @@ def test_coastlines_come_from_the_installed_data_and_meet_the_box():
 
 
 def test_a_map_is_the_same_bytes_for_the_same_plan(tmp_path):
-    from spec.draw.maps import plan_map
+    from wxavoid.spec.draw.maps import plan_map
 
     doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
-    v = plan_view(pywrap.plan(doc), doc)
+    v = plan_view(wxavoid.pywrap.plan(doc), doc)
     a, b = plan_map(tmp_path / "a.png", v), plan_map(tmp_path / "b.png", v)
     assert a.read_bytes() == b.read_bytes()
     assert b"Software" not in a.read_bytes()[:400]
@@ -80,11 +80,11 @@ def test_a_map_is_the_same_bytes_for_the_same_plan(tmp_path):
 
 
 def test_a_map_needs_lon_lat():
-    from spec.draw.maps import plan_map
+    from wxavoid.spec.draw.maps import plan_map
 
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, 100000.0], "forecasts": [[]]}
     with pytest.raises(ValueError, match="scenario.frame"):
-        plan_map("unused.png", plan_view(pywrap.plan(doc), doc))
+        plan_map("unused.png", plan_view(wxavoid.pywrap.plan(doc), doc))
 
 
 def _cell_on_the_leg():
@@ -96,12 +96,12 @@ def _cell_on_the_leg():
 def test_the_run_picture_shows_the_time_in_weather_the_simulator_counts(tmp_path, forecast):
     """A run whose aircraft enters weather (forecast off, the §4.11 cell): the red pieces of the
     picture last exactly the reported time in weather; each cell is drawn at its closest approach."""
-    from spec.draw.runs import run_figure
-    from spec.export.run_view import in_weather, passing, run_view
+    from wxavoid.spec.draw.runs import run_figure
+    from wxavoid.spec.export.run_view import in_weather, passing, run_view
 
     doc = _cell_on_the_leg()
     doc = {**doc, "sim": {**doc.get("sim", {}), "forecast": forecast == "on", "sensor": "ground"}}
-    res = pywrap.simulate(doc, engine="c")
+    res = wxavoid.pywrap.simulate(doc, engine="c")
     pieces = in_weather(res)
     total = sum(s for _, _, _, s in pieces)
     assert math.isclose(total, res.metrics.time_in_weather_s, rel_tol=1e-12, abs_tol=1e-9)
@@ -122,7 +122,7 @@ def test_a_run_page_and_files_are_those_of_what_was_flown(tmp_path):
     the cells as met; the GPX's route points are the flown waypoints."""
     import re
 
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     sim = str(ROOT / "examples" / "sim_4_11.json")
     page, gpx = tmp_path / "run.html", tmp_path / "run.gpx"
@@ -131,5 +131,5 @@ def test_a_run_page_and_files_are_those_of_what_was_flown(tmp_path):
     assert '"flown": {"ll": [[' in html.replace('"flown":{"ll":[[', '"flown": {"ll": [[')
     assert "simulator's count" in html and "weather when the aircraft passed it" in html
     assert "planner's test" not in html and "out of weather as flown" in html
-    res = pywrap.simulate(json.loads(Path(sim).read_text()), engine="c")
+    res = wxavoid.pywrap.simulate(json.loads(Path(sim).read_text()), engine="c")
     assert len(re.findall(r"<rtept ", gpx.read_text())) == len(res.flown_waypoints)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import struct
 from pathlib import Path
 
-from spec.core.params import SPECS
+from wxavoid.spec.core.params import SPECS
 
 ROOT = Path(__file__).resolve().parents[2]
 SPEC = SPECS["default"]

@@ -9,12 +9,12 @@ import json
 import re
 from pathlib import Path
 
-from codegen.generate import render
-from spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
+from wxavoid.codegen.generate import render
+from wxavoid.spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
 from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
-# No libm trigonometry (WXA-REQ-036: spec.core.trig, generated as trig_*): sqrt, floor and ceil are correctly rounded.
+# No libm trigonometry (WXA-REQ-036: wxavoid.spec.core.trig, generated as trig_*): sqrt, floor and ceil are correctly rounded.
 ALLOWED_EXTERNAL = {"sqrt", "floor", "ceil", "fabs", "memset", "memcpy", "memmove"}
 API = ("wxa_plan", "wxa_forecast", "wxa_project", "wxa_unproject", "wxa_problem_init", "wxa_params_default", "wxa_status_name", "wxa_spec_digest",
        "wxa_plan_abi", "wxa_forecast_abi", "wxa_project_abi", "wxa_unproject_abi", "wxa_problem_init_abi", "wxa_params_default_abi")

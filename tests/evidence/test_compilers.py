@@ -8,13 +8,13 @@ import importlib.util
 import pytest
 from hypothesis import given, strategies as st
 
-import pywrap
-from spec import WxaError
-from spec.core.params import SPECS
-from spec.core.scenario import parse_scenario
+import wxavoid.pywrap
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.support.strategies import scenarios
 
-HAVE_CLANG = all(importlib.util.find_spec(f"pywrap._wxa_{s}_clang") is not None for s in SPECS)
+HAVE_CLANG = all(importlib.util.find_spec(f"wxavoid.pywrap._wxa_{s}_clang") is not None for s in SPECS)
 pytestmark = pytest.mark.skipif(not HAVE_CLANG, reason="clang-19 build not present (make wrap-clang)")
 
 
@@ -34,14 +34,14 @@ def test_gcc_and_clang_builds_are_bit_identical(spec, data):
         scn = parse_scenario(doc, SPECS[spec])
     except WxaError:
         return
-    gcc = _outcome(pywrap.c_engine(spec), scn)
-    clang = _outcome(pywrap.c_engine(spec, "clang"), scn)
+    gcc = _outcome(wxavoid.pywrap.c_engine(spec), scn)
+    clang = _outcome(wxavoid.pywrap.c_engine(spec, "clang"), scn)
     assert gcc == clang
     assert gcc == _outcome_python(doc, spec)
 
 
 def _outcome_python(doc, spec):
     try:
-        return pywrap.plan(doc, engine="python", spec=spec, warnings=False)   # c_engine results carry none
+        return wxavoid.pywrap.plan(doc, engine="python", spec=spec, warnings=False)   # c_engine results carry none
     except WxaError as exc:
         return exc.code

@@ -8,7 +8,7 @@ import ast
 import re
 from pathlib import Path
 
-from spec.core.requirements import REQUIREMENTS
+from wxavoid.spec.core.requirements import REQUIREMENTS
 from tests.evidence.common import ROOT, SPECS, Check, Context, core_source, md_table
 
 FUNC = re.compile(r"^(?:static )?[a-z_][a-z0-9_ *]*?\b([a-z_][a-z0-9_]*)\((?:[^;]*)\)(?:\s*/\*.*\*/)?$")

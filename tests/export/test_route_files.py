@@ -1,4 +1,4 @@
-"""Route exports (spec.export.route_files; `--kml`, `--gpx`, `--waypoints-csv`, `--waypoints-json` of
+"""Route exports (wxavoid.spec.export.route_files; `--kml`, `--gpx`, `--waypoints-csv`, `--waypoints-json` of
 `wxavoid plan`, `replay` and `simulate`).
 
 GPX is read back with gpxpy (no pinned package ships the GPX 1.1 XSD without pulling in a data-frame
@@ -32,9 +32,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pyproj import Geod
 
-import pywrap
-from pywrap.cli import main
-from spec.export.route_files import (
+import wxavoid.pywrap
+from wxavoid.pywrap.cli import main
+from wxavoid.spec.export.route_files import (
     ExportRoute,
     atomic_write,
     fmt,
@@ -45,7 +45,7 @@ from spec.export.route_files import (
     write_waypoints_csv,
     write_waypoints_json,
 )
-from spec.export.view import plan_view
+from wxavoid.spec.export.view import plan_view
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURES = ROOT / "tests" / "ingest" / "fixtures"
@@ -257,7 +257,7 @@ def check_all(route: ExportRoute, paths: dict[str, Path], validate: bool = True)
 
 @pytest.fixture(scope="module")
 def weather_plan() -> tuple[dict[str, Any], dict[str, Any]]:
-    return pywrap.plan(WEATHER, with_provenance=True), WEATHER
+    return wxavoid.pywrap.plan(WEATHER, with_provenance=True), WEATHER
 
 
 def test_plan_exports_with_times_are_valid_and_agree(tmp_path: Path, weather_plan: Any) -> None:
@@ -294,7 +294,7 @@ def test_moves_through_weather_are_drawn_red(tmp_path: Path, weather_plan: Any) 
 
 def test_plan_without_a_start_has_relative_times_only(tmp_path: Path) -> None:
     doc = json.loads((ROOT / "examples" / "thesis_4_11.json").read_text())
-    view = plan_view(pywrap.plan(doc), doc)
+    view = plan_view(wxavoid.pywrap.plan(doc), doc)
     assert view.start is None
     route = ExportRoute.from_plan_view(view)
     paths = write_all(route, tmp_path)
@@ -305,7 +305,7 @@ def test_plan_without_a_start_has_relative_times_only(tmp_path: Path) -> None:
 
 
 def test_a_local_frame_plan_is_refused_naming_the_frame() -> None:
-    view = plan_view(pywrap.plan(LOCAL), LOCAL)
+    view = plan_view(wxavoid.pywrap.plan(LOCAL), LOCAL)
     with pytest.raises(ValueError, match=r"^scenario\.frame: .*geo.*'local_m'"):
         ExportRoute.from_plan_view(view)
 
@@ -379,7 +379,7 @@ def test_writes_are_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
     def fail(src: Any, dst: Any) -> None:
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr("spec.export.route_files.os.replace", fail)
+    monkeypatch.setattr("wxavoid.spec.export.route_files.os.replace", fail)
     with pytest.raises(OSError):
         atomic_write(out, b"new")
     assert out.read_text().startswith("<?xml") and [p.name for p in tmp_path.iterdir()] == ["r.gpx"]
@@ -441,7 +441,7 @@ def test_fastkml_reads_the_route(tmp_path: Path) -> None:
 # ---------------------------------------------------------------- the command line
 
 def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "pywrap.cli", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "wxavoid.pywrap.cli", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def _main(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:

@@ -13,11 +13,11 @@ from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from spec.core.cells import ring_shape
-from spec.ingest import CellOptions, NoCellsError, OutsideBboxError, cells_from_grid
-from spec.ingest.cells_from_grid import label_regions
-from spec.ingest.errors import BadArgumentError
-from spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges, dbz_to_rain_rate, rain_rate_to_dbz
+from wxavoid.spec.core.cells import ring_shape
+from wxavoid.spec.ingest import CellOptions, NoCellsError, OutsideBboxError, cells_from_grid
+from wxavoid.spec.ingest.cells_from_grid import label_regions
+from wxavoid.spec.ingest.errors import BadArgumentError
+from wxavoid.spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges, dbz_to_rain_rate, rain_rate_to_dbz
 
 T0 = datetime(2018, 8, 24, 18, 0, tzinfo=timezone.utc)
 

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from pywrap.cli import main
-from spec.ingest.geojson import load
-from spec.core.params import DEFAULT_SPEC
+from wxavoid.pywrap.cli import main
+from wxavoid.spec.ingest.geojson import load
+from wxavoid.spec.core.params import DEFAULT_SPEC
 from tests.ingest.common import FIXTURES, ROOT
 
 SCAN1 = FIXTURES / "opera_20180824183000_crop.h5"
@@ -119,7 +119,7 @@ def test_forecast_needs_times_exit_2(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 def test_exit_status_of_the_installed_command(tmp_path: Path) -> None:
     (tmp_path / "x.hdf").write_text("not radar")
-    p = subprocess.run([sys.executable, "-m", "pywrap.cli", "cells", str(tmp_path / "x.hdf"), "--out",
+    p = subprocess.run([sys.executable, "-m", "wxavoid.pywrap.cli", "cells", str(tmp_path / "x.hdf"), "--out",
                         str(tmp_path / "c.geojson")], capture_output=True, text=True, cwd=ROOT)
     assert p.returncode == 2 and json.loads(p.stdout)["status"] == "unknown_format"
     assert p.stderr.startswith("wxavoid: unknown_format: ")

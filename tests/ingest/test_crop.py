@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from spec.ingest.crop import leg_bbox, parse_bbox
-from spec.ingest.errors import BadArgumentError
-from spec.core.params import DEFAULT_SPEC
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
+from wxavoid.spec.ingest.crop import leg_bbox, parse_bbox
+from wxavoid.spec.ingest.errors import BadArgumentError
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.problem import prepare
+from wxavoid.spec.core.scenario import parse_scenario
 
 legs = st.tuples(st.floats(-20.0, 30.0), st.floats(35.0, 60.0), st.floats(-3.0, 3.0), st.floats(-3.0, 3.0)).filter(
     lambda v: abs(v[2]) + abs(v[3]) > 0.05)

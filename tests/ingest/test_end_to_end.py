@@ -2,7 +2,7 @@
 false, the route's turn-point polyline meets no >= 40 dBZ cell.
 
 The check is made where the aircraft flies straight lines: in the planner's
-metric frame (spec.core.frame.Aeqd at the leg's midpoint), against the convex hull
+metric frame (wxavoid.spec.core.frame.Aeqd at the leg's midpoint), against the convex hull
 of each cell's projected vertices (docs/design.md, Frames and units). In lon/lat a 50 km route
 segment and its great-circle image differ by tens of metres."""
 
@@ -11,13 +11,13 @@ from __future__ import annotations
 import pytest
 import shapely
 
-import pywrap
-from spec.core.errors import WxaError
-from spec.core.frame import Aeqd
-from spec.ingest import CellOptions, cells_from_grid, read_grid
-from spec.ingest.crop import leg_bbox
-from spec.ingest.geojson import cells_collection, read_features, weather_sets
-from spec.core.params import DEFAULT_SPEC
+import wxavoid.pywrap
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.frame import Aeqd
+from wxavoid.spec.ingest import CellOptions, cells_from_grid, read_grid
+from wxavoid.spec.ingest.crop import leg_bbox
+from wxavoid.spec.ingest.geojson import cells_collection, read_features, weather_sets
+from wxavoid.spec.core.params import DEFAULT_SPEC
 from tests.ingest.common import FIXTURES
 
 ODIM = FIXTURES / "opera_20180824184500_crop.h5"
@@ -38,7 +38,7 @@ def scenario(leg: tuple[list[float], list[float]], max_vertices: int) -> dict:
 
 def check_route_avoids_cells(doc: dict, engine: str) -> dict:
     try:
-        res = pywrap.plan(doc, engine=engine)
+        res = wxavoid.pywrap.plan(doc, engine=engine)
     except WxaError as exc:
         if exc.code == "cell_nonconvex":
             raise NeedsCoreConvexity(str(exc)) from exc
@@ -68,8 +68,8 @@ def test_route_across_real_quadrilateral_cells_avoids_them(engine: str) -> None:
 
 def forecast_scenario(leg: tuple[list[float], list[float]], max_vertices: int) -> dict:
     """Cells of the 18:30 and 18:45 fixtures -> Alg. 7 forecast sets 1..3 for the leg."""
-    from spec.ingest.forecast_cells import forecast_collection
-    from spec.core.result import column_time
+    from wxavoid.spec.ingest.forecast_cells import forecast_collection
+    from wxavoid.spec.core.result import column_time
 
     doc = {"source": leg[0], "target": leg[1], "speed_kt": 180, "forecasts": [[]]}
     scans = []
@@ -77,7 +77,7 @@ def forecast_scenario(leg: tuple[list[float], list[float]], max_vertices: int) -
         g = read_grid(FIXTURES / name)
         cells = cells_from_grid(g, CellOptions(bbox=leg_bbox(doc), max_vertices=max_vertices))
         scans.append(read_features(cells_collection(cells, g.time, 40.0, g.source)))
-    grid = pywrap.plan(doc)["grid"]
+    grid = wxavoid.pywrap.plan(doc)["grid"]
     dt = column_time(grid["spacing_m"], 180 * 1852.0 / 3600.0)
     doc["forecasts"] = weather_sets(read_features(forecast_collection(scans[0], scans[1], 0.0, dt)))
     return doc
@@ -87,7 +87,7 @@ def forecast_scenario(leg: tuple[list[float], list[float]], max_vertices: int) -
 def test_route_against_forecast_sets_avoids_each_moves_set(leg: tuple) -> None:
     """Every move into column k misses the cells of set min(k, 3) when through_weather is false."""
     doc = forecast_scenario(leg, 4)
-    res = pywrap.plan(doc)
+    res = wxavoid.pywrap.plan(doc)
     aeqd = Aeqd.at_midpoint(tuple(doc["source"]), tuple(doc["target"]), DEFAULT_SPEC.earth_radius_m)
     sets = [[shapely.convex_hull(shapely.multipoints([aeqd.forward(*p) for p in zip(c["lon"], c["lat"])]))
              for c in ws] for ws in doc["forecasts"]]

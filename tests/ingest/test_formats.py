@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import shapely
 
-from spec.ingest import (BadArgumentError, CorruptFileError, NoCellsError, UnknownFormatError, cells_from_grid,
+from wxavoid.spec.ingest import (BadArgumentError, CorruptFileError, NoCellsError, UnknownFormatError, cells_from_grid,
                          detect_format, read_grid)
-from spec.ingest.grid import dbz_to_rain_rate
+from wxavoid.spec.ingest.grid import dbz_to_rain_rate
 from tests.ingest.common import FIXTURES, KLBB, OPERA_DIR
 
 os.environ.setdefault("PYART_QUIET", "1")
@@ -108,7 +108,7 @@ def test_nexrad_level2_message1_site_from_the_table(tmp_path: Path) -> None:
 
 def test_site_table_is_pyarts_in_metres_and_stable() -> None:
     from pyart.io.nexrad_common import NEXRAD_LOCATIONS
-    from spec.ingest.sites import site_position, site_table
+    from wxavoid.spec.ingest.sites import site_position, site_table
 
     assert len(site_table()) >= len(NEXRAD_LOCATIONS) > 150
     before = site_position("KLBB")

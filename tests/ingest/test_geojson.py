@@ -12,9 +12,9 @@ import shapely
 from hypothesis import given
 from hypothesis import strategies as st
 
-from spec.ingest.cells_from_grid import RadarCell
-from spec.ingest.errors import GeoJSONError
-from spec.ingest.geojson import (cells_collection, ccw_ring, iso_utc, parse_time, read_features, route_geojson,
+from wxavoid.spec.ingest.cells_from_grid import RadarCell
+from wxavoid.spec.ingest.errors import GeoJSONError
+from wxavoid.spec.ingest.geojson import (cells_collection, ccw_ring, iso_utc, parse_time, read_features, route_geojson,
                                  weather_sets)
 
 T0 = datetime(2018, 8, 24, 18, 45, tzinfo=timezone.utc)
@@ -173,7 +173,7 @@ def test_a_planned_route_file_keeps_rfc_7946_and_1e7_degrees(tmp_path) -> None:
     to 1e-7 deg at most, the route's line and turn points those of the plan."""
     import json as _json
 
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
     from tests.ingest.common import FIXTURES
 
     leg = tmp_path / "leg.json"

@@ -22,8 +22,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pywrap.cli import main
-from spec.ingest import formats, geojson
+from wxavoid.pywrap.cli import main
+from wxavoid.spec.ingest import formats, geojson
 from tests.ingest.common import FIXTURES, KLBB, OPERA_DIR, ROOT
 
 os.environ.setdefault("PYART_QUIET", "1")
@@ -179,7 +179,7 @@ def test_installed_command_prints_no_traceback(tmp_path: Path, command: str) -> 
         args = ["forecast", deep, deep, "--dt-s", "600", "--out", tmp_path / "fc.geojson"]
     else:
         args = ["plan", tmp_path / "leg.json", "--weather", deep]
-    p = subprocess.run([sys.executable, "-m", "pywrap.cli", *map(str, args)], capture_output=True, text=True,
+    p = subprocess.run([sys.executable, "-m", "wxavoid.pywrap.cli", *map(str, args)], capture_output=True, text=True,
                        cwd=ROOT, timeout=120)
     assert "Traceback" not in p.stderr
     check(p.returncode, p.stdout, p.stderr)

@@ -1,4 +1,4 @@
-"""One time rule from scans to route (spec.core.timing, spec.ingest.leg_plan), `plan --scans`,
+"""One time rule from scans to route (wxavoid.spec.core.timing, wxavoid.spec.ingest.leg_plan), `plan --scans`,
 `replay`, and the judge that measures a flown track against observed scans."""
 
 from __future__ import annotations
@@ -16,12 +16,12 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import pywrap
-from spec.core.params import DEFAULT_SPEC
-from spec.core.timing import Margin, set_of_column, set_windows
-from spec.ingest.geojson import CellFeature, collection, dump, iso_utc, polygon_feature
-from spec.ingest.leg_plan import Leg, plan_from_scans, weather_plan
-from spec.ingest.scans import ObservedScan, nearest_scan, nearest_windows, read_scans, time_in_observed
+import wxavoid.pywrap
+from wxavoid.spec.core.params import DEFAULT_SPEC
+from wxavoid.spec.core.timing import Margin, set_of_column, set_windows
+from wxavoid.spec.ingest.geojson import CellFeature, collection, dump, iso_utc, polygon_feature
+from wxavoid.spec.ingest.leg_plan import Leg, plan_from_scans, weather_plan
+from wxavoid.spec.ingest.scans import ObservedScan, nearest_scan, nearest_windows, read_scans, time_in_observed
 from tests.ingest.common import FIXTURES
 
 T0 = datetime(2018, 8, 24, 18, 30, tzinfo=timezone.utc)
@@ -30,11 +30,11 @@ LEG = {"source": [20.8, 51.1], "target": [23.2, 51.1], "speed_kt": 180}
 
 
 def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "pywrap.cli", *args], capture_output=True, text=True, cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "wxavoid.pywrap.cli", *args], capture_output=True, text=True, cwd=cwd)
 
 
 def _py_forecaster(s1, s2, t_s, dt_s, n=3, lead_s=0.0):
-    return pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine="python")
+    return wxavoid.pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine="python")
 
 
 @settings(max_examples=200, deadline=None)
@@ -54,14 +54,14 @@ def test_every_column_is_judged_by_a_set_valid_at_all_its_etas(cols, d, v, f):
 def test_spacing_is_planned_identically_by_both_engines(spacing):
     doc = {**LEG, "params": {"spacing_m": spacing},
            "forecasts": [[{"lon": [21.9, 22.1, 22.1, 21.9], "lat": [51.0, 51.0, 51.2, 51.2]}]]}
-    c, p = pywrap.plan(doc, engine="c"), pywrap.plan(doc, engine="python")
+    c, p = wxavoid.pywrap.plan(doc, engine="c"), wxavoid.pywrap.plan(doc, engine="python")
     assert c["path"] == p["path"] and c["cost"] == p["cost"]
     assert c["grid"]["spacing_m"] <= spacing * (1.0 + 1e-12)
 
 
 def test_spacing_keeps_the_corridor_term():
     """ζc'·|x|/spacing = ζc·|x|/d_corr: a route that only leaves the line costs the same corridor term."""
-    from spec.core.scenario import parse_scenario
+    from wxavoid.spec.core.scenario import parse_scenario
 
     base = parse_scenario({**LEG, "forecasts": [[]]}, DEFAULT_SPEC).params
     fine = parse_scenario({**LEG, "forecasts": [[]], "params": {"spacing_m": 5000.0}}, DEFAULT_SPEC).params
@@ -162,7 +162,7 @@ def test_a_route_through_weather_says_so_and_what_spacing_would_help():
            [_square(22.0, 50.2 + 0.1 * i, 0.08, t) for i in range(9, 17)]
     scans = [ObservedScan(t, tuple(wall), "wall")]
     leg = Leg.of(LEG, DEFAULT_SPEC)
-    res, wp = plan_from_scans(leg, scans, t, 18520.0, _py_forecaster, lambda d: pywrap.plan(d, engine="python"),
+    res, wp = plan_from_scans(leg, scans, t, 18520.0, _py_forecaster, lambda d: wxavoid.pywrap.plan(d, engine="python"),
                               DEFAULT_SPEC)
     codes = {w["code"]: w["message"] for w in res["warnings"]}
     assert "no_motion" in codes
@@ -233,13 +233,13 @@ def test_geojson_scans_plan_like_radar_scans(tmp_path):
 def _plan_one_cell(lat: float) -> dict:
     scans = [ObservedScan(T0, (_square(22.0, lat, 0.08, T0),), "one cell")]
     res, _ = plan_from_scans(Leg.of(LEG, DEFAULT_SPEC), scans, T0, None, _py_forecaster,
-                             lambda d: pywrap.plan(d, engine="python"), DEFAULT_SPEC)
+                             lambda d: wxavoid.pywrap.plan(d, engine="python"), DEFAULT_SPEC)
     return res
 
 
 def test_a_route_near_forecast_weather_is_not_called_clear():
     """A cell 13 km beside the leg, reached ~15 min after the data: the route misses its grown set, but
-    by less than the clearance at that lead (spec.core.timing.clearance_m), so it is not called clear;
+    by less than the clearance at that lead (wxavoid.spec.core.timing.clearance_m), so it is not called clear;
     the same cell 67 km away leaves the route clear."""
     near = _plan_one_cell(51.1 + 0.12)
     codes = [w["code"] for w in near["warnings"]]

@@ -9,8 +9,8 @@ import shapely
 from hypothesis import given
 from hypothesis import strategies as st
 
-from spec.core.cells import ring_shape
-from spec.ingest.reduce import reduce_outward
+from wxavoid.spec.core.cells import ring_shape
+from wxavoid.spec.ingest.reduce import reduce_outward
 
 # containment up to rounding: 1e-9 of the ring's size
 REL_TOL = 1e-9

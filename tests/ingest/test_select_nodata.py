@@ -15,12 +15,12 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from pywrap.cli import main
-from spec.ingest import CellOptions, NoCellsError, cells_from_grid, read_grid
-from spec.ingest.cells_from_grid import RadarCell, leg_distances_km, nodata_cells, select_cells
-from spec.ingest.errors import BadArgumentError
-from spec.ingest.geojson import load, read_features, weather_sets
-from spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges
+from wxavoid.pywrap.cli import main
+from wxavoid.spec.ingest import CellOptions, NoCellsError, cells_from_grid, read_grid
+from wxavoid.spec.ingest.cells_from_grid import RadarCell, leg_distances_km, nodata_cells, select_cells
+from wxavoid.spec.ingest.errors import BadArgumentError
+from wxavoid.spec.ingest.geojson import load, read_features, weather_sets
+from wxavoid.spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges
 from tests.ingest.common import FIXTURES, OPERA_DIR
 
 T0 = datetime(2018, 8, 24, 18, 0, tzinfo=timezone.utc)

@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import pywrap
+import wxavoid.pywrap
 import wxavoid
-from spec.sim.scenario import load_sim_scenario
+from wxavoid.spec.sim.scenario import load_sim_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 THESIS = ROOT / "examples" / "thesis_4_11.json"
@@ -104,7 +104,7 @@ def test_public_surface_is_listed_typed_and_documented() -> None:
             if inspect.isfunction(obj):
                 assert obj.__doc__ and obj.__doc__.strip(), f"{mod.__name__}.{name} has no docstring"
                 assert "return" in inspect.get_annotations(obj), f"{mod.__name__}.{name} is untyped"
-    assert wxavoid.plan is pywrap.plan and wxavoid.simulate is pywrap.simulate and wxavoid.forecast is pywrap.forecast
+    assert wxavoid.plan is wxavoid.pywrap.plan and wxavoid.simulate is wxavoid.pywrap.simulate and wxavoid.forecast is wxavoid.pywrap.forecast
     assert isinstance(wxavoid.__version__, str) and wxavoid.__version__[0].isdigit()
 
 

@@ -10,8 +10,8 @@ import pytest
 
 import wxavoid
 from wxavoid import api_docs
-from spec.core.result import RESULT_FIELDS
-from spec.sim.loop import SUMMARY_FIELDS
+from wxavoid.spec.core.result import RESULT_FIELDS
+from wxavoid.spec.sim.loop import SUMMARY_FIELDS
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from pywrap.cli import main, parser
-from pywrap.cli.planners import log_rows
-from spec.core.params import SPECS
+from wxavoid.pywrap.cli import main, parser
+from wxavoid.pywrap.cli.planners import log_rows
+from wxavoid.spec.core.params import SPECS
 
 ROOT = Path(__file__).resolve().parents[2]
 THESIS = str(ROOT / "examples" / "thesis_4_11.json")
@@ -105,7 +105,7 @@ def test_a_bad_number_names_the_flag_and_its_unit(argv: list[str], flag: str, ca
 
 
 def test_a_closed_pipe_ends_quietly() -> None:
-    proc = subprocess.Popen([sys.executable, "-m", "pywrap", "plan", THESIS, "--waypoints"], cwd=ROOT,
+    proc = subprocess.Popen([sys.executable, "-m", "wxavoid.pywrap", "plan", THESIS, "--waypoints"], cwd=ROOT,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     proc.stdout.close()                                  # the reader is gone before the first line
     err = proc.stderr.read().decode()
@@ -144,11 +144,11 @@ def test_simulate_bar_is_tqdm_and_off_unless_asked(capsys: pytest.CaptureFixture
 
 def test_nlp_plan_shows_a_bar_over_its_planning_steps(tmp_path: Path, capsys: pytest.CaptureFixture,
                                                       monkeypatch: pytest.MonkeyPatch) -> None:
-    """The bar is fed by the planner's own progress hook (pywrap.plan(progress=...)), not by
+    """The bar is fed by the planner's own progress hook (wxavoid.pywrap.plan(progress=...)), not by
     replacing one of its functions."""
-    import pywrap
-    import pywrap.cli.plan as cli_plan
-    from spec.planners import nlp
+    import wxavoid.pywrap
+    import wxavoid.pywrap.cli.plan as cli_plan
+    from wxavoid.spec.planners import nlp
 
     f = tmp_path / "leg.json"
     f.write_text(json.dumps(LOCAL))
@@ -158,7 +158,7 @@ def test_nlp_plan_shows_a_bar_over_its_planning_steps(tmp_path: Path, capsys: py
     assert code == 0 and "nlp: planning steps" in err and json.loads(out)["provenance"]["algorithm"] == "nlp"
     assert dict(vars(nlp)) == before                          # nothing of the planner was replaced
     calls: list[tuple[int, int]] = []
-    res = pywrap.plan(LOCAL, algorithm="nlp", progress=lambda d, m: calls.append((d, m)))
+    res = wxavoid.pywrap.plan(LOCAL, algorithm="nlp", progress=lambda d, m: calls.append((d, m)))
     assert calls and [d for d, _ in calls] == sorted(d for d, _ in calls) and all(d <= m for d, m in calls)
     assert res["status"] == "ok"
     code, out, err = _run(["plan", str(f), "--algorithm", "nlp", "--quiet"], capsys)
@@ -167,7 +167,7 @@ def test_nlp_plan_shows_a_bar_over_its_planning_steps(tmp_path: Path, capsys: py
 
 def test_train_dql_shows_a_bar_over_its_iterations(capsys: pytest.CaptureFixture,
                                                    monkeypatch: pytest.MonkeyPatch) -> None:
-    import pywrap.cli.planners as cli_planners
+    import wxavoid.pywrap.cli.planners as cli_planners
 
     monkeypatch.setattr(cli_planners, "enabled", lambda quiet: not quiet)
     code, out, err = _run(["train-dql", "--iterations", "20", "--hidden", "8", "--eval", "0"], capsys)
@@ -178,8 +178,8 @@ def test_train_dql_shows_a_bar_over_its_iterations(capsys: pytest.CaptureFixture
 
 def test_bench_planners_counts_its_steps_and_writes_provenance(tmp_path: Path, capsys: pytest.CaptureFixture,
                                                                 monkeypatch: pytest.MonkeyPatch) -> None:
-    import pywrap.cli.planners as cli_planners
-    from pywrap import bench_planners
+    import wxavoid.pywrap.cli.planners as cli_planners
+    from wxavoid.pywrap import bench_planners
 
     def fake_run(a: argparse.Namespace, tick) -> int:       # the real one takes minutes
         bench_planners.problem(LOCAL, tick)
@@ -197,7 +197,7 @@ def test_bench_planners_counts_its_steps_and_writes_provenance(tmp_path: Path, c
 
 
 def test_train_dql_evaluation_has_its_own_bar(capsys: pytest.CaptureFixture, monkeypatch: pytest.MonkeyPatch) -> None:
-    import pywrap.cli.planners as cli_planners
+    import wxavoid.pywrap.cli.planners as cli_planners
 
     monkeypatch.setattr(cli_planners, "enabled", lambda quiet: not quiet)
     code, out, err = _run(["train-dql", "--iterations", "5", "--hidden", "8", "--eval", "5"], capsys)

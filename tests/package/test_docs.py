@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 import wxavoid
-from spec.core.params import PARAM_RANGES, SPECS
+from wxavoid.spec.core.params import PARAM_RANGES, SPECS
 
 ROOT = Path(__file__).resolve().parents[2]
 README = (ROOT / "README.md").read_text()

@@ -14,18 +14,18 @@ import numpy as np
 import pytest
 from hypothesis import event, given, strategies as st
 
-import pywrap
-from pywrap import api, plan_warnings
-from spec import WxaError
-from spec.core.errors import STATUS_NAMES
-from spec.core.params import SPECS
-from spec.core.scenario import parse_scenario
+import wxavoid.pywrap
+from wxavoid.pywrap import api, plan_warnings
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.errors import STATUS_NAMES
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.studies.bench import bench_scenario
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
 ROOT = Path(__file__).resolve().parents[2]
-ENG = pywrap.c_engine("default")
+ENG = wxavoid.pywrap.c_engine("default")
 
 
 def slow_c(doc: Any, warnings: bool = True) -> dict[str, Any]:
@@ -160,11 +160,11 @@ def invalid_docs(draw: Any) -> dict[str, Any]:
 
 
 def _assert_same_ways(doc: dict[str, Any]) -> Any:
-    """pywrap.plan(engine="c") and plan_many against the validating C path (with and without warnings)."""
-    fast = outcome(lambda: pywrap.plan(doc, engine="c"))
+    """wxavoid.pywrap.plan(engine="c") and plan_many against the validating C path (with and without warnings)."""
+    fast = outcome(lambda: wxavoid.pywrap.plan(doc, engine="c"))
     assert fast == outcome(lambda: slow_c(doc))
-    assert outcome(lambda: pywrap.plan(doc, engine="c", warnings=False)) == outcome(lambda: slow_c(doc, False))
-    many = outcome(lambda: pywrap.plan_many([doc, doc]))
+    assert outcome(lambda: wxavoid.pywrap.plan(doc, engine="c", warnings=False)) == outcome(lambda: slow_c(doc, False))
+    many = outcome(lambda: wxavoid.pywrap.plan_many([doc, doc]))
     one = outcome(lambda: slow_c(doc, False))
     assert many == (("ok", [one[1], one[1]]) if one[0] == "ok" else one)
     return fast
@@ -173,7 +173,7 @@ def _assert_same_ways(doc: dict[str, Any]) -> Any:
 @given(valid_docs())
 def test_fast_path_equals_the_validating_path_and_the_reference_on_valid_documents(doc: dict[str, Any]) -> None:
     fast = _assert_same_ways(doc)
-    ref = outcome(lambda: pywrap.plan(doc, engine="python"))
+    ref = outcome(lambda: wxavoid.pywrap.plan(doc, engine="python"))
     assert fast == ref                              # the Python reference: result, warnings, or error
     event(f"outcome {fast[0] if fast[0] != 'ok' else 'ok'}")
     if fast[0] == "ok":
@@ -199,7 +199,7 @@ def test_bench_documents_take_the_fast_path_and_equal_the_reference(doc: dict[st
     assert res == slow_c(doc, False)
     w = plan_warnings.fast(doc, ENG, "default")
     assert w is not None and w == api.warnings_of(parse_scenario(doc, SPEC))
-    assert pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
+    assert wxavoid.pywrap.plan(doc, engine="c") == wxavoid.pywrap.plan(doc, engine="python")
 
 
 def test_fast_fill_leaves_no_trace_of_the_previous_document() -> None:
@@ -209,7 +209,7 @@ def test_fast_fill_leaves_no_trace_of_the_previous_document() -> None:
     expect = slow_c(small, False)
     ENG.try_plan_doc(big)
     assert ENG.try_plan_doc(small) == expect
-    assert pywrap.plan_many([big, small, big]) == [slow_c(big, False), expect, slow_c(big, False)]
+    assert wxavoid.pywrap.plan_many([big, small, big]) == [slow_c(big, False), expect, slow_c(big, False)]
 
 
 def test_a_failed_plan_raises_the_located_error_of_the_validating_path() -> None:
@@ -217,9 +217,9 @@ def test_a_failed_plan_raises_the_located_error_of_the_validating_path() -> None
     doc["forecasts"][1][2]["lat"][3] = math.nan
     assert ENG.try_plan_doc(doc) is None
     with pytest.raises(WxaError) as info:
-        pywrap.plan(doc)
+        wxavoid.pywrap.plan(doc)
     assert (info.value.code, info.value.field) == ("nonfinite", "forecasts[1][2].vertex[3][1]")
-    assert outcome(lambda: pywrap.plan_many([bench_scenario(), doc])) == outcome(lambda: slow_c(doc))
+    assert outcome(lambda: wxavoid.pywrap.plan_many([bench_scenario(), doc])) == outcome(lambda: slow_c(doc))
 
 
 @st.composite
@@ -245,7 +245,7 @@ def array_batches(draw: Any) -> list[dict[str, Any]]:
 def test_plan_arrays_gives_each_leg_the_plan_of_its_scenario(docs: list[dict[str, Any]]) -> None:
     from tests.studies.bench import as_arrays
 
-    out = pywrap.plan_arrays(**as_arrays(docs))
+    out = wxavoid.pywrap.plan_arrays(**as_arrays(docs))
     for b, doc in enumerate(docs):
         got = outcome(lambda: slow_c(doc, False))
         if got[0] != "ok":
@@ -276,8 +276,8 @@ def test_plan_arrays_rejects_bad_shapes_and_counts() -> None:
            {"n_forecasts": np.full(1, SPEC.max_forecasts + 1)}, {"frame": "polar"}]
     for change in bad:
         with pytest.raises(WxaError) as info:
-            pywrap.plan_arrays(**{**good, **change})
+            wxavoid.pywrap.plan_arrays(**{**good, **change})
         assert info.value.code == "bad_argument"
     with pytest.raises(WxaError) as info:
-        pywrap.plan_arrays(**{**good, "params": {"zeta_c": True}})
+        wxavoid.pywrap.plan_arrays(**{**good, "params": {"zeta_c": True}})
     assert (info.value.code, info.value.field) == ("bad_scenario", "params.zeta_c")

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 from packaging.requirements import Requirement
 
-from spec.core.params import SPECS
+from wxavoid.spec.core.params import SPECS
 
 ROOT = Path(__file__).resolve().parents[2]
 RUNTIME = {"numpy", "cffi", "jinja2", "scipy", "threadpoolctl", "matplotlib", "tqdm"}
@@ -72,12 +72,25 @@ def test_wheel_holds_both_engines_and_declares_dependencies(dist: dict[str, Path
         names = zf.namelist()
         meta = zf.read(next(n for n in names if n.endswith(".dist-info/METADATA"))).decode()
     for spec in SPECS:                     # every spec wxavoid.SPECS lists is built by the install
-        assert any(re.fullmatch(rf"pywrap/_wxa_{spec}\..*so", n) for n in names), spec
-    assert {"wxavoid/__init__.py", "wxavoid/py.typed", "pywrap/py.typed", "spec/planners/data/dql_policy_n7.npz",
-            "codegen/templates/planner/search.c.j2"} <= set(names)
+        assert any(re.fullmatch(rf"wxavoid/pywrap/_wxa_{spec}\..*so", n) for n in names), spec
+    assert {"wxavoid/__init__.py", "wxavoid/py.typed", "wxavoid/pywrap/py.typed", "wxavoid/spec/specs/default.toml",
+            "wxavoid/spec/planners/data/dql_policy_n7.npz", "wxavoid/codegen/templates/planner/search.c.j2"} <= set(names)
     required = {Requirement(m.group(1)).name for m in re.finditer(r"^Requires-Dist: (.*)$", meta, re.M)
                 if "extra ==" not in m.group(1)}
     assert required == RUNTIME
+
+
+def test_wheel_installs_one_import_name(dist: dict[str, Path]) -> None:
+    """Issue 25: the wheel holds `wxavoid` and its dist-info only (no generic top-level `spec`, `pywrap`,
+    `codegen`), and its RECORD says the same."""
+    with zipfile.ZipFile(dist["wheel"]) as zf:
+        names = zf.namelist()
+        info = next(n.split("/")[0] for n in names if n.endswith(".dist-info/RECORD"))
+        record = [line.split(",")[0] for line in zf.read(f"{info}/RECORD").decode().splitlines() if line]
+        top = zf.read(f"{info}/top_level.txt").decode().split()
+    assert {n.split("/")[0] for n in names} == {"wxavoid", info}
+    assert {n.split("/")[0] for n in record} == {"wxavoid", info}
+    assert top == ["wxavoid"]
 
 
 def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
@@ -95,7 +108,7 @@ def test_wheel_in_a_fresh_venv_plans_with_the_c_engine_from_another_directory(
     work.mkdir()
     scenario = work / "leg.json"
     scenario.write_text((ROOT / "examples" / "thesis_4_11.json").read_text())
-    code = ("import json, wxavoid, pywrap._wxa_default as m, pywrap._wxa_small as s; "
+    code = ("import json, wxavoid, wxavoid.pywrap._wxa_default as m, wxavoid.pywrap._wxa_small as s; "
             "assert wxavoid.plan('leg.json', spec='large')['status'] == 'ok'; "
             "c = wxavoid.plan('leg.json'); p = wxavoid.plan('leg.json', engine='python'); "
             "print(json.dumps([wxavoid.__file__, m.__file__, s.__file__, c == p, c['provenance'] if 'provenance' in c "
@@ -144,7 +157,7 @@ def _extras_in_the_installed_cli(venv: Path, site: Path, work: Path) -> None:
 
 
 def test_install_build_compiles_with_the_makefiles_cflags_base() -> None:
-    from pywrap.ffi_build import flags_mk, install_ffi
+    from wxavoid.pywrap.ffi_build import flags_mk, install_ffi
 
     make = subprocess.run(["make", "-s", "--no-print-directory", "print-CFLAGS_BASE"], cwd=ROOT, check=True,
                           capture_output=True, text=True).stdout.split()

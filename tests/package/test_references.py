@@ -1,4 +1,5 @@
-"""Issue 25, stale names: every dotted path (`spec.core.timing`, `pywrap.api.plan`) and every repository
+"""Issue 25, stale names: every dotted path (`wxavoid.spec.core.timing`, `wxavoid.pywrap.api.plan`; never the bare
+folder name `spec` as the root of one) and every repository
 file path (`spec/core/astar.py`, `c_core/flags.mk`, `docs/design.md`) written in a docstring, a comment,
 a Markdown page or the generated C's banner and comments resolves, and the design notes are cited as
 `docs/design.md` (or the card's `../shared/DESIGN.md`), never by a bare design-file name.
@@ -28,6 +29,9 @@ from types import ModuleType
 ROOT = Path(__file__).resolve().parents[2]
 
 DOTTED_ROOTS = ("spec", "codegen", "pywrap", "wxavoid", "tests")
+# The rooms' import names are wxavoid.spec, wxavoid.codegen, wxavoid.pywrap (one installed name); a dotted
+# path under the folder's bare name is stale even where a checkout's cwd would still import it.
+FOLDER_ONLY = ("spec", "codegen", "pywrap")
 FILE_ROOTS = ("spec", "codegen", "c_core", "pywrap", "tests", "docs", "examples", "scenarios", "wxavoid", ".ci")
 
 _SKIP_DIRS = {".git", ".venv", "venv", "build", "dist", "node_modules", "__pycache__", ".pytest_cache", ".ruff_cache",
@@ -147,7 +151,9 @@ def _resolves_dotted(ref: str) -> bool:
     placeholder = ref.endswith("<")
     parts = ref.rstrip("<").split(".")
     if placeholder:
-        parts = parts[:-1]                      # `pywrap._wxa_<spec>`: its last part is a template
+        parts = parts[:-1]                      # `wxavoid.pywrap._wxa_<spec>`: its last part is a template
+    if parts[0] in FOLDER_ONLY:
+        return False
     obj: object = _import(parts[0])
     name = parts[0]
     for part in parts[1:]:

@@ -83,7 +83,7 @@ def test_both_engines_and_every_algorithm_give_the_same_warnings() -> None:
 
 
 def test_the_cli_prints_one_stderr_line_per_warning(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     f = tmp_path / "swapped.json"
     f.write_text(json.dumps(_swap_leg(_doc())))
@@ -104,10 +104,10 @@ def test_warnings_can_be_left_out_for_timing() -> None:
 
 @pytest.mark.parametrize("engine, algorithm", [("python", "astar"), ("c", "astar"), ("python", "rrt-astar")])
 def test_a_plan_parses_and_prepares_its_document_once(monkeypatch, engine, algorithm) -> None:
-    """pywrap.plan with every warning check (a_wmin_m2 > 0 sends the C fast path's warnings the full
+    """wxavoid.pywrap.plan with every warning check (a_wmin_m2 > 0 sends the C fast path's warnings the full
     way): one parse_scenario and one prepare per plan, warnings included (the C core prepares its own)."""
-    from pywrap import api, plan_warnings
-    from spec.core import problem
+    from wxavoid.pywrap import api, plan_warnings
+    from wxavoid.spec.core import problem
 
     calls = {"parse": 0, "prepare": 0}
 

@@ -10,14 +10,14 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 
-from spec import WxaError
-from spec.planners import dql
-from spec.core.astar import astar, successors, weather_on_move, in_radar_shadow
-from spec.planners.dql_env import ACTIONS, AGENT, R_OFF_GRID, R_TARGET, R_WEATHER, TARGET, WEATHER, GridEnv
-from spec.core.params import SPECS
-from spec.planners.registry import plan as plan_with
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
+from wxavoid.spec import WxaError
+from wxavoid.spec.planners import dql
+from wxavoid.spec.core.astar import astar, successors, weather_on_move, in_radar_shadow
+from wxavoid.spec.planners.dql_env import ACTIONS, AGENT, R_OFF_GRID, R_TARGET, R_WEATHER, TARGET, WEATHER, GridEnv
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.planners.registry import plan as plan_with
+from wxavoid.spec.core.problem import prepare
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
@@ -189,7 +189,7 @@ def test_local_training_is_reproducible_and_plans_other_sides():
 def test_section_4_12_training_turns_the_reward_positive():
     """28 x 1000 x 500 x 3, 3000 iterations: the mean reward per move ends positive
     and the agent avoids weather on held-out scenarios wherever A* can."""
-    from pywrap.cli.planners import turned_positive
+    from wxavoid.pywrap.cli.planners import turned_positive
 
     policy, log = dql.train(dql.DqlConfig())
     assert turned_positive(log.mean_reward) is not None

@@ -10,14 +10,14 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 
-from spec import WxaError
-from spec.planners import nlp
-from spec.core.cells import make_cell
-from spec.core.params import SPECS
-from spec.planners.pathcost import grid_path_cost, polyline_cost
-from spec.planners.registry import plan as plan_with
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
+from wxavoid.spec import WxaError
+from wxavoid.spec.planners import nlp
+from wxavoid.spec.core.cells import make_cell
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.planners.pathcost import grid_path_cost, polyline_cost
+from wxavoid.spec.planners.registry import plan as plan_with
+from wxavoid.spec.core.problem import prepare
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
@@ -199,7 +199,7 @@ def test_registry_result_shape_and_one_planned_waypoint(doc):
     p = _problem(doc)
     assume(p is not None)
     res = plan_with(doc, "nlp", SPEC)
-    from spec.core.result import plan as astar_plan
+    from wxavoid.spec.core.result import plan as astar_plan
 
     ref = astar_plan(doc, SPEC)
     assert set(res) == set(ref) and res["grid"] == ref["grid"]
@@ -237,9 +237,9 @@ def _on_track(n: int, r: float, zeta_c: float) -> dict:
 @pytest.mark.parametrize("standardized", [True, False])
 def test_a_cell_centred_on_the_track_is_avoided_when_zeta_c_is_positive(n: int, r: float, zeta_c: float,
                                                                         standardized: bool) -> None:
-    from spec.core.params import DEFAULT_SPEC
-    from spec.core.problem import problem_of
-    from spec.planners.nlp import NlpOptions, plan_problem
+    from wxavoid.spec.core.params import DEFAULT_SPEC
+    from wxavoid.spec.core.problem import problem_of
+    from wxavoid.spec.planners.nlp import NlpOptions, plan_problem
 
     p = problem_of(_on_track(n, r, zeta_c), DEFAULT_SPEC)
     res = plan_problem(p, opts=NlpOptions(standardized=standardized, solver="slsqp"))
@@ -247,9 +247,9 @@ def test_a_cell_centred_on_the_track_is_avoided_when_zeta_c_is_positive(n: int, 
 
 
 def test_progress_is_called_after_every_step() -> None:
-    from spec.core.params import DEFAULT_SPEC
-    from spec.core.problem import problem_of
-    from spec.planners.nlp import NlpOptions, plan_problem
+    from wxavoid.spec.core.params import DEFAULT_SPEC
+    from wxavoid.spec.core.problem import problem_of
+    from wxavoid.spec.planners.nlp import NlpOptions, plan_problem
 
     calls = []
     p = problem_of(_on_track(9, 1.2, 0.5), DEFAULT_SPEC)

@@ -9,14 +9,14 @@ from dataclasses import replace
 
 from hypothesis import assume, given, settings, strategies as st
 
-from spec import WxaError
-from spec.core.astar import astar
-from spec.core.params import SPECS
-from spec.planners.pathcost import grid_path_cost
-from spec.planners.registry import plan as plan_with
-from spec.core.problem import prepare
-from spec.planners.rrt_astar import DUP_TOL, Node, NodeList, search
-from spec.core.scenario import parse_scenario
+from wxavoid.spec import WxaError
+from wxavoid.spec.core.astar import astar
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.planners.pathcost import grid_path_cost
+from wxavoid.spec.planners.registry import plan as plan_with
+from wxavoid.spec.core.problem import prepare
+from wxavoid.spec.planners.rrt_astar import DUP_TOL, Node, NodeList, search
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
@@ -97,7 +97,7 @@ def test_registry_result_has_the_astar_shape(doc):
         res = plan_with(doc, "rrt-astar", SPEC)
     except WxaError:
         return
-    from spec.core.result import plan as astar_plan
+    from wxavoid.spec.core.result import plan as astar_plan
 
     ref = astar_plan(doc, SPEC)
     assert set(res) == set(ref)
@@ -110,9 +110,9 @@ def test_sampling_is_deterministic_with_no_seed() -> None:
     """§3.3.1: fixed sample offsets, FIFO ties: two runs agree node for node (no seed exists)."""
     import math
 
-    from spec.core.params import DEFAULT_SPEC
-    from spec.core.problem import problem_of
-    from spec.planners import rrt_astar
+    from wxavoid.spec.core.params import DEFAULT_SPEC
+    from wxavoid.spec.core.problem import problem_of
+    from wxavoid.spec.planners import rrt_astar
 
     d = 18520.0
     cell = {"x": [1.5 * d * math.cos(2 * math.pi * i / 12) for i in range(12)],

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from spec.sim.campaign import load_campaign, parse_campaign
-from pywrap.campaign_exec import execute, journal_path, read_journal
-from pywrap.campaign_run import TIMING_FIELDS
-from spec.sim.storms import random_storms
+from wxavoid.spec.sim.campaign import load_campaign, parse_campaign
+from wxavoid.pywrap.campaign_exec import execute, journal_path, read_journal
+from wxavoid.pywrap.campaign_run import TIMING_FIELDS
+from wxavoid.spec.sim.storms import random_storms
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 SIM_4_11 = (EXAMPLES / "sim_4_11.json").as_posix()
@@ -58,7 +58,7 @@ def test_dask_local_cluster_gives_the_same_records(serial: list[dict], tmp_path:
 
 
 def test_resume_completes_an_interrupted_campaign(serial: list[dict], tmp_path: Path) -> None:
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     toml, out = _toml(tmp_path), tmp_path / "r.csv"
     assert main(["campaign", str(toml), "--out", str(out), "--limit", "7", "--quiet"]) == 0
@@ -75,7 +75,7 @@ def test_resume_completes_an_interrupted_campaign(serial: list[dict], tmp_path: 
 
 
 def test_a_journal_with_records_is_never_overwritten_without_force(tmp_path: Path, capsys) -> None:
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     toml, out = _toml(tmp_path), tmp_path / "r.jsonl"
     assert main(["campaign", str(toml), "--out", str(out), "--limit", "5", "--quiet"]) == 0
@@ -97,7 +97,7 @@ def test_run_ids_are_stable_and_distinct(tmp_path: Path) -> None:
 
 
 def test_random_storms_follow_the_seed() -> None:
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     a, b, c = random_storms(3), random_storms(3), random_storms(4)
     assert a == b and a != c
@@ -148,7 +148,7 @@ def test_bad_campaign_files_name_the_key(doc: dict, field: str, tmp_path: Path) 
 
 
 def test_cli_rejects_a_bad_campaign_with_status_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     p = tmp_path / "bad.toml"
     p.write_text('[campaign]\nscenario = "nope.json"\n')

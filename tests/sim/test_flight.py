@@ -10,10 +10,10 @@ import pytest
 
 pytest.importorskip("jsbsim")
 
-from spec.sim.flight_metrics import fly_context                      # noqa: E402
-from pywrap.flight_routes import route_context                     # noqa: E402
-from spec.sim.autopilot import Gains, wrap_pi                         # noqa: E402
-from spec.sim.turns import check_turns, corner_cut                   # noqa: E402
+from wxavoid.spec.sim.flight_metrics import fly_context                      # noqa: E402
+from wxavoid.pywrap.flight_routes import route_context                     # noqa: E402
+from wxavoid.spec.sim.autopilot import Gains, wrap_pi                         # noqa: E402
+from wxavoid.spec.sim.turns import check_turns, corner_cut                   # noqa: E402
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "thesis_4_11.json"
 LAG_MARGIN_M = 100.0       # beyond the fly-by arc's own corner cut: roll-in/roll-out lag
@@ -62,7 +62,7 @@ def test_the_4_11_grid_turns_are_flyable_on_paper(flown) -> None:
 
 def test_fly_cli_on_a_short_local_plan(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """`wxavoid fly` plans a local_m scenario, flies it and writes its metrics (a 60 km leg: a few seconds)."""
-    from pywrap.cli import main
+    from wxavoid.pywrap.cli import main
 
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": [0.0, 60000.0], "speed_kt": 180,
            "forecasts": [[{"x": [-4000.0, 4000.0, 4000.0, -4000.0], "y": [26000.0, 26000.0, 34000.0, 34000.0]}]]}

@@ -2,7 +2,7 @@
 
 The §4.11 cell (27.15 km, 50 km/h NW) flown with sweeping off, so that weather
 set k of a plan is the forecast for the moment column k is reached,
-t_k = t_plan + ETA(start) + k·ΔT (spec.sim.loop, point 4)."""
+t_k = t_plan + ETA(start) + k·ΔT (wxavoid.spec.sim.loop, point 4)."""
 
 from __future__ import annotations
 
@@ -16,12 +16,12 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-from pywrap import simulate
-from spec.sim.loop import PlanRecord, SimResult
-from spec.sim.scenario import parse_sim_scenario
-from spec.sim.sensors import Radar
-from spec.sim.tracking import boundary_velocity
-from spec.sim.weather import circle_ring, clip_convex, snapshot
+from wxavoid.pywrap import simulate
+from wxavoid.spec.sim.loop import PlanRecord, SimResult
+from wxavoid.spec.sim.scenario import parse_sim_scenario
+from wxavoid.spec.sim.sensors import Radar
+from wxavoid.spec.sim.tracking import boundary_velocity
+from wxavoid.spec.sim.weather import circle_ring, clip_convex, snapshot
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "sim_4_11.json"
 TOL_M = 1.0                  # rigid motion at constant velocity: the forecast is exact up to rounding

@@ -1,4 +1,4 @@
-"""The closed loop's margin ladder (spec.core.timing.Margin.ladder, docs/design.md, Margin): a replan
+"""The closed loop's margin ladder (wxavoid.spec.core.timing.Margin.ladder, docs/design.md, Margin): a replan
 through weather at the full margin is made again with smaller margins, and takes the first clear route."""
 
 from __future__ import annotations
@@ -7,10 +7,10 @@ import copy
 
 import pytest
 
-from pywrap import simulate
-from spec.core import timing
-from spec.core.timing import Margin
-from spec.sim.scenario import parse_sim_scenario
+from wxavoid.pywrap import simulate
+from wxavoid.spec.core import timing
+from wxavoid.spec.core.timing import Margin
+from wxavoid.spec.sim.scenario import parse_sim_scenario
 
 # Two stationary cells that close the whole grid (±L/2 across the track) but for a 0.06° (6.7 km)
 # gap on the track, 54 km ahead (~580 s at 180 kt): grown by 0.5 km + 5 m/s x lead the gap is shut

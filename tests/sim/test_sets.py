@@ -1,4 +1,4 @@
-"""The one set-making rule (spec.sim.sets): grown cells hold their margin, the strip test that picks
+"""The one set-making rule (wxavoid.spec.sim.sets): grown cells hold their margin, the strip test that picks
 the pieces is exact, and the closed loop and `plan --scans` use it alike."""
 
 from __future__ import annotations
@@ -10,10 +10,10 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from shapely.geometry import Polygon
 
-from spec.core.frame import LegFrame
-from spec.core.timing import Margin
-from spec.sim.sets import Columns, Source, _meeting, _Positions, strip, swept, weather_sets
-from spec.sim.weather import MIN_EDGE_M, circle_ring
+from wxavoid.spec.core.frame import LegFrame
+from wxavoid.spec.core.timing import Margin
+from wxavoid.spec.sim.sets import Columns, Source, _meeting, _Positions, strip, swept, weather_sets
+from wxavoid.spec.sim.weather import MIN_EDGE_M, circle_ring
 
 coord = st.floats(-50_000.0, 50_000.0, allow_nan=False)
 radius = st.floats(200.0, 20_000.0, allow_nan=False)

@@ -17,12 +17,12 @@ from hypothesis import strategies as st
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
-from spec.core.params import KT_TO_MPS
-from spec.core.timing import move_window
-from pywrap import simulate
-from spec.sim.loop import pursuit_step, wrap_pi
-from spec.sim.scenario import load_sim_scenario, parse_sim_scenario
-from spec.sim.weather import circle_ring, segment_interval, snapshot
+from wxavoid.spec.core.params import KT_TO_MPS
+from wxavoid.spec.core.timing import move_window
+from wxavoid.pywrap import simulate
+from wxavoid.spec.sim.loop import pursuit_step, wrap_pi
+from wxavoid.spec.sim.scenario import load_sim_scenario, parse_sim_scenario
+from wxavoid.spec.sim.weather import circle_ring, segment_interval, snapshot
 from tests.studies import campaign_4_11 as c411
 from tests.support.layouts import layout
 
@@ -91,7 +91,7 @@ def test_corridor_violation_matches_the_waypoints_offset(name: str) -> None:
 
 
 def test_the_planner_gets_forecasts_for_the_times_it_assumes() -> None:
-    """Truth data, rigid motion. Sweep on (spec.sim.sets): for every column j ahead of a plan's
+    """Truth data, rigid motion. Sweep on (wxavoid.spec.sim.sets): for every column j ahead of a plan's
     active node, the set that judges it, min(j, F), holds the true cell's part in column j's strip
     at every moment of the window in which the move into column j can be flown. Sweep off: set k
     is the true cell at start + kΔT."""
@@ -322,7 +322,7 @@ def test_4_11_forecast_avoids_the_cell_in_every_direction() -> None:
 
 
 def test_cli_writes_metrics_and_picture(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    from pywrap.cli import simulate as cli_simulate
+    from wxavoid.pywrap.cli import simulate as cli_simulate
 
     ap = argparse.ArgumentParser(prog="wxavoid")
     cli_simulate.register(ap.add_subparsers(dest="cmd", required=True))
@@ -347,11 +347,11 @@ def test_cli_writes_metrics_and_picture(tmp_path: Path, capsys: pytest.CaptureFi
 
 
 def test_the_loop_runs_the_other_planners_too():
-    """Issue 4: the closed loop accepts any planner of spec.planners.registry (RRT-A* here: fast)."""
+    """Issue 4: the closed loop accepts any planner of wxavoid.spec.planners.registry (RRT-A* here: fast)."""
     import json as _json
     from pathlib import Path as _Path
 
-    from spec.sim.scenario import parse_sim_scenario as _parse
+    from wxavoid.spec.sim.scenario import parse_sim_scenario as _parse
 
     doc = _json.loads((_Path(__file__).resolve().parents[2] / "examples" / "sim_4_11.json").read_text())
     scn = _parse(doc)

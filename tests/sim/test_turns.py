@@ -1,4 +1,4 @@
-"""Issue 12: the turn check on paper (spec.sim.turns) and the fly-by guidance geometry."""
+"""Issue 12: the turn check on paper (wxavoid.spec.sim.turns) and the fly-by guidance geometry."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from spec.sim.autopilot import FlyBy, Gains
-from spec.sim.turns import G0, anticipation, check_turns, turn_radius
+from wxavoid.spec.sim.autopilot import FlyBy, Gains
+from wxavoid.spec.sim.turns import G0, anticipation, check_turns, turn_radius
 
 KT = 1852.0 / 3600.0
 
@@ -70,8 +70,8 @@ def test_fly_by_switches_at_the_anticipation_distance() -> None:
 
 
 def test_corner_cut_is_the_arcs_distance_from_the_route() -> None:
-    from spec.sim.flight_metrics import cross_track
-    from spec.sim.turns import corner_cut
+    from wxavoid.spec.sim.flight_metrics import cross_track
+    from wxavoid.spec.sim.turns import corner_cut
 
     v, bank = 100.0 * KT, 20.0
     r = turn_radius(v, bank)

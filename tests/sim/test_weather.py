@@ -11,13 +11,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from shapely.geometry import LineString, Polygon
 
-from spec.core.cells import make_cell
-from spec.core.errors import WxaError
-from spec.core.frame import Aeqd, LegFrame
-from spec.sim.sensors import GroundService, Radar, Truth
-from spec.sim.scenario import parse_sim_scenario
-from spec.sim.weather import MIN_EDGE_M, MovingCell, signed_area, circle_ring, clip_convex, convex_clean, make_moving_cell, segment_interval, snapshot
-from spec.sim.weather_xml import (XSD_PATH, WeatherSnapshot, WeatherXmlError, XmlPolygon, parse_weather_xml,
+from wxavoid.spec.core.cells import make_cell
+from wxavoid.spec.core.errors import WxaError
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.sim.sensors import GroundService, Radar, Truth
+from wxavoid.spec.sim.scenario import parse_sim_scenario
+from wxavoid.spec.sim.weather import MIN_EDGE_M, MovingCell, signed_area, circle_ring, clip_convex, convex_clean, make_moving_cell, segment_interval, snapshot
+from wxavoid.spec.sim.weather_xml import (XSD_PATH, WeatherSnapshot, WeatherXmlError, XmlPolygon, parse_weather_xml,
                               snapshot_from_rings, write_weather_xml)
 from tests.support.strategies import convex_cells
 

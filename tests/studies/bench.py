@@ -7,8 +7,8 @@ were made on callgrind instruction counts).
     larcfm: NASA's ACCoRD library (github:nasa/icarous Modules/ACCoRD, `make larcfm-src bench-larcfm`), bench only;
     whether its route intrudes a cell, and how deep, is checked by the harness's own geometry, not larcfm's.
  2. The §4.11 default scenario (bench_scenario(): the §4.11 leg, 10 octagonal cells of 8 vertices near
-    it, 3 forecasts, cells drifting 50 km/h, lon/lat): Python reference / C core, pywrap.plan(engine="c")
-    end to end / C core, pywrap.plan_many and pywrap.plan_arrays throughput (plans/s on one core);
+    it, 3 forecasts, cells drifting 50 km/h, lon/lat): Python reference / C core, wxavoid.pywrap.plan(engine="c")
+    end to end / C core, wxavoid.pywrap.plan_many and wxavoid.pywrap.plan_arrays throughput (plans/s on one core);
     then the same ratios on examples/thesis_4_11.json (the §4.11 leg with its one cell).
     Each ratio is paired (paired_times): the median of ratios taken within rounds, with their range.
  3. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
@@ -32,10 +32,10 @@ from typing import Any, Callable
 
 import numpy as np
 
-import pywrap
-from spec.core.frame import Aeqd
-from spec.core.params import SPECS
-from spec.core.scenario import parse_scenario
+import wxavoid.pywrap
+from wxavoid.spec.core.frame import Aeqd
+from wxavoid.spec.core.params import SPECS
+from wxavoid.spec.core.scenario import parse_scenario
 from tests.studies.peers import layouts, worst
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -68,7 +68,7 @@ def bench_scenario(seed: int = 7, n_cells: int = 10, n_vertices: int = 8) -> dic
 
 def as_arrays(docs: list[dict[str, Any]]) -> dict[str, Any]:
     """Scenario dicts sharing frame, params and speed_kt, without active/previous -> the keyword
-    arguments of pywrap.plan_arrays (cells padded to the largest count in the batch)."""
+    arguments of wxavoid.pywrap.plan_arrays (cells padded to the largest count in the batch)."""
     frame = docs[0].get("frame", "geo")
     kx, ky = ("lon", "lat") if frame == "geo" else ("x", "y")
     f_n = max(len(d["forecasts"]) for d in docs)
@@ -104,36 +104,36 @@ def scenario_ratios(title: str, doc: dict[str, Any], batch_size: int = 2000) -> 
     """Print the C core, Python reference / core, end to end / core and the batch throughputs for
     one scenario; True when the C and Python results are equal. Each ratio is the median of ratios
     taken within rounds (paired_times), with their range."""
-    eng = pywrap.c_engine("default")
+    eng = wxavoid.pywrap.c_engine("default")
     eng.fill(parse_scenario(doc, SPECS["default"]))
     assert eng.run() == 0
     expanded = int(eng.result.expanded)
-    same = pywrap.plan(doc, engine="c") == pywrap.plan(doc, engine="python")
-    t = paired_times({"core": eng.run, "py": lambda: pywrap.plan(doc, engine="python"),
-                      "api": lambda: pywrap.plan(doc, engine="c"),
-                      "nw": lambda: pywrap.plan(doc, engine="c", warnings=False)}, rounds=31, budget_s=0.02)
+    same = wxavoid.pywrap.plan(doc, engine="c") == wxavoid.pywrap.plan(doc, engine="python")
+    t = paired_times({"core": eng.run, "py": lambda: wxavoid.pywrap.plan(doc, engine="python"),
+                      "api": lambda: wxavoid.pywrap.plan(doc, engine="c"),
+                      "nw": lambda: wxavoid.pywrap.plan(doc, engine="c", warnings=False)}, rounds=31, budget_s=0.02)
     batch = [doc] * batch_size
-    fns: dict[str, Callable[[], Any]] = {"core": eng.run, "many": lambda: pywrap.plan_many(batch)}
+    fns: dict[str, Callable[[], Any]] = {"core": eng.run, "many": lambda: wxavoid.pywrap.plan_many(batch)}
     suffix = {"many": ""}
     if "active" not in doc and "previous" not in doc:
         arrays = as_arrays(batch)
-        out = pywrap.plan_arrays(**arrays)
-        one = pywrap.plan(doc, engine="c", warnings=False)
+        out = wxavoid.pywrap.plan_arrays(**arrays)
+        one = wxavoid.pywrap.plan(doc, engine="c", warnings=False)
         same_arrays = bool((out["status"] == 0).all()) and out["path"][0, :out["n_path"][0]].tolist() == one["path"]
-        fns["arrays"] = lambda: pywrap.plan_arrays(**arrays)
+        fns["arrays"] = lambda: wxavoid.pywrap.plan_arrays(**arrays)
         suffix["arrays"] = f"   (same plans: {same_arrays})"
         same = same and same_arrays
     tb = paired_times(fns, rounds=5, budget_s=0.2)
     core = statistics.median(t["core"])
     print(f"{title}, {expanded} expanded, C == Python: {same}")
     print(f"  C core wxa_plan()                 : {core * 1e6:8.2f} µs")
-    for name, label, what in (("py", "Python reference", "ratio"), ("api", "pywrap.plan(engine='c')", "end to end / core"),
-                              ("nw", "pywrap.plan(..., warnings=False)", "end to end / core")):
+    for name, label, what in (("py", "Python reference", "ratio"), ("api", "wxavoid.pywrap.plan(engine='c')", "end to end / core"),
+                              ("nw", "wxavoid.pywrap.plan(..., warnings=False)", "end to end / core")):
         print(f"  {label:34s}: {statistics.median(t[name]) * 1e6:8.2f} µs   {what} {paired_ratio(t[name], t['core'])}")
     for name in suffix:
         per = [x / batch_size for x in tb[name]]
         m = statistics.median(per)
-        label = f"pywrap.plan_{name} ({batch_size})"
+        label = f"wxavoid.pywrap.plan_{name} ({batch_size})"
         print(f"  {label:34s}: {m * 1e6:8.2f} µs/plan = {1.0 / m:,.0f} plans/s"
               f" (rounds {1.0 / max(per):,.0f}–{1.0 / min(per):,.0f}); per plan / core "
               f"{paired_ratio(per, tb['core'])}{suffix[name]}")
@@ -222,7 +222,7 @@ def larcfm(cells: list, n: int) -> tuple[float, bool, float] | None:
 
 def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
     """Markdown rows; "C through weather": the C route has a move costing the weather factor W (yes/no)."""
-    eng = pywrap.c_engine("large")
+    eng = wxavoid.pywrap.c_engine("large")
     rows, fits = [], {}
     ps = peers()
     have_larc = (ROOT / "build" / "larcfm" / "bench").is_file()
@@ -240,7 +240,7 @@ def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
             t_c = median_time(eng.run)
             w = layouts.weight_grid(cells, n)
             t_peers = [median_time(mk(w, n)) for mk in ps.values()]
-            t_py = median_time(lambda: pywrap.plan(doc, engine="python", spec="large"), budget_s=1.0, repeat=3) \
+            t_py = median_time(lambda: wxavoid.pywrap.plan(doc, engine="python", spec="large"), budget_s=1.0, repeat=3) \
                 if n <= 65 else None
             cols = [f"{t * 1e6:.1f} µs" for t in t_peers]
             if have_larc:
@@ -276,7 +276,7 @@ def main(argv: list[str]) -> int:
         e, wdoc = worst.search(spec_name, n_random=30 if spec_name == "large" else 60,
                                n_hyp=20 if spec_name == "large" else 60)
         n = SPECS[spec_name].max_grid_side
-        eng_s = pywrap.c_engine(spec_name)
+        eng_s = wxavoid.pywrap.c_engine(spec_name)
         eng_s.fill(parse_scenario(wdoc, SPECS[spec_name]))
         eng_s.run()
         t_w = median_time(eng_s.run)

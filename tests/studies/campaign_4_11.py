@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from spec.core.frame import Aeqd, LegFrame
-from spec.core.params import DEFAULT_SPEC, KT_TO_MPS
-from spec.sim.sensors import SENSORS
+from wxavoid.spec.core.frame import Aeqd, LegFrame
+from wxavoid.spec.core.params import DEFAULT_SPEC, KT_TO_MPS
+from wxavoid.spec.sim.sensors import SENSORS
 
 SOURCE = (9.2, 47.5)
 TARGET = (12.0, 50.0)
@@ -58,8 +58,8 @@ def directions(runs: int, seed: int) -> list[float]:
 
 def campaign(runs: int = 100, seed: int = 411, engine: str = "c", sensor: str = "truth",
              forecast: bool = True, progress: bool = False) -> list[dict[str, Any]]:
-    from pywrap import simulate
-    from spec.sim.scenario import parse_sim_scenario
+    from wxavoid.pywrap import simulate
+    from wxavoid.spec.sim.scenario import parse_sim_scenario
 
     out = []
     for i, deg in enumerate(directions(runs, seed)):

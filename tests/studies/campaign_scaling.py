@@ -16,8 +16,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from spec.sim.campaign import load_campaign
-from pywrap.campaign_exec import execute, on_dask
+from wxavoid.spec.sim.campaign import load_campaign
+from wxavoid.pywrap.campaign_exec import execute, on_dask
 
 CAMPAIGN = Path(__file__).resolve().parents[2] / "examples" / "campaigns" / "thesis_4_11.toml"
 EXECUTORS = (("in-process", 1, False), ("LocalCluster, 1 process", 1, True), ("LocalCluster, 2 processes", 2, True))

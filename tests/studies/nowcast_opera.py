@@ -4,7 +4,7 @@
 
 For every scan k with a predecessor and three successors, forecasts for
 +15/+30/+45 min are scored against the observed >= 40 dBZ pixels
-(spec.ingest.nowcast): the project's two-scan cell forecast (Alg. 7, scans
+(wxavoid.spec.ingest.nowcast): the project's two-scan cell forecast (Alg. 7, scans
 k-1 and k), persistence of the cells of scan k, persistence of the pixels of
 scan k, and, when pysteps (with OpenCV) is installed, pysteps' Lucas-Kanade
 motion field of scans k-2..k extrapolated semi-Lagrangian from the rain field
@@ -15,7 +15,7 @@ It also measures how far Alg. 7 misses: for every observed >= 40 dBZ pixel, the
 distance to the nearest forecast cell at each lead (0 when covered), and the
 growth rates of its median and 90th percentile with lead (least-squares lines
 through 0): the margin growth (median) and the clearance (90th percentile minus
-median) of spec.core.timing."""
+median) of wxavoid.spec.core.timing."""
 
 from __future__ import annotations
 
@@ -25,9 +25,9 @@ from collections import defaultdict
 
 import numpy as np
 
-from spec.ingest import CellOptions, cells_from_grid, read_grid
-from spec.ingest.grid import ReflectivityGrid, dbz_to_rain_rate
-from spec.ingest.nowcast import Score, alg7_forecast, polygons, rasterize, score
+from wxavoid.spec.ingest import CellOptions, cells_from_grid, read_grid
+from wxavoid.spec.ingest.grid import ReflectivityGrid, dbz_to_rain_rate
+from wxavoid.spec.ingest.nowcast import Score, alg7_forecast, polygons, rasterize, score
 from tests.ingest.common import OPERA_DIR
 
 THRESHOLD_DBZ = 40.0

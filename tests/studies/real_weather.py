@@ -7,7 +7,7 @@ or WXA_SHARED_DATA), for each case (leg, start time): the straight leg, persiste
 (a plan on the newest scan alone), the one-shot plan (`wxavoid plan --scans` on the
 newest two scans) and the closed loop (`wxavoid replay`, ground service) are flown at
 180 kt from the start and judged every 20 s against the observed >= 40 dBZ cells of
-the scan nearest in time (spec.ingest.truth). Prints a markdown table: seconds in
+the scan nearest in time (wxavoid.spec.ingest.truth). Prints a markdown table: seconds in
 observed weather per case and method, the first 30 min of the one-shot route, whether
 the one-shot route said it was clear, and the sums. A study, not a test."""
 
@@ -61,12 +61,12 @@ def scan_file(files: list[str], when: datetime) -> int:
 
 def evaluate(case: Case, files: list[str], loop: bool = True, engine: str = "c") -> dict[str, Any]:
     """Seconds in observed weather for each method on one case."""
-    import pywrap
-    from spec.core.params import DEFAULT_SPEC
-    from spec.ingest.crop import leg_bbox
-    from spec.ingest.leg_plan import Leg, plan_from_scans
-    from spec.ingest.scans import read_scans
-    from spec.ingest.truth import judge
+    import wxavoid.pywrap
+    from wxavoid.spec.core.params import DEFAULT_SPEC
+    from wxavoid.spec.ingest.crop import leg_bbox
+    from wxavoid.spec.ingest.leg_plan import Leg, plan_from_scans
+    from wxavoid.spec.ingest.scans import read_scans
+    from wxavoid.spec.ingest.truth import judge
 
     doc = {"source": list(case.source), "target": list(case.target), "speed_kt": SPEED_KT}
     leg = Leg.of(doc, DEFAULT_SPEC)
@@ -76,10 +76,10 @@ def evaluate(case: Case, files: list[str], loop: bool = True, engine: str = "c")
     used = read_scans(files[k - 1:k + 1], box)
 
     def forecaster(s1: Any, s2: Any, t_s: float, dt_s: float, n: int = 3, lead_s: float = 0.0) -> Any:
-        return pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=engine)
+        return wxavoid.pywrap.forecast(s1, s2, t_s, dt_s, n=n, lead_s=lead_s, engine=engine)
 
     def plan_fn(scn: dict[str, Any]) -> dict[str, Any]:
-        return pywrap.plan(scn, engine=engine)
+        return wxavoid.pywrap.plan(scn, engine=engine)
 
     v = leg.speed_mps
     out: dict[str, Any] = {"case": case.name}
@@ -91,7 +91,7 @@ def evaluate(case: Case, files: list[str], loop: bool = True, engine: str = "c")
     out.update({"one_shot": e.time_in_weather_s, "one_shot_30min": e.first_30_min_s,
                 "one_shot_says_clear": one["clear"], "spacing_km": one["grid"]["spacing_m"] / 1000.0})
     if loop:
-        from pywrap.replay import replay
+        from wxavoid.pywrap.replay import replay
 
         run = replay(doc, truth, case.when, sensor="ground", engine=engine)
         out["closed_loop"] = run.judged(truth).time_in_weather_s

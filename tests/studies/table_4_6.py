@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pywrap import simulate
-from spec.sim.scenario import parse_sim_scenario
+from wxavoid.pywrap import simulate
+from wxavoid.spec.sim.scenario import parse_sim_scenario
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "sim_4_6_cells.json"
 

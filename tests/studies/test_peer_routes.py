@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 from shapely.geometry import LineString, Polygon
 
-import pywrap
+import wxavoid.pywrap
 from tests.studies.peers import layouts
 
 
@@ -14,7 +14,7 @@ from tests.studies.peers import layouts
 @pytest.mark.parametrize("name", sorted(layouts.LAYOUTS))
 def test_route_outside_cells(name: str, n: int) -> None:
     cells = layouts.LAYOUTS[name]
-    r = pywrap.plan(layouts.scenario(cells, n), engine="c", spec="large")
+    r = wxavoid.pywrap.plan(layouts.scenario(cells, n), engine="c", spec="large")
     assert r["path"][0] == [0.0, 0.0] and r["path"][-1] == [0.0, layouts.LEG_M]
     assert not r["through_weather"]
     line = LineString(r["path"])

@@ -1,5 +1,5 @@
 """The thesis's §4 as a scenario suite (fast profile): each case's qualitative
-result on our metrics, and its figure written (spec.report)."""
+result on our metrics, and its figure written (wxavoid.spec.report)."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-import pywrap
-from spec.report import report, suite
+import wxavoid.pywrap
+from wxavoid.spec.report import report, suite
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -17,8 +17,8 @@ ROOT = Path(__file__).resolve().parents[2]
 @pytest.fixture(scope="module")
 def ctx(tmp_path_factory: pytest.TempPathFactory) -> suite.Context:
     planners = suite.python_planners("slsqp")
-    planners["astar"] = lambda doc: pywrap.plan(doc, engine="c")
-    return suite.Context(planners, lambda scn, algorithm="astar": pywrap.simulate(scn, engine="c", algorithm=algorithm),
+    planners["astar"] = lambda doc: wxavoid.pywrap.plan(doc, engine="c")
+    return suite.Context(planners, lambda scn, algorithm="astar": wxavoid.pywrap.simulate(scn, engine="c", algorithm=algorithm),
                          out=tmp_path_factory.mktemp("figures"), profile="fast", dpi=60)
 
 
@@ -40,11 +40,11 @@ def test_every_section_of_chapter_4_has_a_scenario_file() -> None:
 
 
 def test_figures_honour_the_extension(ctx: suite.Context, tmp_path: Path) -> None:
-    from spec.draw.panels import Panel, plot_panels
+    from wxavoid.spec.draw.panels import Panel, plot_panels
 
     doc = suite.load("4_02_weights")["scenario"]
     for ext in (".pdf", ".svg"):
-        out = plot_panels([Panel("x", doc, {"astar": pywrap.plan(doc)})], tmp_path / f"f{ext}", dpi=50)
+        out = plot_panels([Panel("x", doc, {"astar": wxavoid.pywrap.plan(doc)})], tmp_path / f"f{ext}", dpi=50)
         assert out.read_bytes()[:4] in (b"%PDF", b"<?xm")
     with pytest.raises(ValueError):
         plot_panels([Panel("x", doc)], tmp_path / "f.gif")

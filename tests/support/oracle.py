@@ -8,7 +8,7 @@ import math
 
 from shapely.geometry import LineString, Point, Polygon
 
-from spec.core.problem import Problem
+from wxavoid.spec.core.problem import Problem
 
 
 def _polygons(p: Problem) -> list[list[Polygon]]:

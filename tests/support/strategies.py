@@ -8,9 +8,9 @@ from typing import Any
 import numpy as np
 from hypothesis import strategies as st
 
-from spec.core.params import PlannerSpec
-from spec.core.problem import prepare
-from spec.core.scenario import parse_scenario
+from wxavoid.spec.core.params import PlannerSpec
+from wxavoid.spec.core.problem import prepare
+from wxavoid.spec.core.scenario import parse_scenario
 
 KM = 1000.0
 
@@ -189,8 +189,8 @@ def convex_cells(draw, max_r: float = 3.0e4) -> np.ndarray:
 
 def problem_or_none(doc: dict[str, Any], spec: PlannerSpec) -> Any:
     """The prepared Problem of a drawn scenario, or None when it is (validly) rejected."""
-    from spec.core.errors import WxaError
-    from spec.core.problem import problem_of
+    from wxavoid.spec.core.errors import WxaError
+    from wxavoid.spec.core.problem import problem_of
 
     try:
         return problem_of(doc, spec)

@@ -1,4 +1,4 @@
-"""Errors of spec.core.trig in ulps against mpmath (200 bits), and the inputs that matter most.
+"""Errors of wxavoid.spec.core.trig in ulps against mpmath (200 bits), and the inputs that matter most.
 
 `python -m tests.support.trig_accuracy [N] [SEED]` prints the largest error of each function over N
 random inputs (uniform over each domain and log-uniform in magnitude) and over the edge points."""
@@ -12,7 +12,7 @@ from collections.abc import Callable, Iterator
 
 import mpmath as mp
 
-from spec.core import trig
+from wxavoid.spec.core import trig
 
 PREC = 200
 

@@ -20,8 +20,8 @@ import mpmath as mp
 DPS = 60
 GRID = 1200          # points of the error scan (Chebyshev-spaced), every iteration
 ITERATIONS = 12      # exchanges (each levels the error further; 12 is well past convergence)
-SIN_COS_R = 0.7854   # > pi/4 (the reduced argument may exceed pi/4 by rounding: spec.core.trig.sin_cos)
-ATAN_R = 7.0 / 16.0  # the first interval of spec.core.trig.atan2
+SIN_COS_R = 0.7854   # > pi/4 (the reduced argument may exceed pi/4 by rounding: wxavoid.spec.core.trig.sin_cos)
+ATAN_R = 7.0 / 16.0  # the first interval of wxavoid.spec.core.trig.atan2
 DEGREES = {"sin": 5, "cos": 5, "atan": 10}
 
 Fn = Callable[[mp.mpf], mp.mpf]
@@ -111,7 +111,7 @@ def kernels() -> dict[str, tuple[tuple[float, ...], float]]:
 
 
 def derive() -> dict[str, object]:
-    """Every constant of spec.core.trig, by name (tuples for the polynomials, c0 first)."""
+    """Every constant of wxavoid.spec.core.trig, by name (tuples for the polynomials, c0 first)."""
     out: dict[str, object] = {name.upper() + "_POLY": coef for name, (coef, _) in kernels().items()}
     with mp.workdps(DPS):
         pio2 = mp.pi / 2

@@ -1,4 +1,4 @@
-/* generated from spec f668e82104c36841 by codegen 1.0.0+14e46552 — do not edit */
+/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "f668e82104c36841"
+#define WXA_SPEC_DIGEST "10dad40b43444b29"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */

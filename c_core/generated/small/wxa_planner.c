@@ -1,4 +1,4 @@
-/* generated from spec f668e82104c36841 by codegen 1.0.0+14e46552 — do not edit */
+/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -74,7 +74,7 @@ static uint32_t cap(uint32_t n, uint32_t bound)
 /* ---- Validation of parameters and inputs, in the order of WXA-REQ-026 (mirrors spec/core/problem.py) ---- */
 
 /* Implements: WXA-REQ-002, WXA-REQ-003
- * mirrors: spec.core.params.Range.contains */
+ * mirrors: wxavoid.spec.core.params.Range.contains */
 static wxa_status_t check_range_cc(double v, double lo, double hi)
 {
     wxa_status_t st = WXA_OK;
@@ -89,7 +89,7 @@ static wxa_status_t check_range_cc(double v, double lo, double hi)
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003
- * mirrors: spec.core.params.Range.contains */
+ * mirrors: wxavoid.spec.core.params.Range.contains */
 static wxa_status_t check_range_oc(double v, double lo, double hi)
 {
     wxa_status_t st = WXA_OK;
@@ -117,7 +117,7 @@ static void clear_error(wxa_error_t *e)
 }
 
 /* Implements: WXA-REQ-032
- * mirrors: spec.core.errors.field_text */
+ * mirrors: wxavoid.spec.core.errors.field_text */
 static void locate_error(wxa_error_t *e, uint32_t field, double value, double lo, double hi)
 {
     e->field = field;
@@ -127,14 +127,14 @@ static void locate_error(wxa_error_t *e, uint32_t field, double value, double lo
 }
 
 /* Implements: WXA-REQ-032
- * mirrors: spec.core.errors.field_text */
+ * mirrors: wxavoid.spec.core.errors.field_text */
 static void locate(wxa_result_t *res, uint32_t field, double value, double lo, double hi)
 {
     locate_error(&res->err, field, value, lo, hi);
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-026, WXA-REQ-032
- * mirrors: spec.core.params.Params.validated */
+ * mirrors: wxavoid.spec.core.params.Params.validated */
 static wxa_status_t validate_params(const wxa_params_t *p, wxa_result_t *res)
 {
     wxa_status_t st = check_range_cc(p->d_corr_m, WXA_D_CORR_M_MIN, WXA_D_CORR_M_MAX);
@@ -193,7 +193,7 @@ static wxa_status_t validate_params(const wxa_params_t *p, wxa_result_t *res)
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-007, WXA-REQ-032
- * mirrors: spec.core.problem._check_point */
+ * mirrors: wxavoid.spec.core.problem._check_point */
 static wxa_status_t check_point(wxa_point_t p, uint32_t geo, uint32_t field, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
@@ -220,7 +220,7 @@ static wxa_status_t check_point(wxa_point_t p, uint32_t geo, uint32_t field, wxa
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-007, WXA-REQ-026
- * mirrors: spec.core.problem.validate_inputs */
+ * mirrors: wxavoid.spec.core.problem.validate_inputs */
 static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
 {
     wxa_status_t st = validate_params(&pb->params, res);
@@ -309,7 +309,7 @@ static wxa_status_t validate_inputs(const wxa_problem_t *pb, wxa_result_t *res)
 #define TRIG_ATAN_B2 0.6875   /* 11/16 */
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.two_sum */
+ * mirrors: wxavoid.spec.core.trig.two_sum */
 static void trig_two_sum(double a, double b, double *s, double *e)
 {
     const double sum = a + b;
@@ -319,7 +319,7 @@ static void trig_two_sum(double a, double b, double *s, double *e)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.split */
+ * mirrors: wxavoid.spec.core.trig.split */
 static void trig_split(double a, double *hi, double *lo)
 {
     const double c = TRIG_SPLITTER * a;
@@ -329,7 +329,7 @@ static void trig_split(double a, double *hi, double *lo)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.two_prod */
+ * mirrors: wxavoid.spec.core.trig.two_prod */
 static void trig_two_prod(double a, double b, double *p, double *e)
 {
     double a_hi;
@@ -344,7 +344,7 @@ static void trig_two_prod(double a, double b, double *p, double *e)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.quotient */
+ * mirrors: wxavoid.spec.core.trig.quotient */
 static void trig_quotient(double n, double nt, double d_hi, double d_lo, double *v, double *dv)
 {
     double p_hi;
@@ -356,7 +356,7 @@ static void trig_quotient(double n, double nt, double d_hi, double d_lo, double 
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.reduce_quadrant */
+ * mirrors: wxavoid.spec.core.trig.reduce_quadrant */
 static void trig_reduce_quadrant(double ax, uint32_t *q, double *r, double *t)
 {
     const double kf = (ax * TRIG_TWO_OVER_PI) + 0.5;
@@ -371,7 +371,7 @@ static void trig_reduce_quadrant(double ax, uint32_t *q, double *r, double *t)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.sin_cos_kernel */
+ * mirrors: wxavoid.spec.core.trig.sin_cos_kernel */
 static void trig_sin_cos_kernel(double r, double t, double *s, double *c)
 {
     const double z = r * r;
@@ -382,7 +382,7 @@ static void trig_sin_cos_kernel(double r, double t, double *s, double *c)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.sin_cos */
+ * mirrors: wxavoid.spec.core.trig.sin_cos */
 static void trig_sin_cos(double x, double *s, double *c)
 {
     const double ax = (x < 0.0) ? -x : x;
@@ -425,7 +425,7 @@ static void trig_sin_cos(double x, double *s, double *c)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.atan_kernel */
+ * mirrors: wxavoid.spec.core.trig.atan_kernel */
 static double trig_atan_kernel(double v, double dv)
 {
     const double z = v * v;
@@ -433,7 +433,7 @@ static double trig_atan_kernel(double v, double dv)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.atan2_tail */
+ * mirrors: wxavoid.spec.core.trig.atan2_tail */
 static double trig_atan2_tail(double y, double x, double xt)
 {
     /* index 4 i + j: interval i of u (offset m = 0, atan(1/2), pi/4), j = 2 (x < 0) + (|y| > |x|) */
@@ -513,14 +513,14 @@ static double trig_atan2_tail(double y, double x, double xt)
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.atan2 */
+ * mirrors: wxavoid.spec.core.trig.atan2 */
 static double trig_atan2(double y, double x)
 {
     return trig_atan2_tail(y, x, 0.0);
 }
 
 /* Implements: WXA-REQ-036
- * mirrors: spec.core.trig.asin */
+ * mirrors: wxavoid.spec.core.trig.asin */
 static double trig_asin(double a)
 {
     double r = (double)NAN;
@@ -560,7 +560,7 @@ static double trig_asin(double a)
 /* ---- Projection and leg frame (mirrors spec/core/frame.py) ---- */
 
 /* Implements: WXA-REQ-008, WXA-REQ-036
- * mirrors: spec.core.frame.Aeqd.forward */
+ * mirrors: wxavoid.spec.core.frame.Aeqd.forward */
 static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, double *x, double *y)
 {
     const double phi = lat_deg * WXA_DEG2RAD;
@@ -590,7 +590,7 @@ static void aeqd_forward(const frames_t *fr, double lon_deg, double lat_deg, dou
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-036
- * mirrors: spec.core.frame.Aeqd.inverse */
+ * mirrors: wxavoid.spec.core.frame.Aeqd.inverse */
 static void aeqd_inverse(const frames_t *fr, double x, double y, wxa_point_t *out)
 {
     const double rho = sqrt((x * x) + (y * y));
@@ -636,7 +636,7 @@ static void to_local(const frames_t *fr, double px, double py, double *x, double
 }
 
 /* Implements: WXA-REQ-009
- * mirrors: spec.core.frame.LegFrame.to_leg */
+ * mirrors: wxavoid.spec.core.frame.LegFrame.to_leg */
 static void to_leg(const frames_t *fr, double px, double py, double *x, double *y)
 {
     double lx;
@@ -651,7 +651,7 @@ static void to_leg(const frames_t *fr, double px, double py, double *x, double *
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-009, WXA-REQ-022
- * mirrors: spec.core.frame.LegFrame.from_leg, spec.core.problem.Problem.to_scenario_frame */
+ * mirrors: wxavoid.spec.core.frame.LegFrame.from_leg, wxavoid.spec.core.problem.Problem.to_scenario_frame */
 static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
 {
     const double px = (fr->sx + (x * fr->uy)) + (y * fr->ux);
@@ -665,7 +665,7 @@ static void from_leg(const frames_t *fr, double x, double y, wxa_point_t *out)
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-036
- * mirrors: spec.core.frame.Aeqd.at_midpoint */
+ * mirrors: wxavoid.spec.core.frame.Aeqd.at_midpoint */
 static void aeqd_at_midpoint(const wxa_point_t *source, const wxa_point_t *target, frames_t *fr)
 {
     const double lam1 = source->x * WXA_DEG2RAD;
@@ -699,7 +699,7 @@ static void aeqd_at_midpoint(const wxa_point_t *source, const wxa_point_t *targe
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-009
- * mirrors: spec.core.problem.frames_init, spec.core.frame.LegFrame.between */
+ * mirrors: wxavoid.spec.core.problem.frames_init, wxavoid.spec.core.frame.LegFrame.between */
 static void frames_init(const wxa_problem_t *pb, frames_t *fr)
 {
     double sx;
@@ -736,7 +736,7 @@ static void frames_init(const wxa_problem_t *pb, frames_t *fr)
 /* ---- Grid side, node coordinates, active node, previous waypoint (mirrors spec/core/problem.py) ---- */
 
 /* Implements: WXA-REQ-010
- * mirrors: spec.core.problem.grid_side */
+ * mirrors: wxavoid.spec.core.problem.grid_side */
 static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
 {
     wxa_status_t st = WXA_OK;
@@ -758,7 +758,7 @@ static wxa_status_t grid_side(double length, double d_corr, uint32_t *n)
 }
 
 /* Implements: WXA-REQ-012, WXA-REQ-014
- * mirrors: spec.core.problem.Problem.node_xy */
+ * mirrors: wxavoid.spec.core.problem.Problem.node_xy */
 static double node_x(const search_t *s, uint32_t row)
 {
     const int32_t off = (int32_t)row - (int32_t)s->mid;
@@ -766,14 +766,14 @@ static double node_x(const search_t *s, uint32_t row)
 }
 
 /* Implements: WXA-REQ-012
- * mirrors: spec.core.problem.Problem.node_xy */
+ * mirrors: wxavoid.spec.core.problem.Problem.node_xy */
 static double node_y(const search_t *s, uint32_t col)
 {
     return (double)col * s->d;
 }
 
 /* Implements: WXA-REQ-011, WXA-REQ-032
- * mirrors: spec.core.problem.match_active */
+ * mirrors: wxavoid.spec.core.problem.match_active */
 static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, search_t *s, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
@@ -822,7 +822,7 @@ static wxa_status_t match_active(const wxa_problem_t *pb, const frames_t *fr, se
 }
 
 /* Implements: WXA-REQ-013, WXA-REQ-017, WXA-REQ-024, WXA-REQ-032
- * mirrors: spec.core.problem.prepare_previous */
+ * mirrors: wxavoid.spec.core.problem.prepare_previous */
 static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr, search_t *s, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
@@ -870,7 +870,7 @@ static wxa_status_t prepare_previous(const wxa_problem_t *pb, const frames_t *fr
 /* ---- Cells: shapes, obstacle tests, per-column index (mirrors spec/core/cells.py; prepare_cells: spec/core/problem.py, weather_on_move: spec/core/astar.py) ---- */
 
 /* Implements: WXA-REQ-006
- * mirrors: spec.core.cells._dx_sign_changes */
+ * mirrors: wxavoid.spec.core.cells._dx_sign_changes */
 static uint32_t dx_sign_changes(const double *xs, uint32_t n)
 {
     uint32_t changes = 0u;
@@ -902,7 +902,7 @@ static uint32_t dx_sign_changes(const double *xs, uint32_t n)
 }
 
 /* Implements: WXA-REQ-006
- * mirrors: spec.core.cells.ring_shape */
+ * mirrors: wxavoid.spec.core.cells.ring_shape */
 static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
 {
     wxa_status_t st = WXA_OK;
@@ -959,14 +959,14 @@ static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
 }
 
 /* Implements: WXA-REQ-015
- * mirrors: spec.core.cells.orient */
+ * mirrors: wxavoid.spec.core.cells.orient */
 static double orient(double ax, double ay, double bx, double by, double cx, double cy)
 {
     return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
 }
 
 /* Implements: WXA-REQ-006, WXA-REQ-025
- * mirrors: spec.core.cells.hull_push */
+ * mirrors: wxavoid.spec.core.cells.hull_push */
 static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, double px, double py)
 {
     uint32_t top = k;
@@ -991,7 +991,7 @@ static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, 
 }
 
 /* Implements: WXA-REQ-006, WXA-REQ-025
- * mirrors: spec.core.cells.convex_hull */
+ * mirrors: wxavoid.spec.core.cells.convex_hull */
 static uint32_t convex_hull(double *xs, double *ys, uint32_t n, double *hx, double *hy)
 {
     uint32_t i;
@@ -1028,7 +1028,7 @@ static uint32_t convex_hull(double *xs, double *ys, uint32_t n, double *hx, doub
 }
 
 /* Implements: WXA-REQ-005, WXA-REQ-006
- * mirrors: spec.core.cells.hull_cell */
+ * mirrors: wxavoid.spec.core.cells.hull_cell */
 static wxa_status_t hull_cell(double *xs, double *ys, uint32_t n, wxa_workspace_t *ws, wxa_pcell_t *out)
 {
     wxa_status_t st = WXA_OK;
@@ -1070,7 +1070,7 @@ static wxa_status_t hull_cell(double *xs, double *ys, uint32_t n, wxa_workspace_
 }
 
 /* Implements: WXA-REQ-005, WXA-REQ-006
- * mirrors: spec.core.cells.make_cell */
+ * mirrors: wxavoid.spec.core.cells.make_cell */
 static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, const frames_t *fr,
                               wxa_workspace_t *ws, wxa_pcell_t *out)
 {
@@ -1086,7 +1086,7 @@ static wxa_status_t make_cell(const double *xs, const double *ys, uint32_t n, co
 }
 
 /* Implements: WXA-REQ-005, WXA-REQ-006, WXA-REQ-026
- * mirrors: spec.core.problem.prepare_cells */
+ * mirrors: wxavoid.spec.core.problem.prepare_cells */
 static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, wxa_workspace_t *ws, wxa_result_t *res)
 {
     wxa_status_t st = WXA_OK;
@@ -1116,7 +1116,7 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
 }
 
 /* Implements: WXA-REQ-015
- * mirrors: spec.core.cells.point_in_cell */
+ * mirrors: wxavoid.spec.core.cells.point_in_cell */
 static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
 {
     uint32_t inside = 1u;
@@ -1134,7 +1134,7 @@ static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
 }
 
 /* Implements: WXA-REQ-015
- * mirrors: spec.core.cells.segment_touches_cell */
+ * mirrors: wxavoid.spec.core.cells.segment_touches_cell */
 static uint32_t segment_touches_cell(double ax, double ay, double bx, double by, const wxa_pcell_t *c)
 {
     uint32_t touch = 1u;
@@ -1169,7 +1169,7 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
 }
 
 /* Implements: WXA-REQ-015, WXA-REQ-016, WXA-REQ-018
- * mirrors: spec.core.astar.weather_on_move, spec.core.astar.weather_between, spec.core.astar.weather_set */
+ * mirrors: wxavoid.spec.core.astar.weather_on_move, wxavoid.spec.core.astar.weather_between, wxavoid.spec.core.astar.weather_set */
 static uint32_t weather_on_move(const search_t *s, const wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t brow)
 {
     uint32_t hit = 0u;
@@ -1228,7 +1228,7 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
 /* ---- Costs, heuristic, OPEN heap, A* (mirrors spec/core/astar.py) ---- */
 
 /* Implements: WXA-REQ-017
- * mirrors: spec.core.astar.in_radar_shadow */
+ * mirrors: wxavoid.spec.core.astar.in_radar_shadow */
 static uint32_t in_radar_shadow(const search_t *s, double x, double y)
 {
     uint32_t shadow = 0u;
@@ -1239,7 +1239,7 @@ static uint32_t in_radar_shadow(const search_t *s, double x, double y)
 }
 
 /* Implements: WXA-REQ-013
- * mirrors: spec.core.astar.first_move_twist, spec.core.astar.twist */
+ * mirrors: wxavoid.spec.core.astar.first_move_twist, wxavoid.spec.core.astar.twist */
 static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
 {
     double tw = 0.0;
@@ -1270,7 +1270,7 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
  * row_base[r] = 1 + zeta_c * |x_r| / d_corr, twist_term[h][dr+1] = zeta_t * twist,
  * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2. */
 /* Implements: WXA-REQ-013, WXA-REQ-019, WXA-REQ-020
- * mirrors: spec.core.astar.edge_cost, spec.core.astar.heuristic */
+ * mirrors: wxavoid.spec.core.astar.edge_cost, wxavoid.spec.core.astar.heuristic */
 static void search_tables(const search_t *s, wxa_workspace_t *ws)
 {
     uint32_t i;
@@ -1296,7 +1296,7 @@ static void search_tables(const search_t *s, wxa_workspace_t *ws)
 }
 
 /* Implements: WXA-REQ-014, WXA-REQ-017, WXA-REQ-019
- * mirrors: spec.core.astar.move_cost, spec.core.astar.edge_cost */
+ * mirrors: wxavoid.spec.core.astar.move_cost, wxavoid.spec.core.astar.edge_cost */
 static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c1, uint32_t brow, uint32_t heading, uint32_t head, uint32_t weather)
 {
     double obst = 1.0;
@@ -1311,7 +1311,7 @@ static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c
 }
 
 /* Implements: WXA-REQ-020
- * mirrors: spec.core.astar.heuristic */
+ * mirrors: wxavoid.spec.core.astar.heuristic */
 static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
 {
     return sqrt(ws->hx2[cap(row, WXA_MAX_GRID_SIDE - 1u)] + ws->hy2[cap(col, WXA_MAX_GRID_SIDE - 1u)]);
@@ -1422,7 +1422,7 @@ static void heap_pop(wxa_workspace_t *ws, uint32_t size)
  * cone |r - mid| <= n - 1 - (col + 1) (WXA-REQ-012): the reference's per-move
  * test, solved once per expansion. */
 /* Implements: WXA-REQ-012
- * mirrors: spec.core.astar.successors, spec.core.problem.in_target_cone */
+ * mirrors: wxavoid.spec.core.astar.successors, wxavoid.spec.core.problem.in_target_cone */
 static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *dlo, int32_t *dhi)
 {
     const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);     /* values capped for the analyser; never bite */
@@ -1514,7 +1514,7 @@ static void search_init(const search_t *s, wxa_workspace_t *ws)
 }
 
 /* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
- * mirrors: spec.core.astar.astar */
+ * mirrors: wxavoid.spec.core.astar.astar */
 static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
 {
     wxa_status_t st = WXA_E_INTERNAL;
@@ -1562,7 +1562,7 @@ static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal
 /* ---- Result record (mirrors spec/core/result.py) ---- */
 
 /* Implements: WXA-REQ-022
- * mirrors: spec.core.result.plan_problem, spec.core.result.turn_points */
+ * mirrors: wxavoid.spec.core.result.plan_problem, wxavoid.spec.core.result.turn_points */
 static void build_result(const search_t *s, const frames_t *fr, const wxa_workspace_t *ws, uint32_t goal, wxa_result_t *res)
 {
     /* the caps below never bite (goal is a state of the grid, the path has one node per column
@@ -1637,7 +1637,7 @@ static void clear_result(wxa_result_t *res)
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-003
- * mirrors: spec.core.params.PlannerSpec.defaults */
+ * mirrors: wxavoid.spec.core.params.PlannerSpec.defaults */
 wxa_status_t wxa_params_default(wxa_params_t *params)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
@@ -1686,7 +1686,7 @@ wxa_status_t wxa_problem_init(wxa_problem_t *problem)  /* wxa-deviation: DEV-004
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-010, WXA-REQ-020, WXA-REQ-023, WXA-REQ-026, WXA-REQ-032, WXA-REQ-033
- * mirrors: spec.core.problem.prepare, spec.core.result.plan_problem */
+ * mirrors: wxavoid.spec.core.problem.prepare, wxavoid.spec.core.result.plan_problem */
 wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     wxa_status_t st = WXA_E_NULL_POINTER;
@@ -1748,7 +1748,7 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
 /* ---- Forecast from two scans, thesis Alg. 7 (mirrors spec/core/forecast.py) ---- */
 
 /* Implements: WXA-REQ-027
- * mirrors: spec.core.forecast.centroid */
+ * mirrors: wxavoid.spec.core.forecast.centroid */
 static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
 {
     const uint32_t k = cap(cp->n_vertices, WXA_MAX_VERTICES);
@@ -1785,7 +1785,7 @@ static void centroid(const wxa_cell_t *cp, double *cx, double *cy)
 }
 
 /* Implements: WXA-REQ-032
- * mirrors: spec.core.errors.field_text */
+ * mirrors: wxavoid.spec.core.errors.field_text */
 static void locate_in(wxa_error_t *e, uint32_t k, uint32_t c, uint32_t i, uint32_t axis)
 {
     e->forecast = k;
@@ -1795,7 +1795,7 @@ static void locate_in(wxa_error_t *e, uint32_t k, uint32_t c, uint32_t i, uint32
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-004, WXA-REQ-030, WXA-REQ-032
- * mirrors: spec.core.forecast.check_scan */
+ * mirrors: wxavoid.spec.core.forecast.check_scan */
 static wxa_status_t check_scan(const wxa_weather_t *w, uint32_t s, wxa_error_t *err)
 {
     wxa_status_t st = WXA_OK;
@@ -1831,7 +1831,7 @@ static wxa_status_t check_scan(const wxa_weather_t *w, uint32_t s, wxa_error_t *
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030, WXA-REQ-032
- * mirrors: spec.core.forecast.check_arguments */
+ * mirrors: wxavoid.spec.core.forecast.check_arguments */
 static wxa_status_t check_positive(double v, uint32_t field, wxa_error_t *err)
 {
     wxa_status_t st = WXA_OK;
@@ -1849,7 +1849,7 @@ static wxa_status_t check_positive(double v, uint32_t field, wxa_error_t *err)
 }
 
 /* Implements: WXA-REQ-002, WXA-REQ-003, WXA-REQ-030, WXA-REQ-032
- * mirrors: spec.core.forecast.check_arguments */
+ * mirrors: wxavoid.spec.core.forecast.check_arguments */
 static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp, wxa_error_t *err)
 {
     wxa_status_t st = check_positive(fp->t_s, WXA_FIELD_T_S, err);
@@ -1888,7 +1888,7 @@ static wxa_status_t check_forecast_params(const wxa_forecast_params_t *fp, wxa_e
 }
 
 /* Implements: WXA-REQ-028
- * mirrors: spec.core.forecast.match, spec.core.forecast.velocities */
+ * mirrors: wxavoid.spec.core.forecast.match, wxavoid.spec.core.forecast.velocities */
 static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, double t_s, double g2, double *vx, double *vy)
 {
     double c2x;
@@ -1926,7 +1926,7 @@ static void cell_velocity(const wxa_weather_t *scan1, const wxa_cell_t *cp, doub
 }
 
 /* Implements: WXA-REQ-031, WXA-REQ-032
- * mirrors: spec.core.forecast._finite_or_raise */
+ * mirrors: wxavoid.spec.core.forecast._finite_or_raise */
 static wxa_status_t finite_or_locate(double x, double y, uint32_t field, uint32_t k, uint32_t c, uint32_t i, wxa_error_t *err)
 {
     wxa_status_t st = WXA_OK;
@@ -1940,7 +1940,7 @@ static wxa_status_t finite_or_locate(double x, double y, uint32_t field, uint32_
 }
 
 /* Implements: WXA-REQ-029, WXA-REQ-031
- * mirrors: spec.core.forecast.forecast */
+ * mirrors: wxavoid.spec.core.forecast.forecast */
 static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t *fp, double vx, double vy,
                             wxa_weather_t *out, uint32_t c, wxa_error_t *err)
 {
@@ -1964,7 +1964,7 @@ static wxa_status_t move_cell(const wxa_cell_t *cp, const wxa_forecast_params_t 
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-029, WXA-REQ-030, WXA-REQ-032
- * mirrors: spec.core.forecast.forecast */
+ * mirrors: wxavoid.spec.core.forecast.forecast */
 wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2, const wxa_forecast_params_t *params,
                           wxa_weather_t *out, wxa_error_t *err)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
@@ -2004,7 +2004,7 @@ wxa_status_t wxa_forecast(const wxa_weather_t *scan1, const wxa_weather_t *scan2
 /* ---- The leg's projection for FMS data: wxa_project / wxa_unproject (mirrors spec/core/frame.py) ---- */
 
 /* Implements: WXA-REQ-034
- * mirrors: spec.core.frame.project */
+ * mirrors: wxavoid.spec.core.frame.project */
 static wxa_status_t check_geo_or_metres(wxa_point_t p, uint32_t metres)
 {
     wxa_status_t st = WXA_OK;
@@ -2025,7 +2025,7 @@ static wxa_status_t check_geo_or_metres(wxa_point_t p, uint32_t metres)
 }
 
 /* Implements: WXA-REQ-008, WXA-REQ-034
- * mirrors: spec.core.frame.project */
+ * mirrors: wxavoid.spec.core.frame.project */
 static wxa_status_t project_point(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *p,
                                   uint32_t inverse, wxa_point_t *out)
 {
@@ -2053,7 +2053,7 @@ static wxa_status_t project_point(const wxa_point_t *source, const wxa_point_t *
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-034
- * mirrors: spec.core.frame.project */
+ * mirrors: wxavoid.spec.core.frame.project */
 wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *lonlat, wxa_point_t *xy)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     return project_point(source, target, lonlat, 0u, xy);
@@ -2061,7 +2061,7 @@ wxa_status_t wxa_project(const wxa_point_t *source, const wxa_point_t *target, c
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001, WXA-REQ-034
- * mirrors: spec.core.frame.project */
+ * mirrors: wxavoid.spec.core.frame.project */
 wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target, const wxa_point_t *xy, wxa_point_t *lonlat)  /* wxa-deviation: DEV-004 (ABI macro name) */
 {
     return project_point(source, target, xy, 1u, lonlat);
@@ -2071,7 +2071,7 @@ wxa_status_t wxa_unproject(const wxa_point_t *source, const wxa_point_t *target,
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001
- * mirrors: spec.core.errors.STATUS_NAMES */
+ * mirrors: wxavoid.spec.core.errors.STATUS_NAMES */
 const char *wxa_status_name(wxa_status_t status)
 {
     static const char *const names[WXA_STATUS_COUNT] = {
@@ -2103,7 +2103,7 @@ const char *wxa_status_name(wxa_status_t status)
 
 /* wxa-deviation: DEV-001 (public entry point, see c_core/misra/deviations.json) */
 /* Implements: WXA-REQ-001
- * mirrors: spec.core.params.PlannerSpec.digest */
+ * mirrors: wxavoid.spec.core.params.PlannerSpec.digest */
 const char *wxa_spec_digest(void)
 {
     return WXA_SPEC_DIGEST;

@@ -12,8 +12,8 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings, target
 from hypothesis import strategies as st
 
-import pywrap
-from spec.core.params import SPECS
+import wxavoid.pywrap
+from wxavoid.spec.core.params import SPECS
 from tests.support.strategies import scenarios
 
 
@@ -46,7 +46,7 @@ def search(spec_name: str, n_random: int = 60, n_hyp: int = 60) -> tuple[int, di
 
     def see(doc: dict[str, Any]) -> int:
         try:
-            e = int(pywrap.plan(doc, spec=spec_name)["expanded"])
+            e = int(wxavoid.pywrap.plan(doc, spec=spec_name)["expanded"])
         except ValueError:
             return 0
         if e > best[0]:
