@@ -5,4 +5,5 @@ Everything else is declared in pyproject.toml."""
 from setuptools import setup
 
 setup(cffi_modules=["pywrap/ffi_build.py:ffi_default", "pywrap/ffi_build.py:ffi_small",
-                    "pywrap/ffi_build.py:ffi_large"])
+                    "pywrap/ffi_build.py:ffi_large",
+                    "pywrap/ffi_build.py:ffi_small_sweep"])

@@ -18,7 +18,7 @@ from wxavoid.codegen import TEMPLATES
 from wxavoid.codegen.inputs import c_double, template_inputs, trace
 from wxavoid.codegen.layout import struct_sizes
 from wxavoid.spec.core.params import PlannerSpec, SPECS, spec_from_toml
-from wxavoid.spec.core.requirements import REQ_BY_ID
+from wxavoid.spec.core.requirements import required_ids
 
 __all__ = ["OUTPUTS", "c_double", "main", "render", "trace", "traced_ids"]
 
@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, OSError, jinja2.TemplateError) as exc:
         print(f"codegen: spec {str(a.spec_file or a.spec)!r}: {exc}", file=sys.stderr)
         return 2
-    missing = set(REQ_BY_ID) - traced_ids(files["wxa_planner.c"])
+    missing = required_ids(spec.search) - traced_ids(files["wxa_planner.c"])
     if missing:
         print(f"codegen: requirements with no C trace: {', '.join(sorted(missing))}", file=sys.stderr)
         return 2

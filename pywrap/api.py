@@ -151,7 +151,7 @@ def plan(scenario: ScenarioLike, engine: str = "c", spec: str = "default", algor
         res = eng.plan(scn)                                 # the reference way: parse, fill, located errors
     else:
         problem = prepare(scn, ps)
-        res = plan_problem(problem) if algorithm == "astar" else registry.plan_prepared(problem, algorithm, policy, progress)
+        res = plan_problem(problem, ps.search) if algorithm == "astar" else registry.plan_prepared(problem, algorithm, policy, progress)
     if warnings:
         res["warnings"] = plan_warnings.of_problem(scn, problem if problem is not None else prepare(scn, ps), spec)
     if with_provenance:
@@ -261,7 +261,7 @@ def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm:
 def _plan_astar(doc: dict[str, Any], engine: str, spec: str) -> dict[str, Any]:
     """A* without the warnings (the closed loop's planner)."""
     scn = parse_scenario(doc, SPECS[spec])
-    return plan_problem(prepare(scn, SPECS[spec])) if engine == "python" else c_engine(spec).plan(scn)
+    return plan_problem(prepare(scn, SPECS[spec]), SPECS[spec].search) if engine == "python" else c_engine(spec).plan(scn)
 
 
 def simulation_json(res: SimResult, timings: bool = False) -> dict[str, Any]:

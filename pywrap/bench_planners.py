@@ -72,7 +72,7 @@ def best_time(fn: Callable[[], Any], repeat: int, tick: Tick = _nothing) -> tupl
     return best, out
 
 
-def per_waypoint(fn: Callable[[Problem], dict[str, Any]]) -> Callable[[Problem], dict[str, Any]]:
+def per_waypoint(fn: Callable[[Problem], dict[str, Any]], name: str) -> Callable[[Problem], dict[str, Any]]:
     """fn called once per waypoint, each time from the first planned node."""
     def run(p: Problem) -> dict[str, Any]:
         q, calls = p, 0
@@ -86,7 +86,7 @@ def per_waypoint(fn: Callable[[Problem], dict[str, Any]]) -> Callable[[Problem],
             nodes.append((c, r))
         from wxavoid.spec.planners.pathcost import grid_result
 
-        return grid_result(p, nodes, calls)
+        return grid_result(p, nodes, calls, name)
     return run
 
 
@@ -95,8 +95,11 @@ def planners(solver: str, n_ext: int = 5) -> dict[str, Callable[[Problem], dict[
     from wxavoid.spec.planners import nlp, rrt_astar
 
     opts = nlp.NlpOptions(n_ext=n_ext, solver=solver)
-    return {"astar": reference.plan_problem, "rrt-astar": rrt_astar.plan_problem,
-            "astar/wp": per_waypoint(reference.plan_problem), "rrt-astar/wp": per_waypoint(rrt_astar.plan_problem),
+    def astar(p: Problem) -> dict[str, Any]:
+        return reference.plan_problem(p, "astar")
+
+    return {"astar": astar, "rrt-astar": rrt_astar.plan_problem,
+            "astar/wp": per_waypoint(astar, "astar/wp"), "rrt-astar/wp": per_waypoint(rrt_astar.plan_problem, "rrt-astar/wp"),
             "nlp": lambda p: nlp.plan_problem(p, opts=opts)}
 
 

@@ -16,7 +16,7 @@ import numpy as np
 from wxavoid.spec.core.constants import GATE_MPS
 from wxavoid.spec.core.errors import STATUS_NAMES, STATUS_TEXT, WxaError
 from wxavoid.spec.core.forecast import as_scan, check_arguments
-from wxavoid.spec.core.params import SPECS, Params
+from wxavoid.spec.core.params import SEARCHES, SPECS, Params
 from wxavoid.spec.core.result import format_result
 from wxavoid.spec.core.scenario import Scenario
 
@@ -358,7 +358,7 @@ class CEngine:
         nodes = self._ru16[self._o_nodes:self._o_nodes + 2 * n_path].reshape(n_path, 2).tolist()
         turns = self._ru32[self._o_turns:self._o_turns + int(r.n_waypoints)].tolist()
         return format_result(path, nodes, int(r.n_planned), turns, float(r.cost), bool(r.through_weather),
-                             expanded, int(r.n), float(r.spacing_m), float(r.dt_s))
+                             expanded, int(r.n), float(r.spacing_m), float(r.dt_s), SEARCHES[int(r.search)])
 
     def plan_many(self, docs: Any) -> list[dict[str, Any]]:
         """plan_doc over a sequence, one engine, buffers reused."""
@@ -472,4 +472,4 @@ class CEngine:
         nodes = [[int(r.path_nodes[i].col), int(r.path_nodes[i].row)] for i in range(n_path)]
         turns = [int(r.waypoint_index[i]) for i in range(int(r.n_waypoints))]
         return format_result(path, nodes, int(r.n_planned), turns, float(r.cost), bool(r.through_weather),
-                             int(r.expanded), int(r.n), float(r.spacing_m), float(r.dt_s))
+                             int(r.expanded), int(r.n), float(r.spacing_m), float(r.dt_s), SEARCHES[int(r.search)])

@@ -6,7 +6,7 @@ The extension is `wxavoid.pywrap._wxa_<spec>` (`_wxa_<spec>_<variant>` for a var
 cffi checks the generated cdef against the generated header while compiling.
 
 `pip install .` builds the same extensions through cffi's setuptools integration
-(`cffi_modules` in setup.py: `ffi_default`, `ffi_small`, `ffi_large`), compiling the committed
+(`cffi_modules` in setup.py: `ffi_default`, `ffi_small`, `ffi_large`, `ffi_small_sweep`), compiling the committed
 generated C directly with c_core/flags.mk's CFLAGS_BASE (no make, no libwxa.a)."""
 
 from __future__ import annotations
@@ -202,6 +202,11 @@ def ffi_small() -> cffi.FFI:
 def ffi_large() -> cffi.FFI:
     """setup.py's `cffi_modules` entry of the large spec (every spec in wxavoid.spec.core.params.SPECS is built)."""
     return install_ffi("large")
+
+
+def ffi_small_sweep() -> cffi.FFI:
+    """setup.py's `cffi_modules` entry of the small_sweep spec (the small sizes, the column sweep)."""
+    return install_ffi("small_sweep")
 
 
 if __name__ == "__main__":

@@ -50,6 +50,8 @@ PARAM_RANGES: dict[str, Range] = {
     "speed_mps": Range(1.0, 600.0, "m/s"),
 }
 OBSTACLE_TESTS: tuple[str, ...] = ("segment", "node")
+SEARCHES: tuple[str, ...] = ("astar", "sweep")
+"""The searches a spec may name (`search`): A* (WXA-REQ-020, -021) or the column sweep (WXA-REQ-037)."""
 LOCAL_COORD_LIMIT_M = 1.0e8
 
 # Generation-time size limits: field -> (min, max).
@@ -97,6 +99,7 @@ class PlannerSpec:
     speed_mps: float = 180.0 * KT_TO_MPS
     n_intent: int = 1
     obstacle_test: str = "segment"
+    search: str = "astar"          # the one search the generated core holds: "astar" or "sweep" (SEARCHES)
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name.isidentifier() or not self.name.islower():
@@ -108,6 +111,8 @@ class PlannerSpec:
             v = getattr(self, f)
             if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
                 raise ValueError(f"{f}: {v!r} outside [{lo}, {hi}] (integer)")
+        if not isinstance(self.search, str) or self.search not in SEARCHES:
+            raise ValueError(f"search: {self.search!r} not one of {SEARCHES}")
         if self.max_grid_side % 2 == 0:
             raise ValueError(f"max_grid_side: {self.max_grid_side} must be odd")
         if self.max_intent > self.max_grid_side - 1:

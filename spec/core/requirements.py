@@ -35,9 +35,9 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-017", "With a previous waypoint and the radar rule on, a node p with (p - (previous + (1+epsilon)(active-previous))) . (active-previous) < 0 makes every move into it cost W."),
     Requirement("WXA-REQ-018", "A node k columns ahead of the active node is judged against weather set min(k, F) of the F sets given (1-based)."),
     Requirement("WXA-REQ-019", "The cost of a move of length l is obst * (1 + zeta_c * corr(b) + zeta_t * twist) * l, evaluated in that order; the path cost is the sum of its move costs."),
-    Requirement("WXA-REQ-020", "The planner searches states (node, incoming heading) by A* with the Euclidean distance to the target as heuristic and returns a path of minimum path cost from the active node to the target; a path always exists."),
-    Requirement("WXA-REQ-021", "Ties are broken one way in both implementations: OPEN yields the state with the smallest (f, state id), state id = (col*n + row)*4 + heading, successors are generated in row change order -1, 0, +1 and a state's cost is replaced only by a strictly smaller one."),
-    Requirement("WXA-REQ-022", "The result holds the path (every node from active to target), the first n_intent nodes after active (planned), the turn points (active, every change of heading, target), the cost, whether any move on the path cost W, the number of states expanded, n, d and dT."),
+    Requirement("WXA-REQ-020", "The planner searches states (node, incoming heading) by the one search its spec names, A* with the Euclidean distance to the target as heuristic (search astar) or the column sweep of WXA-REQ-037 (search sweep), and returns a path of minimum path cost from the active node to the target; a path always exists."),
+    Requirement("WXA-REQ-021", "A*'s ties are broken one way in both implementations: OPEN yields the state with the smallest (f, state id), state id = (col*n + row)*4 + heading, successors are generated in row change order -1, 0, +1 and a state's cost is replaced only by a strictly smaller one."),
+    Requirement("WXA-REQ-022", "The result holds the path (every node from active to target), the first n_intent nodes after active (planned), the turn points (active, every change of heading, target), the cost, whether any move on the path cost W, the number of states expanded (A*) or evaluated (sweep), the search that planned, n, d and dT."),
     Requirement("WXA-REQ-023", "The time to cross one column is dT = (sqrt(2)*d + d) / (2*v) seconds for speed v."),
     Requirement("WXA-REQ-024", "The radar rule needs a previous waypoint, and a previous waypoint must lie more than active_tol_m from the active node (else its heading is undefined, or its squared length underflows): either failure gives previous_invalid."),
     Requirement("WXA-REQ-025", "The planner uses no dynamic memory, no recursion and no mutable global state; all working storage is the caller's workspace and every loop is bounded by a spec constant."),
@@ -52,7 +52,17 @@ REQUIREMENTS: tuple[Requirement, ...] = (
     Requirement("WXA-REQ-034", "The projection of a geo leg (azimuthal equidistant at the great-circle midpoint of source and target) is available on its own, forward and inverse, with source, target and point checked like the plan's inputs, so forecasts in metres and plans in lon/lat use the same frame."),
     Requirement("WXA-REQ-035", "Every entry point that takes a struct learns, through the header's macros, the spec digest and the struct sizes the caller was compiled with, and answers abi_mismatch without touching any argument when they differ from the library's."),
     Requirement("WXA-REQ-036", "The projection's sin, cos, atan2 and asin are written once (spec/core/trig.py) from fixed polynomial kernels and range reductions using only +, -, *, /, sqrt and comparisons, mirrored operation by operation in the C, which requires FLT_EVAL_METHOD == 0 and is built with -ffp-contract=off; so the projection, and every plan, is the same bits on every C library (no libm trigonometry)."),
+    Requirement("WXA-REQ-037", "The column sweep gives every state (col, row, heading) of columns col0+1 .. n-1, in that order, the least g(pred) + move cost (summed in that order) over its predecessor states (col-1, row-(heading-1), ph) of cost already given whose move is a forward move, taking ph in the order 0, 1, 2, 3 (3: start) and replacing only by a strictly smaller sum, so equal sums keep the lowest predecessor heading; the route ends in the target state of least cost, the lowest incoming heading on equal costs; `expanded` counts the states given a cost."),
 )
+
+SEARCH_ONLY: dict[str, str] = {"WXA-REQ-021": "astar", "WXA-REQ-037": "sweep"}
+"""Requirements of one search only (wxavoid.spec.core.params.SEARCHES): the generated core of a spec
+with the other search neither holds nor traces them."""
+
+
+def required_ids(search: str) -> set[str]:
+    """The requirement IDs the generated core of a spec with this search must trace."""
+    return {r.rid for r in REQUIREMENTS if SEARCH_ONLY.get(r.rid, search) == search}
 
 REQ_BY_ID: dict[str, Requirement] = {r.rid: r for r in REQUIREMENTS}
 

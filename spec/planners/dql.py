@@ -379,7 +379,7 @@ def plan_problem(p: Problem, *, policy: Policy | None = None) -> dict[str, Any]:
         policy = load_policy() if p.n == load_policy().config.n else load_policy(str(LOCAL_POLICY))
     pol = policy
     ro = rollout(pol, static_weather(p))
-    return grid_result(p, ro.nodes, len(ro.nodes) - 1)
+    return grid_result(p, ro.nodes, len(ro.nodes) - 1, "dql")
 
 
 # ---------------------------------------------------------------- evaluation
@@ -429,7 +429,7 @@ def evaluate(policy: Policy, n_scenarios: int = 500, seed: int = 10_000,
             p = problem_of(random_scenario(rng, side, test, policy.config.zeta_c, cells=cells))
             ro = rollout(policy, p)
             masked += ro.masked_moves
-            paths.append((p, astar(p), grid_result(p, ro.nodes, 0)))
+            paths.append((p, astar(p), grid_result(p, ro.nodes, 0, "dql")))
             if progress is not None:
                 progress()
     return _score(paths, n_scenarios, masked)
@@ -450,7 +450,7 @@ def random_policy_evaluation(n: int, n_scenarios: int, seed: int, obstacle_test:
             ok = np.flatnonzero(env.valid_actions())
             env.step(int(pick.choice(ok)))
             nodes.append((env.col, env.row))
-        paths.append((p, astar(p), grid_result(p, nodes, 0)))
+        paths.append((p, astar(p), grid_result(p, nodes, 0, "dql")))
         if progress is not None:
             progress()
     return _score(paths, n_scenarios, 0)

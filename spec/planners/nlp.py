@@ -408,5 +408,5 @@ def plan_problem(p: Problem, *, opts: NlpOptions = NlpOptions(),
     """The planner-registry entry (standardized, N_ext = 5 unless told)."""
     plan = search(p, opts, progress)
     if plan.nodes is not None:
-        return grid_result(p, plan.nodes, plan.stats.solves)
-    return polyline_result(p, plan.points, plan.stats.solves)
+        return grid_result(p, plan.nodes, plan.stats.solves, "nlp")
+    return polyline_result(p, plan.points, plan.stats.solves, "nlp")

@@ -52,16 +52,16 @@ def polyline_cost(p: Problem, pts: Sequence[tuple[float, float]]) -> tuple[float
     return total, through
 
 
-def grid_result(p: Problem, nodes: Sequence[tuple[int, int]], expanded: int) -> dict[str, Any]:
+def grid_result(p: Problem, nodes: Sequence[tuple[int, int]], expanded: int, planner: str) -> dict[str, Any]:
     """format_result for a grid path, costed as A* would cost it."""
     nodes = tuple(nodes)
     cost, through = grid_path_cost(p, nodes)
     path = [list(p.to_scenario_frame(c, r)) for c, r in nodes]
     return format_result(path, [[c, r] for c, r in nodes], p.params.n_intent, turn_points(nodes),
-                         cost, through, expanded, p.n, p.d, column_time(p.d, p.params.speed_mps))
+                         cost, through, expanded, p.n, p.d, column_time(p.d, p.params.speed_mps), planner)
 
 
-def polyline_result(p: Problem, pts: Sequence[tuple[float, float]], expanded: int) -> dict[str, Any]:
+def polyline_result(p: Problem, pts: Sequence[tuple[float, float]], expanded: int, planner: str) -> dict[str, Any]:
     """format_result for an off-grid polyline (leg frame, m). `path_nodes` holds
     fractional grid coordinates [y/d, x/d + mid]; `waypoints` every vertex."""
     cost, through = polyline_cost(p, pts)
@@ -71,7 +71,7 @@ def polyline_result(p: Problem, pts: Sequence[tuple[float, float]], expanded: in
         path.append(list(p.aeqd.inverse(px, py)) if p.aeqd is not None else [px, py])
     frac = [[y / p.d, x / p.d + float(p.mid)] for x, y in pts]
     return format_result(path, frac, p.params.n_intent, list(range(len(pts))), cost, through,
-                         expanded, p.n, p.d, column_time(p.d, p.params.speed_mps))
+                         expanded, p.n, p.d, column_time(p.d, p.params.speed_mps), planner)
 
 
 __all__ = ["grid_path_cost", "polyline_cost", "polyline_hits", "grid_result", "polyline_result"]

@@ -36,7 +36,7 @@ class PlannerInfo:
 def _astar(p: Problem) -> dict[str, Any]:
     from wxavoid.spec.core.result import plan_problem
 
-    return plan_problem(p)
+    return plan_problem(p, "astar")          # the registry's entry is the thesis's A* (a spec's search: its core)
 
 
 def _rrt_astar(p: Problem) -> dict[str, Any]:

@@ -227,4 +227,4 @@ def search(p: Problem, max_iter: int | None = None, relax_duplicates: bool = Tru
 def plan_problem(p: Problem) -> dict[str, Any]:
     """The planner-registry entry: the result dict (format_result shape)."""
     plan = search(p)
-    return grid_result(p, plan.nodes, plan.expanded)
+    return grid_result(p, plan.nodes, plan.expanded, "rrt-astar")

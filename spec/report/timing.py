@@ -66,7 +66,7 @@ def case_4_8_9(ctx: Context) -> CaseResult:
             per_next.append(float(np.mean([_timed(nlp_plan, p, opts)[0] if False else
                                            _timed(lambda q: nlp_plan(q, opts=opts), p)[0] for p in probs])))
         means = {}
-        for name, fn in (("astar", astar_plan), ("rrt-astar", rrt_plan),
+        for name, fn in (("astar", lambda q: astar_plan(q, "astar")), ("rrt-astar", rrt_plan),
                          ("nlp", lambda q: nlp_plan(q, opts=NlpOptions(n_ext=5, solver=ctx.nlp_solver)))):
             means[name] = float(np.mean([_timed(fn, p)[0] for p in probs]))
     rel = [t / per_next[0] for t in per_next]

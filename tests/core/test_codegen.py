@@ -17,7 +17,7 @@ import pytest
 from wxavoid.codegen import codegen_version, template_files
 from wxavoid.codegen.generate import OUTPUTS, c_double, render, trace
 from wxavoid.spec.core.params import SPECS, PlannerSpec
-from wxavoid.spec.core.requirements import REQ_BY_ID
+from wxavoid.spec.core.requirements import REQ_BY_ID, required_ids
 from tests.evidence.trace import trace_comment
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -49,11 +49,14 @@ def test_the_banner_hash_covers_every_rendered_template(monkeypatch):
     monkeypatch.setattr(jinja2.FileSystemLoader, "get_source", spy)
     render(SPECS["small"])
     assert any(n.startswith("planner/") for n in loaded)          # the planner source is composed of partials
+    assert "planner/sweep.c.j2" not in loaded                      # an A* core holds no sweep (and vice versa)
+    render(SPECS["small_sweep"])
     assert set(loaded) == set(template_files())                    # every rendered file is hashed, and only those
 
 
-def test_every_c_function_carries_a_trace_comment_with_known_ids():
-    text = render(SPECS["default"])["wxa_planner.c"]
+@pytest.mark.parametrize("spec", ["default", "small_sweep"])
+def test_every_c_function_carries_a_trace_comment_with_known_ids(spec):
+    text = render(SPECS[spec])["wxa_planner.c"]
     lines = text.splitlines()
     defs = [i for i, l in enumerate(lines) if re.match(r"^(static )?[a-z_][a-z0-9_ *]*\b[a-z_0-9]+\(.*\)$", l) and not l.startswith("    ")]
     assert len(defs) > 30
@@ -62,7 +65,7 @@ def test_every_c_function_carries_a_trace_comment_with_known_ids():
         assert comment.startswith("/* Implements: WXA-REQ-"), lines[i]
         for rid in re.findall(r"WXA-REQ-\d{3}", comment):
             assert rid in REQ_BY_ID
-    assert set(REQ_BY_ID) <= set(re.findall(r"WXA-REQ-\d{3}", text))
+    assert required_ids(SPECS[spec].search) <= set(re.findall(r"WXA-REQ-\d{3}", text))
 
 
 def mirrored_names() -> set[str]:

@@ -44,7 +44,7 @@ def test_forecast_in_the_projected_frame_plans_like_the_geo_plan(spec):
     try:
         a = wxavoid.pywrap.plan(geo, spec=spec)
     except WxaError as exc:
-        assert exc.code == "leg_too_long" and spec == "small"
+        assert exc.code == "leg_too_long" and SPECS[spec].max_grid_side < 19      # the leg needs 19 nodes
         return
     b = wxavoid.pywrap.plan(local, spec=spec)
     assert a["cost"] == b["cost"] and a["expanded"] == b["expanded"] and a["path_nodes"] == b["path_nodes"]

@@ -1,4 +1,4 @@
-/* generated from spec e7623279e3b6261a by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...
@@ -16,6 +16,9 @@
 #define WXA_RADAR_ON ...
 #define WXA_STATUS_COUNT ...
 #define WXA_AXIS_NONE ...
+#define WXA_SEARCH_ASTAR ...
+#define WXA_SEARCH_SWEEP ...
+#define WXA_SEARCH ...
 typedef int32_t wxa_status_t;
 typedef struct { double x; double y; } wxa_point_t;
 typedef struct {
@@ -73,6 +76,7 @@ typedef struct {
     double cost;
     uint32_t through_weather;
     uint32_t expanded;
+    uint32_t search;
     uint32_t n_path;
     wxa_node_t path_nodes[65];
     wxa_point_t path[65];

@@ -1,4 +1,4 @@
-/* generated from spec e7623279e3b6261a by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "e7623279e3b6261a"
+#define WXA_SPEC_DIGEST "c8da859cd6590a43"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */
@@ -21,6 +21,11 @@
 #define WXA_MAX_VERTICES 40u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
 #define WXA_MAX_INTENT 8u  /* largest n_intent */
+
+/* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
+#define WXA_SEARCH_ASTAR 0u  /* A* with the Euclidean heuristic (WXA-REQ-021) */
+#define WXA_SEARCH_SWEEP 1u  /* the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH WXA_SEARCH_ASTAR  /* this core's search */
 
 /* ---- parameter defaults ---- */
 #define WXA_DEFAULT_D_CORR_M (18520.0)  /* m, corridor half-width */

@@ -1,7 +1,7 @@
-/* generated from spec e7623279e3b6261a by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_planner.c
- * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
+ * @brief Grid weather-avoidance planner, A* (thesis Alg. 13 with the decisions and
  *        errata of docs/design.md). Mirrors spec/ operation by operation: build
  *        with -ffp-contract=off and without fast-math.
  */
@@ -1225,7 +1225,7 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
     }
 }
 
-/* ---- Costs, heuristic, OPEN heap, A* (mirrors spec/core/astar.py) ---- */
+/* ---- Costs and moves, shared by both searches (mirrors spec/core/astar.py) ---- */
 
 /* Implements: WXA-REQ-017
  * mirrors: wxavoid.spec.core.astar.in_radar_shadow */
@@ -1268,7 +1268,7 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
 /* Per-plan tables (workspace): every entry is computed by the same operations,
  * in the same order, as the expression it replaces, so costs stay bit-identical:
  * row_base[r] = 1 + zeta_c * |x_r| / d_corr, twist_term[h][dr+1] = zeta_t * twist,
- * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2. */
+ * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2 (A* only). */
 /* Implements: WXA-REQ-013, WXA-REQ-019, WXA-REQ-020
  * mirrors: wxavoid.spec.core.astar.edge_cost, wxavoid.spec.core.astar.heuristic */
 static void search_tables(const search_t *s, wxa_workspace_t *ws)
@@ -1309,6 +1309,35 @@ static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c
     }
     return (obst * (ws->row_base[brow] + ws->twist_term[(heading * 3u) + head])) * ws->move_len[head];
 }
+
+/* The row changes dr in [*dlo, *dhi] (within -1..1; empty when *dlo > *dhi) of
+ * the forward moves from (col, row) that stay on the grid and in the target
+ * cone |r - mid| <= n - 1 - (col + 1) (WXA-REQ-012): the reference's per-move
+ * test, solved once per expansion. */
+/* Implements: WXA-REQ-012
+ * mirrors: wxavoid.spec.core.astar.successors, wxavoid.spec.core.problem.in_target_cone */
+static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *dlo, int32_t *dhi)
+{
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);     /* values capped for the analyser; never bite */
+    const uint32_t m = cap(s->mid, WXA_MAX_GRID_SIDE);
+    const uint32_t c = cap(col, WXA_MAX_GRID_SIDE);
+    const uint32_t rr = cap(row, WXA_MAX_GRID_SIDE);
+    const int32_t n1 = (int32_t)n - 1;
+    const int32_t reach = n1 - ((int32_t)c + 1);     /* < 0 on the last column: no move */
+    const int32_t r = (int32_t)rr;
+    int32_t lo = (int32_t)m - reach;
+    int32_t hi = (int32_t)m + reach;
+    if (lo < 0) {
+        lo = 0;                   /* testcase: cone wider than the grid (first columns) */
+    }
+    if (hi > n1) {
+        hi = n1;
+    }
+    *dlo = ((lo - r) > -1) ? (lo - r) : -1;
+    *dhi = ((hi - r) < 1) ? (hi - r) : 1;
+}
+
+/* ---- Heuristic, OPEN heap, A* (mirrors spec/core/astar.py; the core of a spec with search = "astar") ---- */
 
 /* Implements: WXA-REQ-020
  * mirrors: wxavoid.spec.core.astar.heuristic */
@@ -1415,33 +1444,6 @@ static void heap_pop(wxa_workspace_t *ws, uint32_t size)
     if (hole < last) {
         heap_sift_up(ws, hole, ws->heap_f[last], ws->heap[last]);
     }
-}
-
-/* The row changes dr in [*dlo, *dhi] (within -1..1; empty when *dlo > *dhi) of
- * the forward moves from (col, row) that stay on the grid and in the target
- * cone |r - mid| <= n - 1 - (col + 1) (WXA-REQ-012): the reference's per-move
- * test, solved once per expansion. */
-/* Implements: WXA-REQ-012
- * mirrors: wxavoid.spec.core.astar.successors, wxavoid.spec.core.problem.in_target_cone */
-static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *dlo, int32_t *dhi)
-{
-    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);     /* values capped for the analyser; never bite */
-    const uint32_t m = cap(s->mid, WXA_MAX_GRID_SIDE);
-    const uint32_t c = cap(col, WXA_MAX_GRID_SIDE);
-    const uint32_t rr = cap(row, WXA_MAX_GRID_SIDE);
-    const int32_t n1 = (int32_t)n - 1;
-    const int32_t reach = n1 - ((int32_t)c + 1);     /* < 0 on the last column: no move */
-    const int32_t r = (int32_t)rr;
-    int32_t lo = (int32_t)m - reach;
-    int32_t hi = (int32_t)m + reach;
-    if (lo < 0) {
-        lo = 0;                   /* testcase: cone wider than the grid (first columns) */
-    }
-    if (hi > n1) {
-        hi = n1;
-    }
-    *dlo = ((lo - r) > -1) ? (lo - r) : -1;
-    *dhi = ((hi - r) < 1) ? (hi - r) : 1;
 }
 
 /* The forward moves of the state being expanded whose row change dr lies in
@@ -1628,6 +1630,7 @@ static void clear_result(wxa_result_t *res)
     res->cost = 0.0;
     res->through_weather = 0u;
     res->expanded = 0u;
+    res->search = WXA_SEARCH;
     res->n_path = 0u;
     res->n_planned = 0u;
     res->n_waypoints = 0u;
@@ -1738,6 +1741,7 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             result->spacing_m = s.d;
             result->dt_s = ((WXA_SQRT2 * s.d) + s.d) / (2.0 * problem->params.speed_mps);
             result->expanded = expanded;
+            result->search = WXA_SEARCH;
             build_result(&s, &fr, workspace, goal, result);
         }
         result->status = st;

@@ -1,4 +1,4 @@
-/* generated from spec 976d1cc71093faed by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec a496af715793afb4 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "large" planner spec.
@@ -10,17 +10,21 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "large"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "976d1cc71093faed"
+#define WXA_SPEC_DIGEST "a496af715793afb4"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 255u  /* nodes per grid side (odd) */
 #define WXA_MAX_STATES 260100u  /* nodes x 4 headings */
 #define WXA_MAX_MOVES 195075u  /* nodes x 3 forward moves */
-#define WXA_HEAP_DEPTH 11u  /* levels of a 4-ary heap of WXA_MAX_STATES, + 1: sift loop bound */
 #define WXA_MAX_CELLS 64u  /* cells per weather set */
 #define WXA_MAX_VERTICES 40u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
 #define WXA_MAX_INTENT 8u  /* largest n_intent */
+
+/* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
+#define WXA_SEARCH_ASTAR 0u  /* A* with the Euclidean heuristic (WXA-REQ-021) */
+#define WXA_SEARCH_SWEEP 1u  /* the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH WXA_SEARCH_SWEEP  /* this core's search */
 
 /* ---- parameter defaults ---- */
 #define WXA_DEFAULT_D_CORR_M (18520.0)  /* m, corridor half-width */

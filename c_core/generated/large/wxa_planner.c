@@ -1,7 +1,7 @@
-/* generated from spec 976d1cc71093faed by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec a496af715793afb4 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_planner.c
- * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
+ * @brief Grid weather-avoidance planner, column sweep (WXA-REQ-037 with the decisions and
  *        errata of docs/design.md). Mirrors spec/ operation by operation: build
  *        with -ffp-contract=off and without fast-math.
  */
@@ -14,8 +14,6 @@
 
 #define HEADING_START 3u          /* heading of the start state */
 #define FLAG_SEEN 1u              /* g[] holds a value */
-#define FLAG_OPEN 2u              /* in the heap */
-#define FLAG_CLOSED 4u            /* expanded */
 #define MOVE_UNKNOWN 0u
 #define MOVE_CLEAR 1u
 #define MOVE_WEATHER 2u
@@ -51,16 +49,6 @@ typedef struct {
     const wxa_params_t *params;
 } search_t;
 
-/** The state being expanded: its node, and what its moves share. */
-typedef struct {
-    uint32_t col;
-    uint32_t row;
-    uint32_t heading;             /* incoming heading of the state */
-    double g;                     /* m, g of the state */
-    uint32_t v_base;              /* state id of (col + 1, row) with heading 0 */
-    uint32_t mv_base;             /* move id of (col, row) with row change -1 */
-    uint32_t heap_size;           /* entries in OPEN, updated by relax */
-} expansion_t;
 
 /* Every loop runs to a count capped by a spec constant (Power of Ten rule 2):
  * counts are validated against the same constants, so the cap never bites
@@ -1225,7 +1213,7 @@ static void index_cells(const search_t *s, wxa_workspace_t *ws)
     }
 }
 
-/* ---- Costs, heuristic, OPEN heap, A* (mirrors spec/core/astar.py) ---- */
+/* ---- Costs and moves, shared by both searches (mirrors spec/core/astar.py) ---- */
 
 /* Implements: WXA-REQ-017
  * mirrors: wxavoid.spec.core.astar.in_radar_shadow */
@@ -1268,9 +1256,9 @@ static double twist_cost(const search_t *s, uint32_t heading, int32_t dr)
 /* Per-plan tables (workspace): every entry is computed by the same operations,
  * in the same order, as the expression it replaces, so costs stay bit-identical:
  * row_base[r] = 1 + zeta_c * |x_r| / d_corr, twist_term[h][dr+1] = zeta_t * twist,
- * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2. */
+ * hx2[r] = (x_r - x_mid)^2, hy2[c] = (y_c - y_target)^2 (A* only). */
 /* Implements: WXA-REQ-013, WXA-REQ-019, WXA-REQ-020
- * mirrors: wxavoid.spec.core.astar.edge_cost, wxavoid.spec.core.astar.heuristic */
+ * mirrors: wxavoid.spec.core.astar.edge_cost */
 static void search_tables(const search_t *s, wxa_workspace_t *ws)
 {
     uint32_t i;
@@ -1278,11 +1266,7 @@ static void search_tables(const search_t *s, wxa_workspace_t *ws)
     int32_t dr;
     for (i = 0u; i < cap(s->n, WXA_MAX_GRID_SIDE); i++) {
         const double x = node_x(s, i);
-        const double dx = x - node_x(s, s->mid);
-        const double dy = node_y(s, i) - node_y(s, s->n - 1u);
         ws->row_base[i] = 1.0 + (s->params->zeta_c * (fabs(x) / s->params->d_corr_m));
-        ws->hx2[i] = dx * dx;
-        ws->hy2[i] = dy * dy;
     }
     for (h = 0u; h < 4u; h++) {
         for (dr = -1; dr <= 1; dr++) {
@@ -1308,113 +1292,6 @@ static double move_cost(const search_t *s, const wxa_workspace_t *ws, uint32_t c
         /* clear move */
     }
     return (obst * (ws->row_base[brow] + ws->twist_term[(heading * 3u) + head])) * ws->move_len[head];
-}
-
-/* Implements: WXA-REQ-020
- * mirrors: wxavoid.spec.core.astar.heuristic */
-static double heuristic(const wxa_workspace_t *ws, uint32_t col, uint32_t row)
-{
-    return sqrt(ws->hx2[cap(row, WXA_MAX_GRID_SIDE - 1u)] + ws->hy2[cap(col, WXA_MAX_GRID_SIDE - 1u)]);
-}
-
-/* OPEN: a 4-ary min-heap of (f, state id) kept in two parallel arrays
- * (heap_f[i], heap[i]), heap_pos[state] its slot; it yields the smallest
- * (f, state id) (WXA-REQ-021), a strict total order, so the pops are those of
- * any exact priority queue (the reference's heapq with lazy deletion): the
- * sift strategy below changes the work, never a result. */
-/* Implements: WXA-REQ-021 */
-static uint32_t key_less(double fa, uint32_t a, double fb, uint32_t b)
-{
-    /* the order of f as a 0/1 value, not a branch (its outcome is data-dependent
-     * and would be mispredicted about half the time); equal f is rare, so the
-     * branch to the id tie-break is predictable */
-    uint32_t lt = (fa < fb) ? 1u : 0u;
-    if (fa == fb) {
-        lt = (a < b) ? 1u : 0u;
-    }
-    return lt;
-}
-
-/* Implements: WXA-REQ-021 */
-static uint32_t slot_less(const wxa_workspace_t *ws, uint32_t i, uint32_t j)
-{
-    return key_less(ws->heap_f[i], ws->heap[i], ws->heap_f[j], ws->heap[j]);
-}
-
-/* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_place(wxa_workspace_t *ws, uint32_t slot, double f, uint32_t id)
-{
-    ws->heap_f[slot] = f;
-    ws->heap[slot] = id;
-    ws->heap_pos[id] = slot;
-}
-
-/* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_sift_up(wxa_workspace_t *ws, uint32_t pos, double f, uint32_t id)
-{
-    uint32_t p = cap(pos, WXA_MAX_STATES - 1u);      /* slots < size <= max states: never bites */
-    uint32_t step;
-    uint32_t moving = 1u;
-    for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
-        if (p == 0u) {
-            moving = 0u;
-        } else {
-            const uint32_t up = (p - 1u) / 4u;
-            if (key_less(f, id, ws->heap_f[up], ws->heap[up]) != 0u) {
-                heap_place(ws, p, ws->heap_f[up], ws->heap[up]);
-                p = up;
-            } else {
-                moving = 0u;
-            }
-        }
-    }
-    heap_place(ws, p, f, id);
-}
-
-/* The smallest of the children first .. first + 3 (all < size): a two-round
- * tournament (the minimum is unique: ids differ). */
-/* Implements: WXA-REQ-021 */
-static uint32_t min_of_four(const wxa_workspace_t *ws, uint32_t first)
-{
-    /* index arithmetic on the 0/1 outcomes, no branch: b > a, so b - a does not wrap */
-    const uint32_t a = first + slot_less(ws, first + 1u, first);
-    const uint32_t b = (first + 2u) + slot_less(ws, first + 3u, first + 2u);
-    return a + ((b - a) * slot_less(ws, b, a));
-}
-
-/* Pop the root (size >= 1 entries before): the hole left at the root walks
- * down along the smaller child to a leaf (no comparison with the moved entry
- * on the way), then the last entry sifts up from there (Floyd). */
-/* Implements: WXA-REQ-021, WXA-REQ-025 */
-static void heap_pop(wxa_workspace_t *ws, uint32_t size)
-{
-    const uint32_t last = cap(size - 1u, WXA_MAX_STATES - 1u);      /* size >= 1: never bites */
-    uint32_t hole = 0u;
-    uint32_t step;
-    uint32_t moving = 1u;
-    for (step = 0u; (step < WXA_HEAP_DEPTH) && (moving != 0u); step++) {
-        const uint32_t first = (4u * hole) + 1u;
-        if (first >= last) {
-            moving = 0u;
-        } else {
-            uint32_t best = first;
-            if ((first + 3u) < last) {
-                best = cap(min_of_four(ws, first), WXA_MAX_STATES - 1u);     /* < last: never bites */
-            } else {
-                uint32_t c;
-                for (c = first + 1u; c < last; c++) {
-                    if (slot_less(ws, c, best) != 0u) {
-                        best = c;
-                    }
-                }
-            }
-            heap_place(ws, hole, ws->heap_f[best], ws->heap[best]);
-            hole = best;
-        }
-    }
-    if (hole < last) {
-        heap_sift_up(ws, hole, ws->heap_f[last], ws->heap[last]);
-    }
 }
 
 /* The row changes dr in [*dlo, *dhi] (within -1..1; empty when *dlo > *dhi) of
@@ -1444,53 +1321,14 @@ static void move_range(const search_t *s, uint32_t col, uint32_t row, int32_t *d
     *dhi = ((hi - r) < 1) ? (hi - r) : 1;
 }
 
-/* The forward moves of the state being expanded whose row change dr lies in
- * [dlo, dhi] (move_range), in the order dr = -1, 0, +1 (WXA-REQ-021): one call
- * per expansion, the three moves in one loop (what they share computed once). */
-/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
-static void relax(const search_t *s, wxa_workspace_t *ws, expansion_t *x, int32_t dlo, int32_t dhi)
-{
-    /* move (col, row) -> (col + 1, row + dr): move_range keeps it on the grid; every
-     * index is also capped at its array (visible to the analyser; never bites) */
-    const uint32_t heading = x->heading;
-    const uint32_t col = x->col;
-    const uint32_t row = x->row;
-    const uint32_t c1 = cap(col + 1u, WXA_MAX_GRID_SIDE - 1u);
-    uint32_t head;
-    for (head = 0u; head < 3u; head++) {
-        const int32_t dr = (int32_t)head - 1;   /* heading of the move = dr + 1 */
-        if ((dr >= dlo) && (dr <= dhi)) {
-            const int32_t brow_s = (int32_t)row + dr;   /* MISRA 10.8: cast plain values, not composite expressions */
-            const uint32_t brow = cap((uint32_t)brow_s, WXA_MAX_GRID_SIDE - 1u);
-            /* (col + 1, row + dr) with heading head: v_base + 4 dr + head = v_base + 5 head - 4;
-             * dr = -1 only from row >= 1, where v_base >= 4: no wrap */
-            const uint32_t v = cap((x->v_base + (5u * head)) - 4u, WXA_MAX_STATES - 1u);
-            const uint32_t mv = cap(x->mv_base + head, WXA_MAX_MOVES - 1u);
-            if ((ws->flags[v] & FLAG_CLOSED) == 0u) {
-                double cost;
-                if (ws->weather[mv] == MOVE_UNKNOWN) {
-                    ws->weather[mv] = (weather_on_move(s, ws, col, row, brow) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
-                }
-                cost = x->g + move_cost(s, ws, c1, brow, heading, head, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
-                if (((ws->flags[v] & FLAG_SEEN) == 0u) || (cost < ws->g[v])) {
-                    const double f = cost + heuristic(ws, c1, brow);
-                    ws->g[v] = cost;
-                    ws->parent[v] = (uint8_t)heading;
-                    if ((ws->flags[v] & FLAG_OPEN) == 0u) {
-                        ws->flags[v] = (uint8_t)(ws->flags[v] | (FLAG_SEEN | FLAG_OPEN));
-                        x->heap_size = x->heap_size + 1u;
-                        heap_sift_up(ws, x->heap_size - 1u, f, v);
-                    } else {
-                        heap_sift_up(ws, ws->heap_pos[v], f, v);     /* f only decreases */
-                    }
-                }
-            }
-        }
-    }
-}
+/* ---- Column sweep (mirrors spec/core/sweep.py; the core of a spec with search = "sweep") ----
+ * Every move advances one column, so each state (node, incoming heading) of column c takes the
+ * minimum over its predecessors in column c - 1 of g(predecessor) + move cost, summed in that
+ * order (A*'s order along a path): the exact float minimum over the forward paths. No heap; the
+ * same work for every plan of a grid. */
 
-/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025 */
-static void search_init(const search_t *s, wxa_workspace_t *ws)
+/* Implements: WXA-REQ-020, WXA-REQ-025, WXA-REQ-037 */
+static void sweep_init(const search_t *s, wxa_workspace_t *ws)
 {
     const uint32_t n = s->n;
     const uint32_t nstates = n * n * 4u;
@@ -1506,56 +1344,101 @@ static void search_init(const search_t *s, wxa_workspace_t *ws)
     index_cells(s, ws);
     search_tables(s, ws);
     ws->g[start] = 0.0;
-    ws->flags[start] = (uint8_t)(FLAG_SEEN | FLAG_OPEN);
+    ws->flags[start] = (uint8_t)FLAG_SEEN;
     ws->parent[start] = (uint8_t)HEADING_START;
-    ws->heap_f[0] = heuristic(ws, s->col0, s->row0);
-    ws->heap[0] = start;
-    ws->heap_pos[start] = 0u;
 }
 
-/* Implements: WXA-REQ-020, WXA-REQ-021, WXA-REQ-025
- * mirrors: wxavoid.spec.core.astar.astar */
-static wxa_status_t astar(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *expanded)
+/* State (col, row, heading), col > col0: its predecessors are the evaluated states (col - 1, prow, ph),
+ * prow = row - dr, dr = heading - 1, whose move by dr is a forward move (move_range), taken in
+ * predecessor heading order ph = 0, 1, 2, 3 and replaced only by a strictly smaller sum: on equal sums
+ * the lowest predecessor heading (WXA-REQ-037). 1 and *g_best, *ph_best set when it has one, else 0.
+ * The move's weather is judged once, into the workspace's move cache (build_result reads it). */
+/* Implements: WXA-REQ-012, WXA-REQ-019, WXA-REQ-037
+ * mirrors: wxavoid.spec.core.sweep.best_predecessor, wxavoid.spec.core.sweep.predecessors */
+static uint32_t best_predecessor(const search_t *s, wxa_workspace_t *ws, uint32_t col, uint32_t row, uint32_t heading, double *g_best, uint32_t *ph_best)
 {
-    wxa_status_t st = WXA_E_INTERNAL;
+    /* every index capped at its array (visible to the analyser; never bites) */
     const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
-    const uint32_t target = (((n - 1u) * n) + s->mid);
-    uint32_t heap_size = 1u;
-    uint32_t iter;
-    uint32_t searching = 1u;
-    search_init(s, ws);
-    *expanded = 0u;
-    for (iter = 0u; (iter < WXA_MAX_STATES) && (searching != 0u); iter++) {
-        if (heap_size == 0u) {
-            searching = 0u;     /* unreachable: the target cone guarantees a path */
-        } else {
-            const uint32_t u = cap(ws->heap[0], WXA_MAX_STATES - 1u);
-            const uint32_t node = u / 4u;
-            heap_pop(ws, heap_size);
-            heap_size = heap_size - 1u;
-            ws->flags[u] = (uint8_t)((ws->flags[u] & (uint8_t)(~FLAG_OPEN)) | FLAG_CLOSED);
-            if (node == target) {
-                *goal = u;
-                st = WXA_OK;
-                searching = 0u;
-            } else {
-                expansion_t x;
-                int32_t dlo;
-                int32_t dhi;
-                x.heap_size = heap_size;
-                x.col = cap(node / n, n - 1u);
-                x.row = node % n;
-                x.heading = u % 4u;
-                x.g = ws->g[u];
-                x.v_base = (((x.col + 1u) * n) + x.row) * 4u;
-                x.mv_base = ((x.col * n) + x.row) * 3u;
-                *expanded = *expanded + 1u;
-                move_range(s, x.col, x.row, &dlo, &dhi);
-                relax(s, ws, &x, dlo, dhi);
-                heap_size = x.heap_size;
+    const int32_t dr = (int32_t)heading - 1;
+    const int32_t prow_s = (int32_t)row - dr;
+    uint32_t found = 0u;
+    if ((prow_s >= 0) && (prow_s < (int32_t)n)) {
+        const uint32_t prow = (uint32_t)prow_s;
+        const uint32_t pcol = cap(col - 1u, WXA_MAX_GRID_SIDE - 1u);       /* col >= col0 + 1 >= 1 */
+        int32_t dlo;
+        int32_t dhi;
+        move_range(s, pcol, prow, &dlo, &dhi);
+        if ((dr >= dlo) && (dr <= dhi)) {
+            const uint32_t u_base = ((pcol * n) + prow) * 4u;
+            const uint32_t mv = cap((((pcol * n) + prow) * 3u) + heading, WXA_MAX_MOVES - 1u);
+            uint32_t ph;
+            for (ph = 0u; ph < 4u; ph++) {
+                const uint32_t u = cap(u_base + ph, WXA_MAX_STATES - 1u);
+                if ((ws->flags[u] & FLAG_SEEN) != 0u) {
+                    double cost;
+                    if (ws->weather[mv] == MOVE_UNKNOWN) {
+                        ws->weather[mv] = (weather_on_move(s, ws, pcol, prow, row) != 0u) ? MOVE_WEATHER : MOVE_CLEAR;
+                    }
+                    cost = ws->g[u] + move_cost(s, ws, col, row, ph, heading, (ws->weather[mv] == MOVE_WEATHER) ? 1u : 0u);
+                    if ((found == 0u) || (cost < *g_best)) {
+                        *g_best = cost;
+                        *ph_best = ph;
+                        found = 1u;
+                    }
+                }
             }
         }
     }
+    return found;
+}
+
+/* Columns col0 + 1 .. n - 1, rows 0 .. n - 1, headings 0 .. 2 in that order; then the target state
+ * of least cost, the lowest incoming heading on equal costs (WXA-REQ-037). *evaluated: the states
+ * given a cost (start not counted). */
+/* Implements: WXA-REQ-020, WXA-REQ-025, WXA-REQ-037
+ * mirrors: wxavoid.spec.core.sweep.sweep */
+static wxa_status_t sweep(const search_t *s, wxa_workspace_t *ws, uint32_t *goal, uint32_t *evaluated)
+{
+    wxa_status_t st = WXA_E_INTERNAL;
+    const uint32_t n = cap(s->n, WXA_MAX_GRID_SIDE);
+    const uint32_t target = (((n - 1u) * n) + s->mid) * 4u;
+    uint32_t col;
+    uint32_t row;
+    uint32_t heading;
+    uint32_t found = 0u;
+    uint32_t best = 0u;
+    sweep_init(s, ws);
+    *evaluated = 0u;
+    for (col = s->col0 + 1u; col < n; col++) {
+        for (row = 0u; row < n; row++) {
+            for (heading = 0u; heading < 3u; heading++) {
+                double g = 0.0;
+                uint32_t ph = 0u;
+                if (best_predecessor(s, ws, col, row, heading, &g, &ph) != 0u) {
+                    const uint32_t v = cap((((col * n) + row) * 4u) + heading, WXA_MAX_STATES - 1u);
+                    ws->g[v] = g;
+                    ws->parent[v] = (uint8_t)ph;
+                    ws->flags[v] = (uint8_t)FLAG_SEEN;
+                    *evaluated = *evaluated + 1u;
+                }
+            }
+        }
+    }
+    for (heading = 0u; heading < 3u; heading++) {
+        const uint32_t v = cap(target + heading, WXA_MAX_STATES - 1u);
+        if ((ws->flags[v] & FLAG_SEEN) != 0u) {
+            if ((found == 0u) || (ws->g[v] < ws->g[best])) {
+                best = v;
+                found = 1u;
+                st = WXA_OK;
+            }
+        }
+    }
+    if ((found == 0u) && (s->col0 == (n - 1u))) {
+        best = cap(target + HEADING_START, WXA_MAX_STATES - 1u);     /* active on the target: a path of one node */
+        st = WXA_OK;
+    }
+    *goal = best;
     return st;
 }
 
@@ -1628,6 +1511,7 @@ static void clear_result(wxa_result_t *res)
     res->cost = 0.0;
     res->through_weather = 0u;
     res->expanded = 0u;
+    res->search = WXA_SEARCH;
     res->n_path = 0u;
     res->n_planned = 0u;
     res->n_waypoints = 0u;
@@ -1731,13 +1615,14 @@ wxa_status_t wxa_plan(const wxa_problem_t *problem, wxa_workspace_t *workspace, 
             }
         }
         if (st == WXA_OK) {
-            st = astar(&s, workspace, &goal, &expanded);
+            st = sweep(&s, workspace, &goal, &expanded);
         }
         if (st == WXA_OK) {
             result->n = s.n;
             result->spacing_m = s.d;
             result->dt_s = ((WXA_SQRT2 * s.d) + s.d) / (2.0 * problem->params.speed_mps);
             result->expanded = expanded;
+            result->search = WXA_SEARCH;
             build_result(&s, &fr, workspace, goal, result);
         }
         result->status = st;

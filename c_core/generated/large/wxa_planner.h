@@ -1,7 +1,7 @@
-/* generated from spec 976d1cc71093faed by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec a496af715793afb4 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_planner.h
- * @brief Weather-avoidance grid A* planner: types and API.
+ * @brief Weather-avoidance grid planner (column sweep): types and API.
  *
  * Reentrant: no global state; the caller owns the problem, the workspace and
  * the result (static or stack storage, no heap). Every function validates its
@@ -185,7 +185,8 @@ typedef struct {
     double dt_s;                    /* s, time per column dT */
     double cost;                    /* path cost (WXA-REQ-019) */
     uint32_t through_weather;       /* 1 when a move on the path costs W */
-    uint32_t expanded;              /* A* states expanded */
+    uint32_t expanded;              /* states the sweep evaluated */
+    uint32_t search;                /* WXA_SEARCH_ASTAR or WXA_SEARCH_SWEEP: the search that planned (= WXA_SEARCH) */
     uint32_t n_path;                /* nodes from active to target */
     wxa_node_t path_nodes[WXA_MAX_GRID_SIDE];
     wxa_point_t path[WXA_MAX_GRID_SIDE];        /* problem frame */
@@ -218,17 +219,12 @@ typedef struct {
     double hull_x[2u * WXA_MAX_VERTICES];   /* convex_hull scratch: the monotone chain (< 2 n pushes), m */
     double hull_y[2u * WXA_MAX_VERTICES];
     double g[WXA_MAX_STATES];         /* cost from active */
-    double heap_f[WXA_MAX_STATES];    /* OPEN: 4-ary heap, f = g + heuristic of each slot */
-    uint32_t heap[WXA_MAX_STATES];    /* OPEN: state id of each slot */
-    uint32_t heap_pos[WXA_MAX_STATES]; /* slot of a state in OPEN */
-    uint8_t flags[WXA_MAX_STATES];    /* bit 0: g valid, bit 1: in OPEN, bit 2: closed */
+    uint8_t flags[WXA_MAX_STATES];    /* bit 0: g valid (the state was evaluated) */
     uint8_t parent[WXA_MAX_STATES];   /* heading of the predecessor state */
     uint8_t weather[WXA_MAX_MOVES];   /* move cache: 0 unknown, 1 clear, 2 weather */
     uint16_t n_cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE];  /* cells whose y-range meets column band c..c+1 */
     uint16_t cand[WXA_MAX_FORECASTS][WXA_MAX_GRID_SIDE][WXA_MAX_CELLS];
     double row_base[WXA_MAX_GRID_SIDE];  /* 1 + zeta_c * corr of a move ending in row r */
-    double hx2[WXA_MAX_GRID_SIDE];       /* m^2, heuristic: (x_r - x_target)^2 */
-    double hy2[WXA_MAX_GRID_SIDE];       /* m^2, heuristic: (y_c - y_target)^2 */
     double twist_term[12];               /* zeta_t * twist by (incoming heading, row change + 1) */
     double move_len[3];                  /* m, move length by row change + 1 */
 } wxa_workspace_t;
@@ -246,8 +242,8 @@ typedef struct {
 /* sizeof the caller-owned structs, bytes (computed by codegen/layout.py, confirmed by the compiler below);
  * WXA_SIZEOF_FORECAST_OUT: the out array of wxa_forecast(), WXA_MAX_FORECASTS weather sets. */
 #define WXA_SIZEOF_PROBLEM 124608u  /* wxa-deviation: DEV-003 (budget constant) */
-#define WXA_SIZEOF_WORKSPACE 7197400u  /* wxa-deviation: DEV-003 (budget constant) */
-#define WXA_SIZEOF_RESULT 10448u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_WORKSPACE 3031720u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_RESULT 10456u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_WEATHER 41480u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_FORECAST_OUT 124440u  /* wxa-deviation: DEV-003 (budget constant) */
 /* Worst-case stack of one call, bytes, per entry point: the spec's bound max_stack_bytes, which
@@ -266,7 +262,7 @@ typedef struct {
 #define WXA_STACK_BYTES_UNPROJECT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_PROBLEM_INIT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_STACK_BYTES_PARAMS_DEFAULT_ABI 4096u  /* wxa-deviation: DEV-003 (budget constant) */
-/* A* expansions per wxa_plan call: at most 3n^2 + 1 states are reachable (n <= WXA_MAX_GRID_SIDE). */
+/* States the sweep evaluates per wxa_plan call: at most 3n^2 + 1 states are reachable (n <= WXA_MAX_GRID_SIDE). */
 #define WXA_MAX_EXPANDED 195076u  /* wxa-deviation: DEV-003 (budget constant) */
 
 #if defined(__cplusplus) && (__cplusplus >= 201103L)
@@ -319,7 +315,7 @@ const char *wxa_spec_digest(void);
  * A library built from another spec, or by a compiler with another layout, answers
  * WXA_E_ABI_MISMATCH and touches nothing, instead of writing past the caller's storage. Define
  * WXA_NO_ABI_CHECK before including this header to call the unchecked functions directly. */
-#define WXA_ABI_DIGEST 0x976d1cc7u  /* wxa-deviation: DEV-004 (ABI check macro) */
+#define WXA_ABI_DIGEST 0xa496af71u  /* wxa-deviation: DEV-004 (ABI check macro) */
 wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params);
 wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
 wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,

@@ -1,4 +1,4 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec 4ffe16b9f680da78 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "10dad40b43444b29"
+#define WXA_SPEC_DIGEST "4ffe16b9f680da78"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */
@@ -21,6 +21,11 @@
 #define WXA_MAX_VERTICES 12u  /* vertices per cell, closing vertex included */
 #define WXA_MAX_FORECASTS 3u  /* weather sets (t+dT .. t+3dT) */
 #define WXA_MAX_INTENT 4u  /* largest n_intent */
+
+/* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
+#define WXA_SEARCH_ASTAR 0u  /* A* with the Euclidean heuristic (WXA-REQ-021) */
+#define WXA_SEARCH_SWEEP 1u  /* the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH WXA_SEARCH_ASTAR  /* this core's search */
 
 /* ---- parameter defaults ---- */
 #define WXA_DEFAULT_D_CORR_M (18520.0)  /* m, corridor half-width */

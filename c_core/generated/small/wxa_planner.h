@@ -1,7 +1,7 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec 4ffe16b9f680da78 by codegen 1.0.0+a770666e — do not edit */
 /**
  * @file wxa_planner.h
- * @brief Weather-avoidance grid A* planner: types and API.
+ * @brief Weather-avoidance grid planner (A*): types and API.
  *
  * Reentrant: no global state; the caller owns the problem, the workspace and
  * the result (static or stack storage, no heap). Every function validates its
@@ -186,6 +186,7 @@ typedef struct {
     double cost;                    /* path cost (WXA-REQ-019) */
     uint32_t through_weather;       /* 1 when a move on the path costs W */
     uint32_t expanded;              /* A* states expanded */
+    uint32_t search;                /* WXA_SEARCH_ASTAR or WXA_SEARCH_SWEEP: the search that planned (= WXA_SEARCH) */
     uint32_t n_path;                /* nodes from active to target */
     wxa_node_t path_nodes[WXA_MAX_GRID_SIDE];
     wxa_point_t path[WXA_MAX_GRID_SIDE];        /* problem frame */
@@ -247,7 +248,7 @@ typedef struct {
  * WXA_SIZEOF_FORECAST_OUT: the out array of wxa_forecast(), WXA_MAX_FORECASTS weather sets. */
 #define WXA_SIZEOF_PROBLEM 4992u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_WORKSPACE 31720u  /* wxa-deviation: DEV-003 (budget constant) */
-#define WXA_SIZEOF_RESULT 784u  /* wxa-deviation: DEV-003 (budget constant) */
+#define WXA_SIZEOF_RESULT 792u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_WEATHER 1608u  /* wxa-deviation: DEV-003 (budget constant) */
 #define WXA_SIZEOF_FORECAST_OUT 4824u  /* wxa-deviation: DEV-003 (budget constant) */
 /* Worst-case stack of one call, bytes, per entry point: the spec's bound max_stack_bytes, which
@@ -319,7 +320,7 @@ const char *wxa_spec_digest(void);
  * A library built from another spec, or by a compiler with another layout, answers
  * WXA_E_ABI_MISMATCH and touches nothing, instead of writing past the caller's storage. Define
  * WXA_NO_ABI_CHECK before including this header to call the unchecked functions directly. */
-#define WXA_ABI_DIGEST 0x10dad40bu  /* wxa-deviation: DEV-004 (ABI check macro) */
+#define WXA_ABI_DIGEST 0x4ffe16b9u  /* wxa-deviation: DEV-004 (ABI check macro) */
 wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params);
 wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
 wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
