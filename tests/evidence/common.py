@@ -12,7 +12,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 OUT = ROOT / "build" / "evidence"
-SPECS = ("default", "small")
+SPECS = ("default", "small", "small_sweep")
 VPY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 CLANG = shutil.which("clang-19") or "clang-19"
 GCC = shutil.which("gcc") or "gcc"

@@ -145,9 +145,9 @@ def symbols_and_stack(ctx: Context, figures: dict[str, object]) -> tuple[bool, l
 
 
 def storage_sizes(ctx: Context) -> list[list[object]]:
-    """sizeof the three caller-owned structs: both specs and the largest spec the size limits allow."""
+    """sizeof the three caller-owned structs: every evidence spec and the largest spec the size limits allow."""
     rows_size = []
-    for name, include in (("default", gen_dir("default")), ("small", gen_dir("small"))):
+    for name, include in ((s, gen_dir(s)) for s in SPEC_NAMES):
         sizes = sizeof_probe(ctx, name, include)
         header = (include / "wxa_planner.h").read_text()
         for key, v in sizes.items():      # the header's WXA_SIZEOF_* (WXA-REQ-033) equal the compiler's sizeof
@@ -195,7 +195,7 @@ def run(ctx: Context) -> Check:
         "Objects built by gcc with the shipped flags (-O2) plus `-fcallgraph-info=su -fstack-usage`.", "",
         "**Undefined symbols** (no heap allocator may appear; only the listed libm/libc leaf routines are allowed):", "",
         md_table(["spec", "undefined symbols", "heap", "unexpected"], rows_sym), "",
-        "**Call graph**: " + ("acyclic for both specs (no recursion)." if not notes else "; ".join(notes)), "",
+        "**Call graph**: " + ("acyclic for every spec (no recursion)." if not notes else "; ".join(notes)), "",
         f"**Worst-case stack depth** per API function (frame sizes from -fstack-usage summed along the deepest call path; "
         f"each call into libm/libc counted as {EXTERNAL_STACK_ALLOWANCE} bytes, an allowance, since their frames are not visible), "
         "against the spec's bound `max_stack_bytes`:", "",

@@ -8,6 +8,7 @@ import ast
 import re
 from pathlib import Path
 
+from wxavoid.spec.core.params import SPECS as PLANNER_SPECS
 from wxavoid.spec.core.requirements import REQUIREMENTS
 from tests.evidence.common import ROOT, SPECS, Check, Context, core_source, md_table
 
@@ -94,18 +95,26 @@ def c_test_tags(path: Path) -> dict[str, list[str]]:
 
 def run(ctx: Context) -> Check:
     known = {r.rid for r in REQUIREMENTS}
-    funcs = c_functions(core_source("default"))
+    # one function table per search (a core holds only its spec's search, WXA-REQ-020): the specs of one
+    # search must trace identically; code traces are the union over the searches' tables
+    first: dict[str, str] = {}
+    for s in SPECS:
+        first.setdefault(PLANNER_SPECS[s].search, s)
+    tables = {search: c_functions(core_source(s)) for search, s in first.items()}
+    funcs = {f: ids for table in tables.values() for f, ids in table.items()}
     untraced = sorted(f for f, ids in funcs.items() if not ids)
     unknown = sorted({i for ids in funcs.values() for i in ids} - known)
     code: dict[str, list[str]] = {}
-    for f, ids in funcs.items():
-        for rid in ids:
-            code.setdefault(rid, []).append(f)
+    for table in tables.values():
+        for f, ids in table.items():
+            for rid in ids:
+                if f not in code.get(rid, []):
+                    code.setdefault(rid, []).append(f)
     tests = pytest_tags(ROOT / "tests")
     for rid, names in c_test_tags(ROOT / "c_core" / "tests" / "test_wxa.c").items():
         tests.setdefault(rid, []).extend(names)
     unknown += sorted(set(tests) - known)
-    same = all(c_functions(core_source(s)) == funcs for s in SPECS)
+    same = all(c_functions(core_source(s)) == tables[PLANNER_SPECS[s].search] for s in SPECS)
     rows, missing = [], []
     for r in REQUIREMENTS:
         c, t = sorted(code.get(r.rid, [])), sorted(set(tests.get(r.rid, [])))
@@ -113,7 +122,7 @@ def run(ctx: Context) -> Check:
             missing.append(r.rid)
         rows.append([r.rid, r.text[:80] + ("…" if len(r.text) > 80 else ""), ", ".join(c) or "**NONE**",
                      f"{len(t)}: " + ", ".join(x.split("::")[-1] for x in t[:4]) + (" …" if len(t) > 4 else "") if t else "**NONE**"])
-    unparsed = unparsed_bodies(core_source("default"))
+    unparsed = [u for s in first.values() for u in unparsed_bodies(core_source(s))]
     passed = not missing and not untraced and not unknown and same and not unparsed
     body = [f"{len(REQUIREMENTS)} requirements (spec/requirements.py), {len(funcs)} C functions in the generated core, "
             f"{sum(len(set(v)) for v in tests.values())} requirement-test links.", "",
@@ -121,7 +130,8 @@ def run(ctx: Context) -> Check:
             f"- C functions without a trace: {', '.join(untraced) or 'none'}",
             f"- function bodies under a signature the trace cannot read (lines): {unparsed or 'none'}",
             f"- unknown IDs cited: {', '.join(unknown) or 'none'}",
-            f"- both specs' sources trace identically: {same}", "",
+            f"- the specs of one search trace identically ({', '.join(f'{k}: {v}' for k, v in first.items())} and "
+            f"the others): {same}", "",
             md_table(["requirement", "text", "C functions", "tests"], rows)]
     return Check("Traceability (requirements -> code -> tests)", passed,
                  {"requirements": len(REQUIREMENTS), "functions": len(funcs), "missing": len(missing), "untraced": len(untraced),

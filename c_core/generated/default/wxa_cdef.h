@@ -1,4 +1,4 @@
-/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+20485570 — do not edit */
 /* cffi cdef of the "default" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+20485570 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -23,8 +23,8 @@
 #define WXA_MAX_INTENT 8u  /* largest n_intent */
 
 /* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
-#define WXA_SEARCH_ASTAR 0u  /* A* with the Euclidean heuristic (WXA-REQ-021) */
-#define WXA_SEARCH_SWEEP 1u  /* the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH_ASTAR 0u  /* wxa-deviation: DEV-002 (interface macro); A* with the Euclidean heuristic (WXA-REQ-021) */
+#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-037) */
 #define WXA_SEARCH WXA_SEARCH_ASTAR  /* this core's search */
 
 /* ---- parameter defaults ---- */

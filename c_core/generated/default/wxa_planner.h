@@ -1,4 +1,4 @@
-/* generated from spec c8da859cd6590a43 by codegen 1.0.0+a770666e — do not edit */
+/* generated from spec c8da859cd6590a43 by codegen 1.0.0+20485570 — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid planner (A*): types and API.

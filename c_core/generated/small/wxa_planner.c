@@ -1,4 +1,4 @@
-/* generated from spec 4ffe16b9f680da78 by codegen 1.0.0+a770666e — do not edit */
+/* generated from spec 4ffe16b9f680da78 by codegen 1.0.0+20485570 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid weather-avoidance planner, A* (thesis Alg. 13 with the decisions and

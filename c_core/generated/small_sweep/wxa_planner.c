@@ -1,4 +1,4 @@
-/* generated from spec 8c736ca72598fb36 by codegen 1.0.0+a770666e — do not edit */
+/* generated from spec 8c736ca72598fb36 by codegen 1.0.0+20485570 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid weather-avoidance planner, column sweep (WXA-REQ-037 with the decisions and
