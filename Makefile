@@ -314,8 +314,12 @@ $(BUILD)/larcfm/liblarcfm.a:
 $(BUILD)/larcfm/bench: tests/studies/peers/larcfm_bench.cpp $(BUILD)/larcfm/liblarcfm.a
 	g++ -O2 -std=c++11 -I$(LARCFM)/inc $< $(BUILD)/larcfm/liblarcfm.a -o $@
 bench-larcfm: $(BUILD)/larcfm/bench
+# The bench puts A* beside the column sweep at every N: the large sizes with A* are a user spec
+# (tests/studies/large_astar.toml: generated under c_core/generated/, not committed), built here.
+BENCH_ASTAR := tests/studies/large_astar.toml
 bench: all $(BENCH_STAMP)
-	$(VPY) -m tests.studies.bench
+	$(MAKE) --no-print-directory SPEC_FILE=$(BENCH_ASTAR) libs wrap
+	WXA_SPEC_FILE=$(abspath $(BENCH_ASTAR)) $(VPY) -m tests.studies.bench
 
 clean:
 	rm -rf $(BUILD) pywrap/_wxa_*.so c_core/generated/*/.stamp

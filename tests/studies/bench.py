@@ -12,6 +12,9 @@ were made on callgrind instruction counts).
     then the same ratios on examples/thesis_4_11.json (the §4.11 leg with its one cell).
     Each ratio is paired (paired_times): the median of ratios taken within rounds, with their range.
  3. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
+ 4. A* and the column sweep side by side (search_table()): the C core of each search on the peer layouts,
+    N = 21 .. 255 (A*: spec default up to its 65 nodes, then large_astar, tests/studies/large_astar.toml, which
+    `make bench` builds as a user spec; sweep: spec large), medians, states expanded / evaluated, costs.
 
 `python -m tests.studies.bench ratios` prints part 2 only. Peers come from requirements-bench.txt
 (bench only). The first line gives the machine's measured
@@ -40,6 +43,8 @@ from tests.studies.peers import layouts, worst
 
 ROOT = Path(__file__).resolve().parents[2]
 SIZES = (21, 65, 129, 255)
+ASTAR_LARGE = "large_astar"
+"""The A* core of the large sizes (tests/studies/large_astar.toml, a user spec `make bench` builds)."""
 
 
 def bench_scenario(seed: int = 7, n_cells: int = 10, n_vertices: int = 8) -> dict[str, Any]:
@@ -226,8 +231,8 @@ def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
     rows, fits = [], {}
     ps = peers()
     have_larc = (ROOT / "build" / "larcfm" / "bench").is_file()
-    head = "| layout | N | C core | C through weather | " + " | ".join(ps) + \
-        (" | larcfm reRouteWx |" if have_larc else " |") + " Python ref | states expanded | ns/state |"
+    head = "| layout | N | C core (large: sweep) | C through weather | " + " | ".join(ps) + \
+        (" | larcfm reRouteWx |" if have_larc else " |") + " Python ref | states evaluated | ns/state |"
     rows += [head, "|" + " --- |" * (head.count("|") - 1)]
     for name, cells in layouts.LAYOUTS.items():
         fits[name] = []
@@ -253,6 +258,55 @@ def peer_table() -> tuple[list[str], dict[str, list[tuple[int, float]]]]:
     return rows, fits
 
 
+def astar_spec(n: int) -> str | None:
+    """The A* spec for an N-node grid: default when it fits, else large_astar when built (make bench)."""
+    if n <= SPECS["default"].max_grid_side:
+        return "default"
+    return ASTAR_LARGE if ASTAR_LARGE in SPECS else None
+
+
+def search_table() -> tuple[list[str], bool]:
+    """A* beside the column sweep, C core only, on the peer layouts: medians (median_time), the work
+    (A*: states expanded; sweep: states evaluated) and the costs; the flag: the sweep never costs more."""
+    sweep_eng = wxavoid.pywrap.c_engine("large")
+    head = "| layout | N | A* median | sweep median | sweep / A* | A* expanded | sweep evaluated | cost A* - sweep (ulp) | same path |"
+    rows, ok = [head, "|" + " --- |" * (head.count("|") - 1)], True
+    for name, cells in layouts.LAYOUTS.items():
+        for n in SIZES:
+            doc = layouts.scenario(cells, n)
+            sweep_eng.fill(parse_scenario(doc, SPECS["large"]))
+            assert sweep_eng.run() == 0 and int(sweep_eng.result.n) == n
+            t_s, e_s = median_time(sweep_eng.run), int(sweep_eng.result.expanded)
+            s_res = wxavoid.pywrap.plan(doc, engine="c", spec="large", warnings=False)
+            spec_a = astar_spec(n)
+            if spec_a is None:
+                rows.append(f"| {name} | {n} | (make bench builds {ASTAR_LARGE}) | {t_s * 1e6:.1f} µs | – | – | {e_s:,} | – | – |")
+                continue
+            a_eng = wxavoid.pywrap.c_engine(spec_a)
+            a_eng.fill(parse_scenario(doc, SPECS[spec_a]))
+            assert a_eng.run() == 0
+            t_a, e_a = median_time(a_eng.run), int(a_eng.result.expanded)
+            a_res = wxavoid.pywrap.plan(doc, engine="c", spec=spec_a, warnings=False)
+            ok &= s_res["cost"] <= a_res["cost"]
+            ulps = (a_res["cost"] - s_res["cost"]) / math.ulp(s_res["cost"])
+            rows.append(f"| {name} | {n} | {t_a * 1e6:.1f} µs | {t_s * 1e6:.1f} µs | {t_s / t_a:.2f} | {e_a:,} | {e_s:,} | "
+                        f"{ulps:g} | {'yes' if a_res['path_nodes'] == s_res['path_nodes'] else 'no'} |")
+    return rows, ok
+
+
+def search_ratio(doc: dict[str, Any], title: str) -> None:
+    """One scenario: the C core's median time with A* (spec default) and with the sweep (spec large)."""
+    out = []
+    for spec in ("default", "large"):
+        eng = wxavoid.pywrap.c_engine(spec)
+        eng.fill(parse_scenario(doc, SPECS[spec]))
+        assert eng.run() == 0
+        out.append((median_time(eng.run), int(eng.result.expanded), float(eng.result.cost)))
+    (ta, ea, ca), (ts, es, cs) = out
+    print(f"{title}: A* {ta * 1e6:.1f} µs ({ea:,} expanded), sweep {ts * 1e6:.1f} µs ({es:,} evaluated), "
+          f"sweep / A* {ts / ta:.2f}, cost A* - sweep {ca - cs:g} m")
+
+
 def exponent(points: list[tuple[int, float]]) -> float:
     x = np.log([p[0] for p in points])
     y = np.log([p[1] for p in points])
@@ -260,10 +314,13 @@ def exponent(points: list[tuple[int, float]]) -> float:
 
 
 def main(argv: list[str]) -> int:
-    """The whole bench; `ratios` as the argument: only the machine line and the §4.11 ratios."""
+    """The whole bench; `ratios` as the argument: only the machine line and the §4.11 ratios; `searches`:
+    only the machine line and A* beside the column sweep."""
     print(machine())
     if argv == ["ratios"]:
         return 0 if ratios() else 1
+    if argv == ["searches"]:
+        return 0 if searches() else 1
     rows, fits = peer_table()
     print("\n".join(rows))
     for name, pts in fits.items():
@@ -283,7 +340,18 @@ def main(argv: list[str]) -> int:
         b = worst.bound(n)
         print(f"worst case, spec {spec_name}: {e:,} expanded found (grid {int(eng_s.result.n)}), {t_w * 1e6:.0f} µs; "
               f"bound 3n²+1 = {b:,} expansions ≈ {b * ns_state * 1e3:.1f} ms at {ns_state * 1e9:.0f} ns/state")
+    same = searches() and same
     return 0 if same else 1
+
+
+def searches() -> bool:
+    """Part 4: A* and the column sweep side by side; True when the sweep never cost more."""
+    print("A* and the column sweep (C core; A*: spec default, N > 65 spec large_astar; sweep: spec large):")
+    rows, ok = search_table()
+    print("\n".join(rows))
+    search_ratio(bench_scenario(), "§4.11 default scenario (bench_scenario())")
+    search_ratio(json.loads((ROOT / "examples" / "thesis_4_11.json").read_text()), "§4.11 leg of examples/thesis_4_11.json")
+    return ok
 
 
 if __name__ == "__main__":
