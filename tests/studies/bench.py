@@ -329,17 +329,20 @@ def main(argv: list[str]) -> int:
     same = ratios()
 
     ns_state = max(t / e for pts in fits.values() for e, t in pts)
-    for spec_name in ("small", "default", "large"):
-        e, wdoc = worst.search(spec_name, n_random=30 if spec_name == "large" else 60,
-                               n_hyp=20 if spec_name == "large" else 60)
+    # the A* core of the large sizes (when make bench built it) beside large's sweep: the worst case found
+    for spec_name in ("small", "default", "large", *((ASTAR_LARGE,) if ASTAR_LARGE in SPECS else ())):
+        big = SPECS[spec_name].max_grid_side > 65
+        e, wdoc = worst.search(spec_name, n_random=30 if big else 60, n_hyp=20 if big else 60)
         n = SPECS[spec_name].max_grid_side
         eng_s = wxavoid.pywrap.c_engine(spec_name)
         eng_s.fill(parse_scenario(wdoc, SPECS[spec_name]))
         eng_s.run()
         t_w = median_time(eng_s.run)
         b = worst.bound(n)
-        print(f"worst case, spec {spec_name}: {e:,} expanded found (grid {int(eng_s.result.n)}), {t_w * 1e6:.0f} µs; "
-              f"bound 3n²+1 = {b:,} expansions ≈ {b * ns_state * 1e3:.1f} ms at {ns_state * 1e9:.0f} ns/state")
+        # time per state: the peer table's worst (the sweep of large) for a sweep, this worst case's own for A*
+        per = ns_state if SPECS[spec_name].search == "sweep" else t_w / max(e, 1)
+        print(f"worst case, spec {spec_name} ({SPECS[spec_name].search}): {e:,} expanded found (grid {int(eng_s.result.n)}), {t_w * 1e6:.0f} µs; "
+              f"bound 3n²+1 = {b:,} expansions ≈ {b * per * 1e3:.1f} ms at {per * 1e9:.0f} ns/state")
     same = searches() and same
     return 0 if same else 1
 
