@@ -167,3 +167,13 @@ def test_the_generated_core_holds_only_its_search():
         assert ("heap_sift_up" in src) == (spec.search == "astar")
         assert f"#define WXA_SEARCH WXA_SEARCH_{spec.search.upper()}" in cfg
         assert ("heap_f[" in files["wxa_planner.h"]) == (spec.search == "astar")
+
+
+@pytest.mark.req("WXA-REQ-011", "WXA-REQ-037")
+@pytest.mark.parametrize("engine", ["python", "c"])
+def test_active_on_the_target_is_a_path_of_one_node(engine):
+    """No column left to sweep: the route is the active node itself, cost 0, no state evaluated."""
+    doc = {**_symmetric_doc(), "active": [0.0, 8 * 18520.0]}
+    res = wxavoid.pywrap.plan(doc, engine=engine, spec="small_sweep")
+    assert res["path_nodes"] == [[8, 4]] and res["cost"] == 0.0 and res["expanded"] == 0
+    assert res["search"] == "sweep" and not res["through_weather"]
