@@ -36,7 +36,7 @@ def _static_cells(doc: dict[str, Any], base_dir: Path | None) -> Any:
 def from_plan(doc: dict[str, Any], base_dir: Path | None, engine: str = "c") -> RouteContext:
     import wxavoid.pywrap.api as pywrap
 
-    res = wxavoid.pywrap.plan(doc, engine=engine)
+    res = pywrap.plan(doc, engine=engine)
     scn = _static_cells(doc, base_dir)
     wp = np.array(res["path"], dtype=np.float64) if doc.get("frame") == "local_m" else None
     if wp is None:
