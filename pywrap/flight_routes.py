@@ -34,9 +34,9 @@ def _static_cells(doc: dict[str, Any], base_dir: Path | None) -> Any:
 
 
 def from_plan(doc: dict[str, Any], base_dir: Path | None, engine: str = "c") -> RouteContext:
-    import wxavoid.pywrap.api as pywrap
+    from wxavoid.pywrap import api
 
-    res = wxavoid.pywrap.plan(doc, engine=engine)
+    res = api.plan(doc, engine=engine)
     scn = _static_cells(doc, base_dir)
     wp = np.array(res["path"], dtype=np.float64) if doc.get("frame") == "local_m" else None
     if wp is None:

@@ -61,5 +61,14 @@ def test_reported_cost_matches_independent_cost_model(data):
     res = wxavoid.pywrap.plan(doc, engine="c")
     nodes = [tuple(n) for n in res["path_nodes"]]
     cost, hit = oracle.path_cost(p, nodes)
-    assert math.isclose(res["cost"], cost, rel_tol=1e-9)
+    assert math.isclose(res["cost"], cost, rel_tol=1e-9, abs_tol=_twist_bound(p, nodes))
     assert res["through_weather"] == hit
+
+
+def _twist_bound(p, nodes) -> float:
+    """How far the core's twist may be from the oracle's sin(θ/2) of atan2: the core takes sin(θ/2) as
+    sqrt((1 - c)/2) with c = cos θ from a dot product, two roots and a division (docs/design.md, Cost).
+    c carries at most ~4ε of rounding, so near θ = 0 the cancellation in 1 - c leaves sqrt(4ε/2) =
+    sqrt(2ε) ≈ 2.1e-8 absolute in the twist (3e-8 used); each move's cost carries it times ζt · W · length."""
+    per_move = 3e-8 * p.params.zeta_t * p.params.w_obstacle * math.sqrt(2.0) * p.d
+    return per_move * (len(nodes) - 1)

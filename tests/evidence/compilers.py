@@ -4,7 +4,6 @@ equivalence suite runs on the clang build, and gcc == clang == Python is checked
 
 from __future__ import annotations
 
-import os
 
 from tests.evidence.common import (CFLAGS_BASE, CLANG, CLANG_WARN, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source,
                                    flag_notes, gen_dir, md_table, sh)
@@ -25,7 +24,6 @@ def run(ctx: Context) -> Check:
                 ok &= r.returncode == 0
                 warnings = (r.stdout + r.stderr).count("warning:") + (r.stdout + r.stderr).count("error:")
                 rows.append([spec, name, src.name, "pass" if r.returncode == 0 else "FAIL", warnings])
-    env = dict(os.environ)
     eq = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/core/test_equivalence.py", "tests/core/test_boundaries.py"],
             env={"WXA_C_VARIANT": "clang"}, timeout=3600)
     same = sh([VPY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "tests/evidence/test_compilers.py"], timeout=3600)

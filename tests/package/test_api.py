@@ -95,7 +95,7 @@ def test_simulate_takes_a_path_a_dict_or_a_sim_scenario() -> None:
 
 
 def test_public_surface_is_listed_typed_and_documented() -> None:
-    for mod in (wxavoid, pywrap):
+    for mod in (wxavoid, wxavoid.pywrap):
         assert dir(mod) == sorted(mod.__all__)
         assert all(hasattr(mod, name) for name in mod.__all__)
         assert (Path(mod.__file__).parent / "py.typed").is_file()

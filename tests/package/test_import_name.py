@@ -20,8 +20,8 @@ def _python_files() -> list[Path]:
 
 
 def test_no_import_uses_a_folder_name_as_a_package() -> None:
-    """lint-imports only sees imports under `wxavoid`; an `import spec.core` would be invisible to it (and
-    a second copy of the module), so every import statement of the repository is read here."""
+    """lint-imports only sees imports under `wxavoid`; an import of the folder `spec` as a package would be
+    invisible to it (and load a second copy of each module), so every import statement of the repository is read here."""
     files = _python_files()
     assert len(files) > 100
     bad = []
