@@ -21,7 +21,7 @@ from wxavoid.spec.core.errors import WxaError
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.problem import Problem, prepare
 from wxavoid.spec.core.result import plan_problem
-from wxavoid.spec.core.scenario import parse_scenario
+from wxavoid.spec.core.scenario import Scenario, parse_scenario
 from wxavoid.spec.planners import registry
 from wxavoid.spec.sim.loop import SimResult
 from wxavoid.spec.sim.loop import simulate as simulate_loop
@@ -245,10 +245,13 @@ def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm:
     scn, warns = load_sim(scenario)
     name = scn.config.spec
 
-    def planner(doc: dict[str, Any]) -> dict[str, Any]:
+    def planner(plan_scn: Scenario) -> dict[str, Any]:
+        if algorithm == "astar" and engine == "c":
+            return c_engine(name).plan(plan_scn)
+        problem = prepare(plan_scn, SPECS[name])
         if algorithm == "astar":
-            return _plan_astar(doc, engine, name)
-        return registry.plan(doc, algorithm, SPECS[name], policy=policy)
+            return plan_problem(problem)
+        return registry.plan_prepared(problem, algorithm, policy)
 
     def forecaster(*args: Any, **kw: Any) -> list[list[Any]]:
         return forecast(*args, **{**kw, "engine": engine, "spec": name})
@@ -256,12 +259,6 @@ def simulate(scenario: SimScenario | ScenarioLike, engine: str = "c", algorithm:
     res = simulate_loop(scn, planner, forecaster, progress, engine=engine, algorithm=algorithm)
     res.summary["warnings"] = warns
     return res
-
-
-def _plan_astar(doc: dict[str, Any], engine: str, spec: str) -> dict[str, Any]:
-    """A* without the warnings (the closed loop's planner)."""
-    scn = parse_scenario(doc, SPECS[spec])
-    return plan_problem(prepare(scn, SPECS[spec])) if engine == "python" else c_engine(spec).plan(scn)
 
 
 def simulation_json(res: SimResult, timings: bool = False) -> dict[str, Any]:

@@ -206,8 +206,8 @@ class CEngine:
         return int(self.mod.lib.wxa_plan(self.problem, self.workspace, self.result))
 
     def _fast_params(self, doc: dict[str, Any]) -> tuple[Params, list[float], list[int]]:
-        """(Params, the params struct's reals, its words) of parse_scenario for this doc's
-        speed_kt/params, memoised by type and repr (the same code decides; its errors propagate)."""
+        """(Params, the params struct's reals, its words) of this doc's speed_kt/params, by parse_scenario's
+        own reader (params_of), memoised by type and repr (the same code decides; its errors propagate)."""
         over = doc.get("params", {})
         if type(over) is not dict:
             raise _Slow
@@ -216,12 +216,9 @@ class CEngine:
                tuple(sorted((repr(k), type(v).__name__, repr(v)) for k, v in over.items())) if over else ())
         hit = self._params_memo.get(key)
         if hit is None:
-            from wxavoid.spec.core.scenario import parse_scenario
+            from wxavoid.spec.core.scenario import params_of
 
-            probe: dict[str, Any] = {"source": [0.0, 0.0], "target": [0.0, 1.0], "forecasts": [], "params": over}
-            if "speed_kt" in doc:
-                probe["speed_kt"] = sk
-            p = parse_scenario(probe, self.spec).params
+            p = params_of(over, self.spec, *((sk,) if "speed_kt" in doc else ()))
             lib = self.mod.lib
             radar = lib.WXA_RADAR_AUTO if p.radar_rule is None else \
                 (lib.WXA_RADAR_ON if p.radar_rule else lib.WXA_RADAR_OFF)

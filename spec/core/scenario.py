@@ -123,25 +123,16 @@ def check_keys(doc: Any, known: set[str], required: tuple[str, ...]) -> None:
             raise bad(req, "missing")
 
 
-def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
-    """Check the scenario's structure and types; return a Scenario."""
-    check_keys(doc, _KNOWN_KEYS, ("source", "target", "forecasts"))
-    frame = doc.get("frame", "geo")
-    if frame not in FRAMES:
-        raise bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")
-    keys = ("lon", "lat") if frame == "geo" else ("x", "y")
-    fc = doc["forecasts"] if isinstance(doc["forecasts"], (list, tuple)) else None
-    if fc is None:
-        raise bad("forecasts", "must be a list of weather sets (each a list of cells)")
-    sets = []
-    for k, ws in enumerate(fc):
-        if not isinstance(ws, (list, tuple)):
-            raise bad(f"forecasts[{k}]", "must be a list of cells")
-        sets.append(tuple(_cell(f"forecasts[{k}][{c}]", cell, keys) for c, cell in enumerate(ws)))
+_SPEC_SPEED = object()
+
+
+def params_of(over: Any, spec: PlannerSpec, speed_kt: Any = _SPEC_SPEED) -> Params:
+    """A plan's Params: the spec's defaults, the speed (kt; left out: the spec's) and a scenario's `params`
+    object (types checked here, values by the validator, WXA-REQ-002). The one reader of `params`:
+    parse_scenario and the simulator, which builds its Scenario without a document."""
     params = spec.defaults()
-    if "speed_kt" in doc:
-        params = params.with_overrides(speed_mps=number("speed_kt", doc["speed_kt"]) * KT_TO_MPS)
-    over = doc.get("params", {})
+    if speed_kt is not _SPEC_SPEED:
+        params = params.with_overrides(speed_mps=number("speed_kt", speed_kt) * KT_TO_MPS)
     if not isinstance(over, dict):
         raise bad("params", "must be an object")
     typed: dict[str, Any] = {}
@@ -168,6 +159,25 @@ def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
     params = params.with_overrides(**typed)
     if spacing is not None:
         params = with_spacing(params.validated(), spacing)
+    return params
+
+
+def parse_scenario(doc: Any, spec: PlannerSpec) -> Scenario:
+    """Check the scenario's structure and types; return a Scenario."""
+    check_keys(doc, _KNOWN_KEYS, ("source", "target", "forecasts"))
+    frame = doc.get("frame", "geo")
+    if frame not in FRAMES:
+        raise bad("frame", f"{frame!r} not one of {FRAMES} (omit it for lon/lat degrees)")
+    keys = ("lon", "lat") if frame == "geo" else ("x", "y")
+    fc = doc["forecasts"] if isinstance(doc["forecasts"], (list, tuple)) else None
+    if fc is None:
+        raise bad("forecasts", "must be a list of weather sets (each a list of cells)")
+    sets = []
+    for k, ws in enumerate(fc):
+        if not isinstance(ws, (list, tuple)):
+            raise bad(f"forecasts[{k}]", "must be a list of cells")
+        sets.append(tuple(_cell(f"forecasts[{k}][{c}]", cell, keys) for c, cell in enumerate(ws)))
+    params = params_of(doc.get("params", {}), spec, doc["speed_kt"] if "speed_kt" in doc else _SPEC_SPEED)
     return Scenario(
         frame=frame,
         source=point("source", doc["source"]),

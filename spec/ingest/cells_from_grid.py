@@ -25,7 +25,7 @@ from wxavoid.spec.core.frame import Aeqd
 from wxavoid.spec.core.params import DEFAULT_SPEC
 from wxavoid.spec.ingest.errors import BadArgumentError, NoCellsError, OutsideBboxError
 from wxavoid.spec.ingest.grid import ReflectivityGrid
-from wxavoid.spec.ingest.reduce import MIN_VERTICES, reduce_outward
+from wxavoid.spec.geometry import MIN_VERTICES, reduce_outward
 
 Bbox = tuple[float, float, float, float]      # lon0, lat0, lon1, lat1
 Leg = tuple[tuple[float, float], tuple[float, float]]   # source, target (lon, lat)

@@ -35,7 +35,7 @@ from wxavoid.spec.core.timing import HORIZON_S, Margin, clearance_m, move_window
 from wxavoid.spec.ingest.cells_from_grid import RadarCell, select_cells
 from wxavoid.spec.ingest.errors import BadArgumentError
 from wxavoid.spec.ingest.geojson import CellFeature, iso_utc
-from wxavoid.spec.ingest.reduce import reduce_outward
+from wxavoid.spec.geometry import reduce_outward
 from wxavoid.spec.ingest.scans import ObservedScan, cell_dbz
 from wxavoid.spec.sim.sets import Columns, Source, weather_sets
 

@@ -71,7 +71,7 @@ import numpy as np
 from wxavoid.spec.core.frame import LegFrame
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.problem import leg_grid as grid_of
-from wxavoid.spec.core.scenario import spacing_request
+from wxavoid.spec.core.scenario import Scenario, params_of, spacing_request
 from wxavoid.spec.core.result import column_time
 from wxavoid.spec.sim.sensors import Scan, make_sensor, radar_of
 from wxavoid.spec.sim.tracking import Tracks, observe
@@ -80,7 +80,7 @@ from wxavoid.spec.core.constants import KMH_TO_MPS
 from wxavoid.spec.core.timing import Margin
 from wxavoid.spec.sim.scenario import SimScenario
 from wxavoid.spec.sim.sets import Columns, Source, weather_sets
-from wxavoid.spec.sim.weather import fit_all
+from wxavoid.spec.geometry import within_vertices
 
 Point = tuple[float, float]
 
@@ -178,8 +178,9 @@ def default_step(grid: dict[str, Any], speed_mps: float) -> float:
     return min(20.0, grid["spacing_m"] / (6.0 * speed_mps))
 
 
-PlanFn = Callable[[dict[str, Any]], dict[str, Any]]
-"""A planner: plan-scenario dict (frame local_m) -> result dict (wxavoid.spec.core.result.format_result)."""
+PlanFn = Callable[[Scenario], dict[str, Any]]
+"""A planner: a parsed plan scenario (frame local_m, built by the loop, no JSON document in between) ->
+result dict (wxavoid.spec.core.result.format_result)."""
 ForecastFn = Callable[..., list[list[np.ndarray]]]
 """A forecaster with the signature of wxavoid.spec.core.forecast.forecast (Alg. 7)."""
 
@@ -208,29 +209,29 @@ class _Loop:
         self.margins = self.margin.ladder() if self.cfg.forecast and self.cfg.sweep else (self.margin,)
         self.plans: list[PlanRecord] = []
         self.intent: list[IntentEntry] = []
+        # the planner's parameters, read once by the plan scenario's own reader
+        self.params = params_of({**self.scn.params, "n_intent": self.cfg.n_intent, "radar_rule": self.radar_rule},
+                                SPECS[self.cfg.spec], self.scn.speed_kt)
 
-    def _doc(self, start: Point, previous: Point, sets: list[list[np.ndarray]]) -> dict[str, Any]:
+    def _scenario(self, start: Point, previous: Point, sets: list[list[np.ndarray]]) -> Scenario:
+        """The planner's input for one replan: the leg, the active and previous waypoints and the weather
+        sets, each ring a float64 (k, 2) array within the spec's vertex limit; the planner validates it."""
         spec = SPECS[self.cfg.spec]
         for k, cells in enumerate(sets):
             if len(cells) > spec.max_cells:
                 raise ValueError(f"weather: {len(cells)} cells in weather set {k}, spec {spec.name!r} "
                                  f"plans with at most {spec.max_cells}")
         # radar clipping and sweeping add vertices: refit (outward) to the spec's limit
-        sets = [fit_all(cells, spec.max_vertices) for cells in sets]
-        params = dict(self.scn.params)
-        params["n_intent"] = self.cfg.n_intent
-        params["radar_rule"] = self.radar_rule
-        return {
-            "frame": "local_m",
-            "source": [self.scn.source[0], self.scn.source[1]],
-            "target": [self.scn.target[0], self.scn.target[1]],
-            "speed_kt": self.scn.speed_kt,
-            "params": params,
-            "active": [start[0], start[1]],
-            "previous": [previous[0], previous[1]],
-            "forecasts": [[{"x": [float(v) for v in r[:, 0]], "y": [float(v) for v in r[:, 1]]} for r in s]
-                          for s in sets],
-        }
+        fitted = [within_vertices(cells, spec.max_vertices) for cells in sets]
+        return Scenario(
+            frame="local_m",
+            source=(float(self.scn.source[0]), float(self.scn.source[1])),
+            target=(float(self.scn.target[0]), float(self.scn.target[1])),
+            forecasts=tuple(tuple(np.array(r, dtype=np.float64) for r in cells) for cells in fitted),
+            params=self.params,
+            active=(float(start[0]), float(start[1])),
+            previous=(float(previous[0]), float(previous[1])),
+        )
 
     def weather_sets(self, s1: Scan, s2: Scan, now: float, start: Waypoint, eta_start: float,
                      dt_col: float) -> Callable[[Margin], list[list[np.ndarray]]]:
@@ -244,13 +245,13 @@ class _Loop:
         seen = observe(self.cfg.sensor, s1, s2, now, gate, self.tracks)
         lim = SPECS[self.cfg.spec].max_vertices
         # both engines forecast from cells within the spec's vertex limit (the C core's fixed size)
-        sources = [Source(fit_all(m.earlier, lim), fit_all(m.latest, lim), m.T_s, m.data_time_s)
+        sources = [Source(within_vertices(m.earlier, lim), within_vertices(m.latest, lim), m.T_s, m.data_time_s)
                    for m in seen.motions]
         if not self.cfg.sweep:
             instants = self._instants(sources, now + eta_start, dt_col, gate, list(seen.kept))
             return lambda _margin: instants
         if seen.kept:
-            sources.append(Source((), fit_all(seen.kept, lim), self.grid["dt_s"], now))
+            sources.append(Source((), within_vertices(seen.kept, lim), self.grid["dt_s"], now))
         spec = SPECS[self.cfg.spec]
         cols = Columns(self.leg, start.node[0], int(self.grid["n"]), float(self.grid["spacing_m"]), self.v,
                        now + eta_start)
@@ -280,7 +281,7 @@ class _Loop:
         sets_for = self.weather_sets(s1, s2, t, start, eta_start, self.grid["dt_s"])
         for margin in self.margins:
             sets = sets_for(margin)
-            res = self.plan_fn(self._doc(start.xy, previous, sets))
+            res = self.plan_fn(self._scenario(start.xy, previous, sets))
             if not res["through_weather"]:
                 break
         elapsed = time.perf_counter() - t0

@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from wxavoid.spec.core.frame import LegFrame
-from wxavoid.spec.sim.weather import MovingCell, segment_interval
+from wxavoid.spec.sim.weather import MovingCell
+from wxavoid.spec.geometry import segment_interval
 
 if TYPE_CHECKING:
     import numpy as np

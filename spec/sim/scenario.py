@@ -36,7 +36,8 @@ from wxavoid.spec.core.frame import Aeqd
 from wxavoid.spec.core.params import KT_TO_MPS, SPECS
 from wxavoid.spec.sim.sensors import SENSORS
 from wxavoid.spec.core.cells import make_cell
-from wxavoid.spec.sim.weather import MovingCell, circle_ring, convex_clean, make_moving_cell
+from wxavoid.spec.sim.weather import MovingCell, make_moving_cell
+from wxavoid.spec.geometry import circle_ring, convex_clean
 from wxavoid.spec.sim.weather_xml import read_weather_xml
 
 _TOP_KEYS = {"source", "target", "speed_kt", "frame", "params", "weather", "weather_xml", "forecasts", "sim",

@@ -37,7 +37,9 @@ from typing import Protocol
 
 import numpy as np
 
-from wxavoid.spec.sim.weather import MovingCell, clip_convex, signed_area, snapshot
+from wxavoid.spec.sim.weather import MovingCell, snapshot
+
+from wxavoid.spec.geometry import clip_convex, signed_area
 
 SENSORS = ("radar", "ground", "truth", "radar+ground")
 

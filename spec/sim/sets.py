@@ -28,7 +28,7 @@ import numpy as np
 
 from wxavoid.spec.core.frame import LegFrame
 from wxavoid.spec.core.timing import Margin, move_window
-from wxavoid.spec.sim.weather import clip_convex, convex_clean, signed_area
+from wxavoid.spec.geometry import clip_convex, convex_clean, signed_area
 
 Forecaster = Callable[..., list[list[np.ndarray]]]
 """Alg. 7 with the signature of wxavoid.spec.core.forecast.forecast."""

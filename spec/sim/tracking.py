@@ -32,7 +32,7 @@ import numpy as np
 
 from wxavoid.spec.core.forecast import match, velocities
 from wxavoid.spec.sim.sensors import Scan
-from wxavoid.spec.sim.weather import clip_convex, signed_area
+from wxavoid.spec.geometry import clip_convex, signed_area
 
 N_DIRECTIONS = 72          # support directions probed, 5° apart
 EDGE_MARGIN_M = 100.0      # a support point this close to the coverage's edge may be the edge's, not the cell's

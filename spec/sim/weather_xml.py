@@ -226,7 +226,7 @@ def snapshot_from_rings(rings: list[np.ndarray], aeqd: Aeqd, time_s: float | Non
     """Local-frame rings (metres) -> a snapshot in lon/lat, with Area and CG computed
     in the local frame (shoelace area in km^2, area centroid projected back)."""
     from wxavoid.spec.core.forecast import centroid
-    from wxavoid.spec.sim.weather import signed_area
+    from wxavoid.spec.geometry import signed_area
 
     polys = []
     for ring in rings:

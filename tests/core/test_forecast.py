@@ -16,7 +16,7 @@ from wxavoid.spec.core.errors import WxaError
 from wxavoid.spec.core.forecast import centroid, forecast, match, velocities
 from wxavoid.spec.core.params import SPECS
 from tests.support.strategies import convex_cells
-from wxavoid.spec.sim.weather import circle_ring
+from wxavoid.spec.geometry import circle_ring
 
 def test_centroid_of_known_shapes() -> None:
     sq = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]])

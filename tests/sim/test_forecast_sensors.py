@@ -21,7 +21,8 @@ from wxavoid.spec.sim.loop import PlanRecord, SimResult
 from wxavoid.spec.sim.scenario import parse_sim_scenario
 from wxavoid.spec.sim.sensors import Radar
 from wxavoid.spec.sim.tracking import boundary_velocity
-from wxavoid.spec.sim.weather import circle_ring, clip_convex, snapshot
+from wxavoid.spec.sim.weather import snapshot
+from wxavoid.spec.geometry import circle_ring, clip_convex
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "sim_4_11.json"
 TOL_M = 1.0                  # rigid motion at constant velocity: the forecast is exact up to rounding

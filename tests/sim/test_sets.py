@@ -13,7 +13,7 @@ from shapely.geometry import Polygon
 from wxavoid.spec.core.frame import LegFrame
 from wxavoid.spec.core.timing import Margin
 from wxavoid.spec.sim.sets import Columns, Source, _meeting, _Positions, strip, swept, weather_sets
-from wxavoid.spec.sim.weather import MIN_EDGE_M, circle_ring
+from wxavoid.spec.geometry import MIN_EDGE_M, circle_ring
 
 coord = st.floats(-50_000.0, 50_000.0, allow_nan=False)
 radius = st.floats(200.0, 20_000.0, allow_nan=False)

@@ -22,7 +22,8 @@ from wxavoid.spec.core.timing import move_window
 from wxavoid.pywrap import simulate
 from wxavoid.spec.sim.loop import pursuit_step, wrap_pi
 from wxavoid.spec.sim.scenario import load_sim_scenario, parse_sim_scenario
-from wxavoid.spec.sim.weather import circle_ring, segment_interval, snapshot
+from wxavoid.spec.sim.weather import snapshot
+from wxavoid.spec.geometry import circle_ring, segment_interval
 from tests.studies import campaign_4_11 as c411
 from tests.support.layouts import layout
 

@@ -16,7 +16,8 @@ from wxavoid.spec.core.errors import WxaError
 from wxavoid.spec.core.frame import Aeqd, LegFrame
 from wxavoid.spec.sim.sensors import GroundService, Radar, Truth
 from wxavoid.spec.sim.scenario import parse_sim_scenario
-from wxavoid.spec.sim.weather import MIN_EDGE_M, MovingCell, signed_area, circle_ring, clip_convex, convex_clean, make_moving_cell, segment_interval, snapshot
+from wxavoid.spec.sim.weather import MovingCell, make_moving_cell, snapshot
+from wxavoid.spec.geometry import MIN_EDGE_M, circle_ring, clip_convex, convex_clean, segment_interval, signed_area
 from wxavoid.spec.sim.weather_xml import (XSD_PATH, WeatherSnapshot, WeatherXmlError, XmlPolygon, parse_weather_xml,
                               snapshot_from_rings, write_weather_xml)
 from tests.support.strategies import convex_cells

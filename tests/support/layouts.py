@@ -6,7 +6,7 @@ import numpy as np
 
 from wxavoid.spec.core.frame import Aeqd, LegFrame
 from wxavoid.spec.core.params import DEFAULT_SPEC, KT_TO_MPS
-from wxavoid.spec.sim.weather import convex_clean
+from wxavoid.spec.geometry import convex_clean
 
 SRC, DST = (9.2, 47.5), (12.0, 50.0)
 

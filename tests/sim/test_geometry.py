@@ -1,5 +1,6 @@
-"""Outward vertex reduction: the reduced ring contains the original, is convex
-and counter-clockwise, and has at most max_vertices vertices."""
+"""wxavoid.spec.geometry's outward vertex reduction: the reduced ring contains the original, is convex
+and counter-clockwise, and has at most max_vertices vertices; within_vertices (the simulator's and
+the ingest's one route to a spec's vertex limit) keeps that promise up to its clean-up."""
 
 from __future__ import annotations
 
@@ -9,8 +10,8 @@ import shapely
 from hypothesis import given
 from hypothesis import strategies as st
 
-from wxavoid.spec.core.cells import ring_shape
-from wxavoid.spec.ingest.reduce import reduce_outward
+from wxavoid.spec.core.cells import make_cell, ring_shape
+from wxavoid.spec.geometry import MIN_EDGE_M, circle_ring, reduce_outward, within_vertices
 
 # containment up to rounding: 1e-9 of the ring's size
 REL_TOL = 1e-9
@@ -57,3 +58,23 @@ def test_least_area_edge_goes_first() -> None:
 def test_too_few_vertices_rejected() -> None:
     with pytest.raises(ValueError, match="max_vertices"):
         reduce_outward(np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]), 3)
+
+
+@given(st.floats(2_000.0, 60_000.0), st.integers(41, 120), st.integers(4, 40),
+       st.tuples(st.floats(-2e5, 2e5), st.floats(-2e5, 2e5)))
+def test_within_vertices_brings_sim_rings_to_the_limit(radius: float, k: int, m: int,
+                                                       centre: tuple[float, float]) -> None:
+    """A simulator-sized ring (metres) of k vertices, brought to m: within the limit, accepted by the
+    planner's cell check, and containing the original up to the clean-up's vertex merging (MIN_EDGE_M)."""
+    ring = circle_ring(centre[0], centre[1], radius, k)
+    small = circle_ring(0.0, 0.0, 1.0, 8)
+    out, kept = within_vertices([ring, small], m)
+    assert kept is small or len(small) > m
+    assert 3 <= len(out) <= m
+    assert not isinstance(make_cell(list(out[:, 0]), list(out[:, 1])), str)
+    assert shapely.Polygon(out).buffer(2.0 * MIN_EDGE_M).contains(shapely.Polygon(ring))
+
+
+def test_within_vertices_names_the_impossible_limit() -> None:
+    with pytest.raises(ValueError, match="max_vertices"):
+        within_vertices([circle_ring(0.0, 0.0, 1e4, 12)], 3)
