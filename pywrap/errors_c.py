@@ -9,10 +9,16 @@ from __future__ import annotations
 
 from typing import Any
 
-from wxavoid.spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_TEXT, WxaError, count_message, field_text
+from wxavoid.spec.core.errors import AXIS_NONE, FIELD_NAMES, STATUS_NAMES, STATUS_TEXT, WxaError, count_message, field_text
 from wxavoid.spec.core.forecast import forecast_detail
 from wxavoid.spec.core.params import OBSTACLE_TESTS, PARAM_RANGES, PlannerSpec
 from wxavoid.spec.core.scenario import Scenario
+
+
+def status_name(code: int) -> str:
+    """The status name of a C status code (wxavoid.spec.core.errors.STATUS_NAMES); "internal" for a
+    code the table does not hold."""
+    return STATUS_NAMES[code] if 0 <= code < len(STATUS_NAMES) else "internal"
 
 
 def _detail(name: str, field: str, err: Any, scn: Scenario, spec: PlannerSpec) -> str:
