@@ -21,7 +21,7 @@ BUILD := build
 CC := gcc
 CLANG ?= clang-19
 # Every compiler flag (CFLAGS_BASE, GCC_WARN, CLANG_WARN, SAN, COV_FLAGS, MCDC_FLAGS, FUZZ_CFLAGS, ...):
-# one file, also read by tests/evidence/common.py.
+# one file, also read by evidence/common.py.
 include c_core/flags.mk
 HAVE_CLANG := $(shell command -v $(CLANG) 2>/dev/null)
 STAMP := $(VENV)/.stamp
@@ -269,11 +269,11 @@ $(EVIDENCE_STAMP): requirements-evidence.txt $(STAMP)
 	$(VPY) -m pip install -q --disable-pip-version-check -r requirements-evidence.txt
 	touch $@
 evidence: all wrap-clang instrumented $(EVIDENCE_STAMP)
-	$(VPY) -m tests.evidence.run --fuzz-seconds $(FUZZ_SECONDS)
+	$(VPY) -m evidence.run --fuzz-seconds $(FUZZ_SECONDS)
 
 # libFuzzer on the default spec's public API (clang-19): `make fuzz SECONDS=N`. Runs on a copy of the
 # committed seeds (new inputs go to build/fuzz/corpus, never into the repo); crashes to build/fuzz/artifacts/
-# (save them in c_core/fuzz/regressions/). FUZZ_CFLAGS (c_core/flags.mk), as tests/evidence/fuzz.py.
+# (save them in c_core/fuzz/regressions/). FUZZ_CFLAGS (c_core/flags.mk), as evidence/gates/fuzz.py.
 SECONDS ?= 60
 $(BUILD)/fuzz/fuzz_plan: c_core/fuzz/fuzz_plan.c c_core/flags.mk $(wildcard c_core/generated/default/wxa_*.[ch])
 	mkdir -p $(@D)
@@ -311,16 +311,16 @@ $(BUILD)/larcfm/liblarcfm.a:
 	mkdir -p $(BUILD)/larcfm/obj
 	ls $(LARCFM)/src/*.cpp | xargs -P 2 -I{} sh -c 'o=$(BUILD)/larcfm/obj/$$(basename {} .cpp).o; [ -f $$o ] || g++ -O2 -std=c++11 -w -I$(LARCFM)/inc -c {} -o $$o'
 	ar rcs $@ $(BUILD)/larcfm/obj/*.o
-$(BUILD)/larcfm/bench: tests/studies/peers/larcfm_bench.cpp $(BUILD)/larcfm/liblarcfm.a
+$(BUILD)/larcfm/bench: studies/peers/larcfm_bench.cpp $(BUILD)/larcfm/liblarcfm.a
 	g++ -O2 -std=c++11 -I$(LARCFM)/inc $< $(BUILD)/larcfm/liblarcfm.a -o $@
 bench-larcfm: $(BUILD)/larcfm/bench
 bench: all $(BENCH_STAMP)
-	$(VPY) -m tests.studies.bench
+	$(VPY) -m studies.bench
 
 clean:
 	rm -rf $(BUILD) pywrap/_wxa_*.so c_core/generated/*/.stamp
 
-# The value of one make variable, e.g. `make -s print-CFLAGS_BASE` (tests/evidence checks its flags parser with it).
+# The value of one make variable, e.g. `make -s print-CFLAGS_BASE` (tests/package/test_install.py checks its flags parser with it).
 print-%:
 	@echo '$($*)'
 

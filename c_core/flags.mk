@@ -1,5 +1,5 @@
 # The compiler flags of every build of the C core, in one file. Included by the Makefile and read by
-# tests/evidence/common.py (read_flags): keep to `NAME := value` lines, `$(NAME)` references to names
+# evidence/common.py (read_flags): keep to `NAME := value` lines, `$(NAME)` references to names
 # defined above, `\` line continuations and `#` comments. Nothing else writes flags.
 
 # Bit reproducibility, in every build (C == Python, gcc == clang): C99, no FMA contraction, no sin/cos
@@ -12,7 +12,7 @@ CFLAGS_BASE := $(CORE_FLAGS) $(CFLAGS_OPT) -fPIC
 # gcc 12: strict warnings, all errors.
 GCC_WARN := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 CFLAGS_CORE := $(CFLAGS_BASE) $(GCC_WARN)
-# clang-19: everything, all errors, minus three groups, each justified (tests/evidence/compilers.py
+# clang-19: everything, all errors, minus three groups, each justified (evidence/gates/compilers.py
 # quotes these notes in the report and fails on a disabled group without one):
 #   -Wno-padded: struct layout is fixed by the spec and the ABI; padding is reported, not a defect
 #   -Wno-unsafe-buffer-usage: clang's C++ buffer-hardening diagnostic flags every array subscript; each
@@ -28,7 +28,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 COV_FLAGS := $(CORE_FLAGS) -O0 -g -fPIC
 MCDC_FLAGS := $(COV_FLAGS) -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc
 
-# libFuzzer on the public API (make fuzz, tests/evidence/fuzz.py), clang-19.
+# libFuzzer on the public API (make fuzz, evidence/gates/fuzz.py), clang-19.
 FUZZ_CFLAGS := $(CORE_FLAGS) -Wall -Wextra -g -O1 \
                -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
 

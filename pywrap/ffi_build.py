@@ -21,19 +21,39 @@ from pathlib import Path
 import cffi
 
 ROOT = Path(__file__).resolve().parent.parent
+_ASSIGN = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:=\s*(.*)$")
+_REF = re.compile(r"\$\(([A-Za-z_][A-Za-z0-9_]*)\)")
+
+
+def read_flags(path: Path = ROOT / "c_core" / "flags.mk") -> dict[str, list[str]]:
+    """The `NAME := value` lines of c_core/flags.mk (the Makefile includes the same file), `$(NAME)`
+    expanded from the names above it, `\\` continuations joined, `#` comments dropped: the one reader
+    of the flags (this build, setup.py's and the evidence gates)."""
+    text = path.read_text().replace("\\\n", " ")
+    values: dict[str, str] = {}
+
+    def expand(m: re.Match[str]) -> str:
+        if m.group(1) not in values:
+            raise ValueError(f"{path.name}: $({m.group(1)}) used before it is defined")
+        return values[m.group(1)]
+
+    for raw in text.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        m = _ASSIGN.match(line)
+        if not m:
+            raise ValueError(f"{path.name}: not a `NAME := value` line: {raw!r}")
+        values[m.group(1)] = " ".join(_REF.sub(expand, m.group(2)).split())
+    return {k: v.split() for k, v in values.items()}
 
 
 def flags_mk(name: str, path: Path = ROOT / "c_core" / "flags.mk") -> list[str]:
-    """The value of one `NAME := value` variable of c_core/flags.mk, `$(REF)`s expanded."""
-    text = path.read_text().replace("\\\n", " ")
-    values: dict[str, str] = {}
-    for line in text.splitlines():
-        m = re.match(r"^([A-Z_]+)\s*:=\s*(.*?)\s*(?:#.*)?$", line)
-        if m:
-            values[m.group(1)] = re.sub(r"\$\((\w+)\)", lambda r: values.get(r.group(1), ""), m.group(2))
+    """The value of one variable of c_core/flags.mk (read_flags)."""
+    values = read_flags(path)
     if name not in values:
         raise KeyError(f"{name}: not defined in {path}")
-    return values[name].split()
+    return values[name]
 
 
 # The wrapper's own C (not part of the core, never linked into an FMS): plan_arrays' batch loop. Leg b

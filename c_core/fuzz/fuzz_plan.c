@@ -6,7 +6,7 @@
  *
  * The input bytes are decoded into a wxa_problem_t in a structured way so
  * that many inputs pass validation and reach the search (see the byte layout
- * below and tests/evidence/make_corpus.py, which writes seeds in the same
+ * below and evidence/make_corpus.py, which writes seeds in the same
  * format). Exhausted input reads as zero bytes, and all-zero fields decode to
  * the defaults, so short inputs are meaningful too.
  *

@@ -26,7 +26,7 @@ from wxavoid.spec.core.constants import SQRT2
 HORIZON_S = 3600.0      # s: how far after its data time an Alg. 7 extrapolation of 15-min composites is trusted
 MARGIN_BASE_M = 2000.0  # m: margin of a forecast cell at lead 0 (one 2 km composite pixel)
 CLEARANCE_GROWTH_MPS = 10.0  # m/s: extra clearance per second of lead before a route is called clear (below)
-MARGIN_GROWTH_MPS = 5.0  # m/s: added per second of lead (Alg. 7's median error growth, tests/studies/nowcast_opera.py)
+MARGIN_GROWTH_MPS = 5.0  # m/s: added per second of lead (Alg. 7's median error growth, studies/nowcast_opera.py)
 MARGIN_LADDER = (1.0, 0.5, 0.0)  # fractions of the growth a plan tries in turn (Margin.ladder)
 
 
@@ -69,7 +69,7 @@ NO_MARGIN = Margin(0.0, 0.0)
 def clearance_m(lead_s: float, growth_mps: float = CLEARANCE_GROWTH_MPS) -> float:
     """How far a route must pass from the (margin-grown) forecast cells at `lead_s` after the data time
     to be called clear: the margin holds Alg. 7's median miss; this adds the rest up to its 90th
-    percentile (measured on the OPERA sequence of 2018-08-24, tests/studies/nowcast_opera.py: the
+    percentile (measured on the OPERA sequence of 2018-08-24, studies/nowcast_opera.py: the
     median miss grows at 4.6 m/s of lead, the 90th percentile at 14.9 m/s)."""
     return growth_mps * max(lead_s, 0.0)
 

@@ -1,4 +1,4 @@
-"""Routes judged against the weather that really came (the study of `tests/studies/real_weather.py`).
+"""Routes judged against the weather that really came (the study of `studies/real_weather.py`).
 
 A route (lon/lat turn points or nodes) is flown at constant speed from its
 start time along straight lines of the planner's frame; the flown track is

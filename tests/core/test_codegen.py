@@ -18,7 +18,7 @@ from wxavoid.codegen import codegen_version, template_files
 from wxavoid.codegen.generate import OUTPUTS, c_double, render, trace
 from wxavoid.spec.core.params import SPECS, PlannerSpec
 from wxavoid.spec.core.requirements import REQ_BY_ID
-from tests.evidence.trace import trace_comment
+from evidence.gates.trace import trace_comment
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -158,7 +158,7 @@ def test_spec_sizes_cover_real_use():
 
 def test_no_function_over_60_lines_in_the_generator_and_the_evidence():
     long = []
-    for folder in ("codegen", "tests/evidence"):
+    for folder in ("codegen", "evidence"):
         for f in sorted((ROOT / folder).rglob("*.py")):
             for node in ast.walk(ast.parse(f.read_text())):
                 if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.end_lineno - node.lineno + 1 > 60:

@@ -77,7 +77,7 @@ def expected_status(name: str) -> str | None:
 
 def test_seed_corpus_replays_with_stated_statuses(replay):
     seeds = sorted(p for p in SEEDS.iterdir() if p.is_file())
-    assert len(seeds) >= 20, "the seed corpus is missing (run python -m tests.evidence.make_corpus)"
+    assert len(seeds) >= 20, "the seed corpus is missing (run python -m evidence.make_corpus)"
     assert sum(p.stat().st_size for p in seeds) < 200_000
     r = run_replay(replay, seeds)
     assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
@@ -141,7 +141,7 @@ def replay_forecast(tmp_path_factory) -> Path:
 @pytest.mark.req("WXA-REQ-031")
 def test_forecast_seeds_replay_with_stated_statuses(replay_forecast):
     seeds = sorted(p for p in SEEDS_FORECAST.iterdir() if p.is_file())
-    assert len(seeds) >= 8, "run python -m tests.evidence.make_corpus_forecast"
+    assert len(seeds) >= 8, "run python -m evidence.make_corpus_forecast"
     r = run_replay(replay_forecast, seeds)
     assert r.returncode == 0, (r.stdout + r.stderr)[-4000:]
     got = dict(re.findall(r"^replay: \S*/([^/\s]+) \(\d+ bytes\) \.\.\. (\S+)$", r.stdout, re.M))
@@ -160,7 +160,7 @@ def test_forecast_regression_input_replays_cleanly(replay_forecast, path):
 
 
 def test_forecast_seed_files_are_current():
-    from tests.evidence.make_corpus_forecast import regressions, seeds
+    from evidence.make_corpus_forecast import regressions, seeds
     for sub, files in (("corpus_forecast", seeds()), ("regressions_forecast", regressions())):
         for name, data in files.items():
-            assert (FUZZ / sub / name).read_bytes() == data, f"{sub}/{name}: run python -m tests.evidence.make_corpus_forecast"
+            assert (FUZZ / sub / name).read_bytes() == data, f"{sub}/{name}: run python -m evidence.make_corpus_forecast"

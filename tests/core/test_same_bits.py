@@ -17,7 +17,7 @@ import wxavoid.pywrap
 from wxavoid.spec import WxaError
 from wxavoid.spec.core import trig
 from wxavoid.spec.core.errors import STATUS_CODE
-from tests.evidence.common import FLAGS
+from evidence.common import FLAGS
 
 ROOT = Path(__file__).resolve().parents[2]
 DRIVER = ROOT / "c_core" / "tests" / "same_bits.c"

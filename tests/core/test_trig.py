@@ -21,7 +21,7 @@ import wxavoid.pywrap
 from wxavoid.codegen.generate import render
 from wxavoid.spec.core import trig
 from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
-from tests.evidence.common import FLAGS
+from evidence.common import FLAGS
 from tests.support import trig_accuracy, trig_remez
 
 ROOT = Path(__file__).resolve().parents[2]

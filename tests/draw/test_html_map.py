@@ -25,7 +25,7 @@ from wxavoid.spec.draw.field import field_png, radar_field
 from wxavoid.spec.draw.html_map import leaflet_assets, page, set_name, write_html
 from wxavoid.spec.draw.style import ROUTE_COLOURS
 from wxavoid.spec.export.view import PlanView, plan_view
-from tests.ingest.common import FIXTURES
+from tests.support.ingest_data import FIXTURES
 
 SCANS = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("181500", "183000")]
 LEG = {"source": [20.8, 51.1], "target": [23.2, 51.1]}

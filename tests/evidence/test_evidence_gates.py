@@ -7,8 +7,8 @@ import subprocess
 
 import pytest
 
-from tests.evidence import coverage, misra, structure, trace
-from tests.evidence.common import ROOT
+from evidence.gates import coverage, misra, structure, trace
+from evidence.common import ROOT
 
 
 def test_callgraph_cycle_and_stack_depth(tmp_path):
@@ -61,7 +61,7 @@ def test_trace_finds_functions_and_tags(tmp_path):
 
 
 def test_flags_parser_agrees_with_make(tmp_path):
-    from tests.evidence.common import FLAGS, FLAGS_MK, flag_notes, read_flags
+    from evidence.common import FLAGS, FLAGS_MK, flag_notes, read_flags
     for name, value in FLAGS.items():
         r = subprocess.run(["make", "-s", "--no-print-directory", f"print-{name}"], cwd=ROOT, capture_output=True, text=True)
         assert r.returncode == 0 and r.stdout.split() == value, name
@@ -72,3 +72,27 @@ def test_flags_parser_agrees_with_make(tmp_path):
     with pytest.raises(ValueError, match="before it is defined"):
         read_flags(bad)
     assert sum(1 for ln in FLAGS_MK.read_text().splitlines() if " := " in ln and not ln.startswith("#")) == len(FLAGS)
+
+
+def test_the_gate_list_is_the_folder_and_the_gate_is_decided_in_one_place(monkeypatch) -> None:
+    """Every module of evidence/gates is a gate (in ORDER), nothing else is; an item named in
+    evidence.gates.OUT_OF_THE_GATE is reported but does not fail the run."""
+    from pathlib import Path
+
+    from evidence import gates, run
+    from evidence.common import Check
+
+    folder = sorted(p.stem for p in (Path(gates.__file__).parent).glob("*.py") if not p.name.startswith("_"))
+    assert sorted(gates.names()) == folder and len(folder) >= 8
+    assert [gates.load(n).ORDER for n in gates.names()] == sorted(gates.load(n).ORDER for n in folder)
+    with pytest.raises(ValueError, match="no gate"):
+        gates.load("nonexistent")
+    failing = type("G", (), {"ORDER": 0, "run": staticmethod(lambda ctx: Check("probe", False, {}, "body"))})
+    monkeypatch.setattr(gates, "names", lambda: ["probe"])
+    monkeypatch.setattr(gates, "load", lambda name: failing)
+    monkeypatch.setattr(run, "tool_versions", lambda: {})
+    monkeypatch.setattr(run, "OUT", run.OUT.parent / "evidence-probe")
+    assert run.main([]) == 1                                   # a failing item in the gate fails the run
+    monkeypatch.setitem(gates.OUT_OF_THE_GATE, "probe", "probe of the rule")
+    assert run.main([]) == 0                                   # out of the gate: reported, not failing
+    assert "probe of the rule" in (run.OUT / "REPORT.md").read_text()

@@ -13,7 +13,7 @@ import pytest
 from wxavoid.pywrap.cli import main
 from wxavoid.spec.ingest.geojson import load
 from wxavoid.spec.core.params import DEFAULT_SPEC
-from tests.ingest.common import FIXTURES, ROOT
+from tests.support.ingest_data import FIXTURES, ROOT
 
 SCAN1 = FIXTURES / "opera_20180824183000_crop.h5"
 SCAN2 = FIXTURES / "opera_20180824184500_crop.h5"

@@ -18,7 +18,7 @@ from wxavoid.spec.ingest import CellOptions, cells_from_grid, read_grid
 from wxavoid.spec.ingest.crop import leg_bbox
 from wxavoid.spec.ingest.geojson import cells_collection, read_features, weather_sets
 from wxavoid.spec.core.params import DEFAULT_SPEC
-from tests.ingest.common import FIXTURES
+from tests.support.ingest_data import FIXTURES
 
 ODIM = FIXTURES / "opera_20180824184500_crop.h5"
 LEGS = ([21.0, 50.5], [23.0, 51.8]), ([20.6, 51.0], [23.4, 51.2]), ([22.0, 50.1], [22.3, 52.2])

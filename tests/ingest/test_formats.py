@@ -16,7 +16,7 @@ import shapely
 from wxavoid.spec.ingest import (BadArgumentError, CorruptFileError, NoCellsError, UnknownFormatError, cells_from_grid,
                          detect_format, read_grid)
 from wxavoid.spec.ingest.grid import dbz_to_rain_rate
-from tests.ingest.common import FIXTURES, KLBB, OPERA_DIR
+from tests.support.ingest_data import FIXTURES, KLBB, OPERA_DIR
 
 os.environ.setdefault("PYART_QUIET", "1")
 pytestmark = pytest.mark.filterwarnings("ignore::UserWarning")   # Py-ART on its own sample files

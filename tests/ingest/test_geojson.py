@@ -174,7 +174,7 @@ def test_a_planned_route_file_keeps_rfc_7946_and_1e7_degrees(tmp_path) -> None:
     import json as _json
 
     from wxavoid.pywrap.cli import main
-    from tests.ingest.common import FIXTURES
+    from tests.support.ingest_data import FIXTURES
 
     leg = tmp_path / "leg.json"
     leg.write_text(_json.dumps({"source": [20.8, 51.1], "target": [23.2, 51.1]}))

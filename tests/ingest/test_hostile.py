@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 
 from wxavoid.pywrap.cli import main
 from wxavoid.spec.ingest import formats, geojson
-from tests.ingest.common import FIXTURES, KLBB, OPERA_DIR, ROOT
+from tests.support.ingest_data import FIXTURES, KLBB, OPERA_DIR, ROOT
 
 os.environ.setdefault("PYART_QUIET", "1")
 pytestmark = pytest.mark.filterwarnings("ignore")     # numpy / Py-ART warnings on nonsense values

@@ -22,7 +22,7 @@ from wxavoid.spec.core.timing import Margin, set_of_column, set_windows
 from wxavoid.spec.ingest.geojson import CellFeature, collection, dump, iso_utc, polygon_feature
 from wxavoid.spec.ingest.leg_plan import Leg, plan_from_scans, weather_plan
 from wxavoid.spec.ingest.scans import ObservedScan, nearest_scan, nearest_windows, read_scans, time_in_observed
-from tests.ingest.common import FIXTURES
+from tests.support.ingest_data import FIXTURES
 
 T0 = datetime(2018, 8, 24, 18, 30, tzinfo=timezone.utc)
 FIX = [str(FIXTURES / f"opera_20180824{t}_crop.h5") for t in ("183000", "184500", "190000")]  # three of the seven
@@ -256,7 +256,7 @@ def test_on_the_fixture_sequence_routes_beat_the_straight_leg_and_clear_means_cl
     constant): judged against the scans observed later, the one-shot plans and the closed loop spend
     at most half the straight legs' time in observed >= 40 dBZ weather, and a one-shot route that says
     clear spends at most 60 s in it in its first 30 min."""
-    from tests.studies.real_weather import SPEED_KT, Case, evaluate
+    from studies.real_weather import SPEED_KT, Case, evaluate
 
     files = sorted(str(p) for p in FIXTURES.glob("opera_20180824*_crop.h5"))
     assert len(files) == 7

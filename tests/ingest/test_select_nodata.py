@@ -21,7 +21,7 @@ from wxavoid.spec.ingest.cells_from_grid import RadarCell, leg_distances_km, nod
 from wxavoid.spec.ingest.errors import BadArgumentError
 from wxavoid.spec.ingest.geojson import load, read_features, weather_sets
 from wxavoid.spec.ingest.grid import ReflectivityGrid, centres_from_edges, corners_from_edges
-from tests.ingest.common import FIXTURES, OPERA_DIR
+from tests.support.ingest_data import FIXTURES, OPERA_DIR
 
 T0 = datetime(2018, 8, 24, 18, 0, tzinfo=timezone.utc)
 SCAN1 = FIXTURES / "opera_20180824183000_crop.h5"

@@ -20,7 +20,7 @@ from wxavoid.spec import WxaError
 from wxavoid.spec.core.errors import STATUS_NAMES
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.scenario import parse_scenario
-from tests.studies.bench import bench_scenario
+from studies.bench import bench_scenario
 from tests.support.strategies import scenarios
 
 SPEC = SPECS["default"]
@@ -243,7 +243,7 @@ def array_batches(draw: Any) -> list[dict[str, Any]]:
 
 @given(array_batches())
 def test_plan_arrays_gives_each_leg_the_plan_of_its_scenario(docs: list[dict[str, Any]]) -> None:
-    from tests.studies.bench import as_arrays
+    from studies.bench import as_arrays
 
     out = wxavoid.pywrap.plan_arrays(**as_arrays(docs))
     for b, doc in enumerate(docs):
@@ -265,7 +265,7 @@ def test_plan_arrays_gives_each_leg_the_plan_of_its_scenario(docs: list[dict[str
 
 
 def test_plan_arrays_rejects_bad_shapes_and_counts() -> None:
-    from tests.studies.bench import as_arrays
+    from studies.bench import as_arrays
 
     good = as_arrays([bench_scenario()])
     bad = [{"source": np.zeros((1, 3))}, {"cells": good["cells"][..., :1]},

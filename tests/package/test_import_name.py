@@ -52,3 +52,15 @@ def test_every_module_imports_under_wxavoid_alone() -> None:
     out = json.loads(subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                                     check=True).stdout)
     assert out["light"] == [] and out["mods"] > 80 and out["bare"] == [], out
+
+
+def test_tests_holds_tests() -> None:
+    """Issue 25: under tests/ every Python file is a test module, a conftest, a package marker or a
+    shared helper of tests/support; studies and evidence gates live in studies/ and evidence/."""
+    out = subprocess.run(["git", "ls-files", "-co", "--exclude-standard", "-z", "tests"], cwd=ROOT,
+                         capture_output=True, check=True).stdout.decode()
+    files = [Path(p) for p in out.split("\0") if p.endswith(".py")]
+    assert len(files) > 50
+    bad = [str(p) for p in files if not (p.name.startswith("test_") or p.name in ("conftest.py", "__init__.py")
+                                         or p.parts[:2] == ("tests", "support"))]
+    assert not bad, bad

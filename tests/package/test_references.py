@@ -28,11 +28,12 @@ from types import ModuleType
 
 ROOT = Path(__file__).resolve().parents[2]
 
-DOTTED_ROOTS = ("spec", "codegen", "pywrap", "wxavoid", "tests")
+DOTTED_ROOTS = ("spec", "codegen", "pywrap", "wxavoid", "tests", "evidence", "studies")
 # The rooms' import names are wxavoid.spec, wxavoid.codegen, wxavoid.pywrap (one installed name); a dotted
 # path under the folder's bare name is stale even where a checkout's cwd would still import it.
 FOLDER_ONLY = ("spec", "codegen", "pywrap")
-FILE_ROOTS = ("spec", "codegen", "c_core", "pywrap", "tests", "docs", "examples", "scenarios", "wxavoid", ".ci")
+FILE_ROOTS = ("spec", "codegen", "c_core", "pywrap", "tests", "docs", "examples", "scenarios", "wxavoid", ".ci", "evidence",
+              "studies")
 
 _SKIP_DIRS = {".git", ".venv", "venv", "build", "dist", "node_modules", "__pycache__", ".pytest_cache", ".ruff_cache",
               ".hypothesis", ".import_linter_cache", ".mypy_cache"}

@@ -86,7 +86,7 @@ SMALL_CAMPAIGN = 12          # §4.11 directions (seed 411): about 50 runs in al
 
 @pytest.mark.parametrize("sensor", ["ground", "radar+ground"])
 def test_small_4_11_campaign_forecasts_cut_the_entries(sensor: str) -> None:
-    from tests.studies import campaign_4_11 as c411
+    from studies import campaign_4_11 as c411
 
     on = c411.totals(c411.campaign(SMALL_CAMPAIGN, 411, "c", sensor, True))
     off = c411.totals(c411.campaign(SMALL_CAMPAIGN, 411, "c", sensor, False))

@@ -24,7 +24,7 @@ from wxavoid.spec.sim.loop import pursuit_step, wrap_pi
 from wxavoid.spec.sim.scenario import load_sim_scenario, parse_sim_scenario
 from wxavoid.spec.sim.weather import snapshot
 from wxavoid.spec.geometry import circle_ring, segment_interval
-from tests.studies import campaign_4_11 as c411
+from studies import campaign_4_11 as c411
 from tests.support.layouts import layout
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from tests.studies.bench import paired_ratio, paired_times
+from studies.bench import paired_ratio, paired_times
 
 
 def test_paired_times_times_every_function_in_every_round_in_turn() -> None:

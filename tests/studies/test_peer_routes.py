@@ -1,4 +1,4 @@
-"""The C core's routes on the peer-bench layouts (tests/studies/peers/layouts.py), checked with shapely, not with
+"""The C core's routes on the peer-bench layouts (studies/peers/layouts.py), checked with shapely, not with
 the planner's own geometry: a route reported not through weather never enters the open interior of a cell."""
 
 from __future__ import annotations
@@ -7,7 +7,7 @@ import pytest
 from shapely.geometry import LineString, Polygon
 
 import wxavoid.pywrap
-from tests.studies.peers import layouts
+from studies.peers import layouts
 
 
 @pytest.mark.parametrize("n", (21, 65, 129, 255))

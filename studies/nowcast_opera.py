@@ -1,6 +1,6 @@
 """Nowcast benchmark on the OPERA sequence (2018-08-24 18:00-19:45 UTC, 15 min).
 
-    .venv/bin/python -m tests.studies.nowcast_opera      # prints a markdown table
+    .venv/bin/python -m studies.nowcast_opera      # prints a markdown table
 
 For every scan k with a predecessor and three successors, forecasts for
 +15/+30/+45 min are scored against the observed >= 40 dBZ pixels
@@ -28,7 +28,7 @@ import numpy as np
 from wxavoid.spec.ingest import CellOptions, cells_from_grid, read_grid
 from wxavoid.spec.ingest.grid import ReflectivityGrid, dbz_to_rain_rate
 from wxavoid.spec.ingest.nowcast import Score, alg7_forecast, polygons, rasterize, score
-from tests.ingest.common import OPERA_DIR
+from tests.support.ingest_data import OPERA_DIR
 
 THRESHOLD_DBZ = 40.0
 DT_S = 900.0

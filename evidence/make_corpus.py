@@ -5,7 +5,7 @@ is a readable, named scenario (the thesis leg, the C tests' leg, every
 validation error, full-size weather sets, NULL pointers ...). The output is
 committed (c_core/fuzz/corpus/); rerun after changing the layout:
 
-    python -m tests.evidence.make_corpus [--out DIR]
+    python -m evidence.make_corpus [--out DIR]
 
 Sizes come from c_core/generated/default/wxa_config.h (the fuzz target's spec).
 """
@@ -17,7 +17,7 @@ import re
 import struct
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "c_core" / "generated" / "default" / "wxa_config.h"
 OUT = ROOT / "c_core" / "fuzz" / "corpus"
 

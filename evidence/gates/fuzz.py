@@ -20,7 +20,9 @@ import subprocess
 import time
 from pathlib import Path
 
-from .common import CLANG, FUZZ_CFLAGS, ROOT, Check, Context, gen_dir, md_table, sh, version_of
+from evidence.common import CLANG, FUZZ_CFLAGS, ROOT, Check, Context, gen_dir, md_table, sh, version_of
+
+ORDER = 7                  # place in the report (evidence.gates.names)
 
 NAME = "fuzz"
 SRC = ROOT / "c_core" / "fuzz" / "fuzz_plan.c"
@@ -164,7 +166,7 @@ def run_body(fig: dict, version: str, seconds: int, seeds: list[Path], corpus_fi
     return [
         f"libFuzzer target `c_core/fuzz/fuzz_plan.c` on the `{SPEC}` spec, `{version}`, "
         f"{seconds} s on a fresh copy of the {len(seeds)} committed seeds "
-        f"(`c_core/fuzz/corpus/`, written by `tests/evidence/make_corpus.py`). "
+        f"(`c_core/fuzz/corpus/`, written by `evidence/make_corpus.py`). "
         "The harness decodes the input into a problem (frame, counts up to max + 1, parameters scaled or raw "
         "IEEE doubles, legs, active/previous waypoints, convex/jittered/raw cells), calls the API "
         "(also with NULL pointers and arbitrary status codes) and checks the contract after every call; "
@@ -240,7 +242,7 @@ def forecast_target(out: Path, seconds: int) -> tuple[bool, dict[str, object], l
                "forecast_crashes": len(crashes), "forecast_regressions": len(regs), "forecast_regressions_open": len(still)}
     body = ["", "**Second target: `c_core/fuzz/fuzz_forecast.c` (wxa_forecast)**, "
             f"{seconds} s on the {len(seeds)} seeds of `c_core/fuzz/corpus_forecast/` "
-            "(`tests/evidence/make_corpus_forecast.py`); contract: valid status, const inputs untouched, on ok the "
+            "(`evidence/make_corpus_forecast.py`); contract: valid status, const inputs untouched, on ok the "
             "counts of scan 2 and every vertex finite (WXA-REQ-031), a repeated call identical.", "",
             md_table(["figure", "value"], [["executions", fig.get("executions", "?")], ["exec/s", fig.get("exec_per_s", "?")],
                                           ["coverage (edges)", fig.get("cov", "?")], ["crashes", len(crashes)],

@@ -2,7 +2,7 @@
 the FMS integration loop. Every finding must be covered by an active entry of
 c_core/misra/deviations.json *and* an in-code tag citing it; else the gate fails.
 
-    python -m tests.evidence.misra --write-table   # regenerate c_core/misra/DEVIATIONS.md"""
+    python -m evidence.gates.misra --write-table   # regenerate c_core/misra/DEVIATIONS.md"""
 
 from __future__ import annotations
 
@@ -12,7 +12,9 @@ import sys
 from fnmatch import fnmatch
 from pathlib import Path
 
-from tests.evidence.common import ROOT, SPECS, Check, Context, core_source, gen_dir, md_table, sh
+from evidence.common import ROOT, SPECS, Check, Context, core_source, gen_dir, md_table, sh
+
+ORDER = 2                  # place in the report (evidence.gates.names)
 
 REGISTER = ROOT / "c_core" / "misra" / "deviations.json"
 TABLE = ROOT / "c_core" / "misra" / "DEVIATIONS.md"
@@ -39,7 +41,7 @@ def load_register() -> list[dict]:
 def table_text(devs: list[dict]) -> str:
     rows = [[d["id"], d["status"], ", ".join(d["rules"]), d["category"], "<br>".join(d["locations"]), d["justification"]] for d in devs]
     return ("# MISRA-C:2012 deviation register\n\nGenerated from `deviations.json` "
-            "(`python -m tests.evidence.misra --write-table`); IDs are never reused.\n\n"
+            "(`python -m evidence.gates.misra --write-table`); IDs are never reused.\n\n"
             + md_table(["ID", "status", "rules", "category", "locations", "justification"], rows) + "\n")
 
 

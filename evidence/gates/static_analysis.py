@@ -13,8 +13,8 @@ Frama-C Eva (sound abstract interpretation): the two drivers of
 c_core/evidence/eva_main.c on both shipped specs (small: every input count;
 default: up to EVA_CELLS_DEFAULT cells of up to EVA_VERTICES_DEFAULT vertices
 per weather set, see the driver), 0 alarms
-required while EVA_IN_GATE is True (it is: every run reaches 0 alarms); set it
-False only with the reason in the commit, and the alarms are still reported.
+required while the item `static_analysis.eva` is in the gate (evidence/gates/__init__.py decides;
+it is: every run reaches 0 alarms); the alarms are reported either way.
 """
 
 from __future__ import annotations
@@ -25,8 +25,11 @@ import subprocess
 import time
 from pathlib import Path
 
-from .common import (CLANG, CORE_FLAGS, GCC, GCC_WARN, ROOT, Check, Context, core_source, gen_dir, md_table, sh,
+from evidence.gates import in_gate, reason_out
+from evidence.common import (CLANG, CORE_FLAGS, GCC, GCC_WARN, ROOT, Check, Context, core_source, gen_dir, md_table, sh,
                      version_of)
+
+ORDER = 3                  # place in the report (evidence.gates.names)
 
 NAME = "static_analysis"
 
@@ -56,7 +59,7 @@ EVA_RUNS = (("default", "eva_leg", 3, _EVA_DEFAULT_DEFINES), ("default", "eva_lo
 EVA_OPTS = ["-eva-plevel", "2000"]
 EVA_JOBS = 2             # the machine's cores: each run is single-threaded
 EVA_TIMEOUT_S = 2400.0   # s per run: the longest measured 1539 s, two runs at a time on 2 cores (2026-12-15)
-EVA_IN_GATE = True      # 0 alarms on every run: small since 2026-12-15, default since 2026-12-15
+EVA_IN_GATE = in_gate("static_analysis.eva")   # 0 alarms on every run: small since 2026-12-15, default since 2026-12-15
 
 _DIAG = re.compile(r"^(?P<file>[^:\s]+):(?P<line>\d+):(?P<col>\d+): (?P<kind>warning|error): (?P<msg>.*)$")
 
@@ -331,7 +334,7 @@ def eva_body(versions: dict[str, str], eva: dict, eva_ok: bool, eva_alarms: int 
         f"`default` spec (0 to {EVA_CELLS_DEFAULT} cells of 0 to {EVA_VERTICES_DEFAULT} vertices per weather set, "
         "with the default spec's code and array sizes; "
         f"input ranges in the driver's header comment). {status}; {EVA_JOBS} runs at a time, {eva_seconds} s wall. "
-        + ("Part of the gate." if EVA_IN_GATE else "Not part of the gate (EVA_IN_GATE is False)."),
+        + ("Part of the gate." if EVA_IN_GATE else f"Not part of the gate: {reason_out('static_analysis.eva')}"),
         "",
         md_table(["spec", "entry", "precision", "alarms", "kinds", "coverage", "time s", "exit"],
                  [[r["spec"], r["entry"], r["precision"], "?" if r["alarms"] is None else r["alarms"],

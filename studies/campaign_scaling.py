@@ -1,7 +1,7 @@
 """Campaign scaling (a benchmark, not a test): runs/s of the §4.11 campaign
 in-process (--workers 1) and on a Dask LocalCluster of 1 and 2 processes.
 
-    .venv/bin/python -m tests.studies.campaign_scaling [--runs 200] [--out build/campaign_scaling.json]
+    .venv/bin/python -m studies.campaign_scaling [--runs 200] [--out build/campaign_scaling.json]
 
 Two figures per executor: runs/s over the whole call (cluster start-up
 included) and in steady state (first to last finished record). The machine
@@ -19,7 +19,7 @@ from pathlib import Path
 from wxavoid.spec.sim.campaign import load_campaign
 from wxavoid.pywrap.campaign_exec import execute, on_dask
 
-CAMPAIGN = Path(__file__).resolve().parents[2] / "examples" / "campaigns" / "thesis_4_11.toml"
+CAMPAIGN = Path(__file__).resolve().parents[1] / "examples" / "campaigns" / "thesis_4_11.toml"
 EXECUTORS = (("in-process", 1, False), ("LocalCluster, 1 process", 1, True), ("LocalCluster, 2 processes", 2, True))
 
 

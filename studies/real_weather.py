@@ -1,6 +1,6 @@
 """Real weather, true in time: routes judged against the scans that were really observed later.
 
-    .venv/bin/python -m tests.studies.real_weather [--cases all|shared|more] [--no-loop] [--json OUT]
+    .venv/bin/python -m studies.real_weather [--cases all|shared|more] [--no-loop] [--json OUT]
 
 On the OPERA sequence of 2018-08-24 (18:00-19:45 UTC, every 15 min; ../shared/data
 or WXA_SHARED_DATA), for each case (leg, start time): the straight leg, persistence
@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from typing import Any
 
-from tests.ingest.common import OPERA_DIR
+from tests.support.ingest_data import OPERA_DIR
 
 SPEED_KT = 180.0
 

@@ -1,4 +1,4 @@
-"""Paths and helpers shared by the ingest tests."""
+"""Paths and helpers shared by the ingest tests (their fixtures: tests/ingest/fixtures/; the shared data)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 ROOT = Path(__file__).resolve().parents[2]
-FIXTURES = Path(__file__).resolve().parent / "fixtures"
+FIXTURES = ROOT / "tests" / "ingest" / "fixtures"
 # The project's shared data beside the clone (CI), or where WXA_SHARED_DATA points (e.g. from a worktree).
 SHARED = Path(os.environ.get("WXA_SHARED_DATA") or ROOT.parent / "shared" / "data")
 KLBB = SHARED / "nexrad" / "KLBB20160601_150025_V06"

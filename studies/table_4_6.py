@@ -1,7 +1,7 @@
 """§4.6 / §4.7 table: N_intent vs weather time, without and with forecasts
 (prints the table; not a test).
 
-    .venv/bin/python -m tests.studies.table_4_6 [--engine c] [--layouts 20]
+    .venv/bin/python -m studies.table_4_6 [--engine c] [--layouts 20]
 
 Rows: the thesis-like layout examples/sim_4_6_cells.json, then the mean over
 seeded layouts of the same generator (tests/support/layouts.py: layout(100..))."""
@@ -19,7 +19,7 @@ import numpy as np
 from wxavoid.pywrap import simulate
 from wxavoid.spec.sim.scenario import parse_sim_scenario
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "sim_4_6_cells.json"
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "sim_4_6_cells.json"
 
 
 def row(doc: dict, forecast: bool, n: int, engine: str) -> dict:

@@ -11,7 +11,9 @@ from pathlib import Path
 
 from wxavoid.codegen.generate import render
 from wxavoid.spec.core.params import SIZE_LIMITS, SPECS, PlannerSpec
-from tests.evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
+from evidence.common import CFLAGS_OPT, CORE_FLAGS, GCC, SPECS as SPEC_NAMES, Check, Context, core_source, gen_dir, md_table, sh
+
+ORDER = 5                  # place in the report (evidence.gates.names)
 
 HEAP = {"malloc", "calloc", "realloc", "free", "aligned_alloc", "posix_memalign", "alloca", "sbrk", "mmap"}
 # No libm trigonometry (WXA-REQ-036: wxavoid.spec.core.trig, generated as trig_*): sqrt, floor and ceil are correctly rounded.

@@ -9,7 +9,9 @@ import re
 from pathlib import Path
 
 from wxavoid.spec.core.requirements import REQUIREMENTS
-from tests.evidence.common import ROOT, SPECS, Check, Context, core_source, md_table
+from evidence.common import ROOT, SPECS, Check, Context, core_source, md_table
+
+ORDER = 6                  # place in the report (evidence.gates.names)
 
 FUNC = re.compile(r"^(?:static )?[a-z_][a-z0-9_ *]*?\b([a-z_][a-z0-9_]*)\((?:[^;]*)\)(?:\s*/\*.*\*/)?$")
 RID = re.compile(r"WXA-REQ-\d{3}")

@@ -1,5 +1,5 @@
 """Seeds of the wxa_forecast fuzz target (c_core/fuzz/fuzz_forecast.c, byte layout there) and its
-regression inputs: `python -m tests.evidence.make_corpus_forecast` writes c_core/fuzz/corpus_forecast/
+regression inputs: `python -m evidence.make_corpus_forecast` writes c_core/fuzz/corpus_forecast/
 (each seed named after the status its call must answer: ok_*, err_<status>_*) and the defect inputs of
 c_core/fuzz/regressions_forecast/."""
 
@@ -10,7 +10,7 @@ from pathlib import Path
 
 from wxavoid.spec.core.params import SPECS
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 SPEC = SPECS["default"]
 SUBNORMAL, INF, NAN, MINUS_DT = 2, 8, 10, 11     # boundary-table indices of the harness
 

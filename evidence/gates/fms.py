@@ -3,7 +3,9 @@ in code, flies plan -> waypoint -> replan; must reach the target without weather
 
 from __future__ import annotations
 
-from tests.evidence.common import Check, Context, sh
+from evidence.common import Check, Context, sh
+
+ORDER = 8                  # place in the report (evidence.gates.names)
 
 
 def run(ctx: Context) -> Check:

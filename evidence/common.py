@@ -10,39 +10,17 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
+from wxavoid.pywrap.ffi_build import read_flags
+
+ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "build" / "evidence"
 SPECS = ("default", "small")
 VPY = str(ROOT / ".venv" / "bin" / "python") if (ROOT / ".venv" / "bin" / "python").exists() else sys.executable
 CLANG = shutil.which("clang-19") or "clang-19"
 GCC = shutil.which("gcc") or "gcc"
 FLAGS_MK = ROOT / "c_core" / "flags.mk"
-_ASSIGN = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:=\s*(.*)$")
-_REF = re.compile(r"\$\(([A-Za-z_][A-Za-z0-9_]*)\)")
 _NOTE = re.compile(r"^#\s{1,3}(-W[\w=-]+): (.*)$")
 _NOTE_MORE = re.compile(r"^#\s{4,}(\S.*)$")
-
-
-def read_flags(path: Path = FLAGS_MK) -> dict[str, list[str]]:
-    """The `NAME := value` lines of c_core/flags.mk (the Makefile includes the same file), `$(NAME)`
-    expanded from the names above it, `\\` continuations joined, `#` comments dropped."""
-    text = path.read_text().replace("\\\n", " ")
-    values: dict[str, str] = {}
-
-    def expand(m: re.Match) -> str:
-        if m.group(1) not in values:
-            raise ValueError(f"{path.name}: $({m.group(1)}) used before it is defined")
-        return values[m.group(1)]
-
-    for raw in text.splitlines():
-        line = raw.split("#", 1)[0].strip()
-        if not line:
-            continue
-        m = _ASSIGN.match(line)
-        if not m:
-            raise ValueError(f"{path.name}: not a `NAME := value` line: {raw!r}")
-        values[m.group(1)] = " ".join(_REF.sub(expand, m.group(2)).split())
-    return {k: v.split() for k, v in values.items()}
 
 
 def flag_notes(path: Path = FLAGS_MK) -> dict[str, str]:

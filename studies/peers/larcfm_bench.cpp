@@ -1,5 +1,5 @@
 // Bench-only harness (make bench-larcfm): larcfm's WeatherUtil::reRouteWx on the layouts of
-// tests/studies/peers/layouts.py. Written for wxavoid; calls the larcfm API only (no larcfm code here).
+// studies/peers/layouts.py. Written for wxavoid; calls the larcfm API only (no larcfm code here).
 // stdin: "grid_m leg_m n_polys" then per polygon "k x1 y1 ... xk yk" (metres, leg from (0,0) to (0,leg)).
 // stdout: {"s_per_reroute": s, "intrudes": bool, "points": n, "length_m": m, ...}
 // "intrudes": some segment of the returned Plan passes through the open interior of an input polygon, checked

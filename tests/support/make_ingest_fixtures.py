@@ -1,7 +1,7 @@
 """Make the cropped ODIM fixtures in tests/ingest/fixtures/ from the OPERA
 composites in ../shared/data (EUMETNET OPERA, via the pysteps example data).
 
-    .venv/bin/python -m tests.ingest.make_fixtures
+    .venv/bin/python -m tests.support.make_ingest_fixtures
 
 Each fixture keeps the ODIM_H5 structure (root what/where/how, dataset1/what,
 dataset1/data1/data, gzip) of a pixel window of the composite; `where` gets
@@ -15,7 +15,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from tests.ingest.common import FIXTURES, SHARED, window_corners
+from tests.support.ingest_data import FIXTURES, SHARED, window_corners
 
 OPERA = SHARED / "opera" / "20180824"
 TIMES = ("181500", "183000", "184500", "190000", "191500", "193000", "194500")

@@ -1,4 +1,4 @@
-"""`python -m tests.studies.bench_planners [options]`: the planner benchmark of
+"""`python -m studies.bench_planners [options]`: the planner benchmark of
 wxavoid.pywrap.bench_planners (thesis §4.8, §4.9; RRT-A* vs A*), as `wxavoid
 bench-planners` and `make bench-planners` run it. Not collected by pytest."""
 

@@ -5,8 +5,10 @@ equivalence suite runs on the clang build, and gcc == clang == Python is checked
 from __future__ import annotations
 
 
-from tests.evidence.common import (CFLAGS_BASE, CLANG, CLANG_WARN, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source,
+from evidence.common import (CFLAGS_BASE, CLANG, CLANG_WARN, GCC, GCC_WARN, ROOT, SPECS, VPY, Check, Context, core_source,
                                    flag_notes, gen_dir, md_table, sh)
+
+ORDER = 1                  # place in the report (evidence.gates.names)
 
 # Flags and the justification of every disabled clang group: c_core/flags.mk (the Makefile builds with the same).
 JUSTIFIED = flag_notes()

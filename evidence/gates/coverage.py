@@ -16,14 +16,15 @@ import re
 import subprocess
 from pathlib import Path
 
-from tests.evidence.common import ROOT, SPECS, VPY, Check, Context, md_table, sh
+from evidence.common import ROOT, SPECS, VPY, Check, Context, md_table, sh
+
+ORDER = 4                  # place in the report (evidence.gates.names)
 
 FLOOR = ROOT / "c_core" / "coverage" / "floor.json"
 JUST = ROOT / "c_core" / "coverage" / "justifications.json"
 GCOVR = str(ROOT / ".venv" / "bin" / "gcovr")
 LLVM_PROFDATA, LLVM_COV = "llvm-profdata-19", "llvm-cov-19"
 BUILD = ROOT / "build"
-COVERAGE_IN_GATE = True
 COVERAGE_TESTS = ("tests/core tests/sim tests/ingest/test_end_to_end.py "
                   "--ignore=tests/sim/test_flight.py --ignore=tests/sim/test_campaign.py")
 
@@ -170,7 +171,7 @@ def run(ctx: Context) -> Check:
             f"HTML: build/evidence/coverage/html/index.html, MC/DC detail: build/evidence/coverage/mcdc.txt.", ""]
     if rows:
         body.append(md_table(["kind", "where", "function", "code", "detail", "justification"], rows))
-    return Check("Structural coverage (statement, branch, MC/DC)", passed, figures, "\n".join(body), gating=COVERAGE_IN_GATE)
+    return Check("Structural coverage (statement, branch, MC/DC)", passed, figures, "\n".join(body))
 
 
 if __name__ == "__main__":

@@ -4,8 +4,8 @@ Leg [9.2, 47.5] -> [12.0, 50.0] at 180 kt; a circular cell of radius 27.15 km
 moving at 50 km/h in a random direction, placed so that its centre is at
 p = [10.6, 48.6] when the aircraft, flying the direct leg, passes abeam p.
 
-    .venv/bin/python -m tests.studies.campaign_4_11 [--runs 100] [--seed 411] [--engine c] [--sensor truth]
-    .venv/bin/python -m tests.studies.campaign_4_11 --table     # markdown: every sensor x forecast on/off
+    .venv/bin/python -m studies.campaign_4_11 [--runs 100] [--seed 411] [--engine c] [--sensor truth]
+    .venv/bin/python -m studies.campaign_4_11 --table     # markdown: every sensor x forecast on/off
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ were made on callgrind instruction counts).
     Each ratio is paired (paired_times): the median of ratios taken within rounds, with their range.
  3. The fitted exponent of C time in expanded states; the worst case found and the bound 3n^2+1.
 
-`python -m tests.studies.bench ratios` prints part 2 only. Peers come from requirements-bench.txt
+`python -m studies.bench ratios` prints part 2 only. Peers come from requirements-bench.txt
 (bench only). The first line gives the machine's measured
 load average and core count (medians are noisy when the load nears the core count)."""
 
@@ -36,9 +36,9 @@ import wxavoid.pywrap
 from wxavoid.spec.core.frame import Aeqd
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.scenario import parse_scenario
-from tests.studies.peers import layouts, worst
+from studies.peers import layouts, worst
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[1]
 SIZES = (21, 65, 129, 255)
 
 
@@ -204,7 +204,7 @@ def peers() -> dict[str, Callable[[np.ndarray, int], Callable[[], Any]]]:
 
 
 def larcfm(cells: list, n: int) -> tuple[float, bool, float] | None:
-    """build/larcfm/bench (tests/studies/peers/larcfm_bench.cpp): (s per reroute, route intrudes a cell, deepest
+    """build/larcfm/bench (studies/peers/larcfm_bench.cpp): (s per reroute, route intrudes a cell, deepest
     intrusion in m), intrusion measured by the harness's own geometry."""
     exe = ROOT / "build" / "larcfm" / "bench"
     if not exe.is_file():
