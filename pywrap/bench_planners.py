@@ -265,8 +265,9 @@ def run(a: argparse.Namespace, tick: Tick = _nothing) -> int:
             print_next(sweep)
             out["n_ext"] = sweep
     if a.json:
-        with open(a.json, "w") as fh:
-            json.dump(out, fh, indent=1)
+        from wxavoid.spec.files import atomic_write_text
+
+        atomic_write_text(a.json, json.dumps(out, indent=1) + "\n")
     return 0
 
 

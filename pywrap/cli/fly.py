@@ -13,7 +13,6 @@ line on stderr, exit status 2."""
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import Any
@@ -61,8 +60,13 @@ def _fly(a: argparse.Namespace) -> int:
         return 2
     print(_report(m, turns))
     if a.json:
-        Path(a.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.json).write_text(json.dumps({**m, "turn_check": turns}, indent=1) + "\n")
+        from wxavoid.pywrap.cli.outputs import write_json
+
+        try:
+            write_json("--json", a.json, {**m, "turn_check": turns}, indent=1)
+        except WxaError as exc:
+            print(f"wxavoid: {exc.code}: {exc}", file=sys.stderr)
+            return 2
         print(f"metrics          {a.json}")
     if a.plot:
         from wxavoid.spec.draw.charts import plot_flight

@@ -32,6 +32,15 @@ def add_output_options(p: argparse.ArgumentParser, run: bool) -> None:
     add_export_options(p)
 
 
+def write_json(flag: str, path: str, doc: Any, indent: int | None = None) -> None:
+    """A --json output through a temporary file (wxavoid.spec.files); an unwritable path names the flag."""
+    import json
+
+    from wxavoid.spec.files import atomic_write_text
+
+    _drawn(flag, path, lambda: atomic_write_text(path, json.dumps(doc, indent=indent) + "\n"))
+
+
 def _drawn(flag: str, path: str, draw: Callable[[], Any]) -> None:
     """Run one writer; an unwritable path or a picture that cannot be drawn names the flag."""
     try:

@@ -120,8 +120,9 @@ def _bench(a: argparse.Namespace) -> int:
         with open(a.json) as fh:
             out = json.load(fh)
         out["provenance"] = provenance("default", "python", "astar") | {"algorithm": "astar,rrt-astar,nlp"}
-        with open(a.json, "w") as fh:
-            json.dump(out, fh, indent=1)
+        from wxavoid.spec.files import atomic_write_text
+
+        atomic_write_text(a.json, json.dumps(out, indent=1) + "\n")
     return code
 
 

@@ -15,10 +15,9 @@ simulate JSON plus "flown": [[lon, lat, t_s], ...] (t_s after --start) and
 from __future__ import annotations
 
 import argparse
-import json
 from typing import Any
 
-from wxavoid.pywrap.cli.outputs import add_output_options, write_run_outputs
+from wxavoid.pywrap.cli.outputs import add_output_options, write_json, write_run_outputs
 from wxavoid.pywrap.cli.progress import bar, enabled, finish, print_error, print_warnings
 from wxavoid.pywrap.cli.simulate import _report
 from wxavoid.pywrap.cli.weather import add_margin_options, margin_of
@@ -59,11 +58,9 @@ def _replay(a: argparse.Namespace) -> int:
     doc = run.json()
     doc["judged"] = {"time_in_weather_s": judged.time_in_weather_s, "first_30_min_s": judged.first_30_min_s,
                      "entries": [list(e) for e in judged.entries], "max_dbz": judged.max_dbz, "step_s": 20.0}
-    if a.json:
-        from pathlib import Path
-
-        Path(a.json).write_text(json.dumps(doc) + "\n")
     try:
+        if a.json:
+            write_json("--json", a.json, doc)
         write_run_outputs(a, run.run, run.start, "replay through the observed scans")
     except WxaError as exc:
         return print_error(exc.code, str(exc))

@@ -13,12 +13,10 @@ input: one line on stderr, exit status 2."""
 from __future__ import annotations
 
 import argparse
-import json
 import sys
-from pathlib import Path
 from typing import Any
 
-from wxavoid.pywrap.cli.outputs import add_output_options, write_run_outputs
+from wxavoid.pywrap.cli.outputs import add_output_options, write_json, write_run_outputs
 from wxavoid.pywrap.cli.progress import bar, finish, print_error, print_warnings
 from wxavoid.pywrap.cli.argtypes import number, positive
 from wxavoid.spec.core.errors import WxaError
@@ -93,11 +91,10 @@ def _simulate(a: argparse.Namespace) -> int:
         return print_error("bad_scenario", str(exc), as_json=False)
     print_warnings(res.summary["warnings"], a.quiet)
     print(_report(res.summary, a.timings))
-    if a.json:
-        Path(a.json).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.json).write_text(json.dumps(simulation_json(res, timings=a.timings), indent=1) + "\n")
-        print(f"metrics          {a.json}")
     try:
+        if a.json:
+            write_json("--json", a.json, simulation_json(res, timings=a.timings), indent=1)
+            print(f"metrics          {a.json}")
         for line in write_run_outputs(a, res, None, res.scenario.name or "simulated run"):
             print(line)
     except WxaError as exc:

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from wxavoid.spec.draw.style import FONT, PDF_METADATA, PNG_METADATA, SVG_METADATA
+from wxavoid.spec.files import temporary_beside
 
 
 def pyplot() -> Any:
@@ -25,10 +26,8 @@ def save(fig: Any, out: str | Path, dpi: int = 120) -> Path:
     """Write `fig` to `out` (format from the suffix: png, pdf or svg) and close it."""
     plt = pyplot()
     out = Path(out)
-    if out.parent != Path(""):
-        out.parent.mkdir(parents=True, exist_ok=True)
     meta = {".pdf": PDF_METADATA, ".svg": SVG_METADATA}.get(out.suffix.lower(), PNG_METADATA)
-    tmp = out.with_name(out.name + ".tmp" + out.suffix)
+    tmp = temporary_beside(out, out.suffix)
     try:
         fig.savefig(tmp, dpi=dpi, bbox_inches="tight", metadata=meta)
         tmp.replace(out)

@@ -24,7 +24,8 @@ from wxavoid.spec.draw.field import Field, field_png
 from wxavoid.spec.ingest.geojson import round_deg
 from wxavoid.spec.draw.style import (BORDER_COLOUR, COAST_COLOUR, CORRIDOR_COLOUR, DBZ_BOUNDS, DBZ_COLOURS, FLOWN_COLOUR,
                              FONT, ROUTE_COLOURS, set_colour)
-from wxavoid.spec.export.route_files import atomic_write, geodesic_legs
+from wxavoid.spec.export.route_files import geodesic_legs
+from wxavoid.spec.files import atomic_write
 from wxavoid.spec.export.view import PlanView, TurnPoint, WeatherSet
 
 Bbox = tuple[float, float, float, float]

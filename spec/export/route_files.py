@@ -30,7 +30,6 @@ import csv
 import io
 import math
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -41,6 +40,7 @@ from typing import Any
 import numpy as np
 
 from wxavoid.spec.export.view import PlanView
+from wxavoid.spec.files import atomic_write
 from wxavoid.spec.ingest.geojson import DEG_DECIMALS, round_deg
 
 KML_NS = "http://www.opengis.net/kml/2.2"
@@ -333,24 +333,7 @@ def _summary(route: ExportRoute, w: Waypoint) -> str:
     return "; ".join(parts)
 
 
-# ---------------------------------------------------------------- writing
-
-def atomic_write(path: str | os.PathLike[str], data: bytes) -> Path:
-    """Write `data` to a temporary file beside `path`, then rename it into place (OSError if unwritable)."""
-    out = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, out)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return out
-
+# ---------------------------------------------------------------- writing (wxavoid.spec.files.atomic_write)
 
 def _sub(parent: ET.Element, tag: str, text: str | None = None, **attrib: str) -> ET.Element:
     e = ET.SubElement(parent, tag, attrib)

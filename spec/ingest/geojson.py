@@ -25,6 +25,7 @@ import numpy as np
 from wxavoid.spec.core.errors import WxaError
 from wxavoid.spec.core.json_text import loads
 from wxavoid.spec.ingest.errors import GeoJSONError
+from wxavoid.spec.files import atomic_write_text
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
 NOT_CELL_KINDS = ("coverage_gap",)     # features that describe the data, not weather
@@ -180,7 +181,8 @@ def read_json(path: str | Path) -> Any:
 
 
 def dump(doc: dict[str, Any], path: str | Path) -> None:
-    Path(path).write_text(json.dumps(doc) + "\n")
+    """Write a GeoJSON document (through a temporary file, wxavoid.spec.files)."""
+    atomic_write_text(path, json.dumps(doc) + "\n")
 
 
 def cells_collection(cells: list[Any], time: datetime, threshold_dbz: float, source: str) -> dict[str, Any]:

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any, Callable, Sequence
 
 from wxavoid.spec.report.suite import CaseResult, Context, case_4_1, case_4_2, case_4_3, case_4_10
+from wxavoid.spec.files import atomic_write_text
 
 
 def cases() -> dict[str, Callable[[Context], CaseResult]]:
@@ -91,5 +92,5 @@ def write_report(results: Sequence[CaseResult], out: str | Path, profile: str, e
             lines.append(f"![{Path(f).stem}]({rel})")
         lines.append("")
     path = out / "REPORT.md"
-    path.write_text("\n".join(lines) + "\n")
+    atomic_write_text(path, "\n".join(lines) + "\n")
     return path

@@ -15,6 +15,7 @@ import importlib.util
 import json
 import math
 import re
+import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -34,9 +35,9 @@ from pyproj import Geod
 
 import wxavoid.pywrap
 from wxavoid.pywrap.cli import main
+from wxavoid.spec.files import atomic_write
 from wxavoid.spec.export.route_files import (
     ExportRoute,
-    atomic_write,
     fmt,
     iso_z,
     waypoints,
@@ -373,13 +374,17 @@ def test_writes_are_atomic(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> N
     out.write_text("old")
     write_gpx(out, route)
     assert out.read_text().startswith("<?xml") and [p.name for p in tmp_path.iterdir()] == ["r.gpx"]
+    write_kml(tmp_path / "new" / "r.kml", route)                # parent folders are made
+    (tmp_path / "a-file").write_text("x")
     with pytest.raises(OSError):
-        write_kml(tmp_path / "missing" / "r.kml", route)
+        write_kml(tmp_path / "a-file" / "r.kml", route)
+    (tmp_path / "a-file").unlink()
+    shutil.rmtree(tmp_path / "new")
 
     def fail(src: Any, dst: Any) -> None:
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr("wxavoid.spec.export.route_files.os.replace", fail)
+    monkeypatch.setattr("wxavoid.spec.files.os.replace", fail)
     with pytest.raises(OSError):
         atomic_write(out, b"new")
     assert out.read_text().startswith("<?xml") and [p.name for p in tmp_path.iterdir()] == ["r.gpx"]

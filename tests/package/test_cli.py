@@ -91,6 +91,21 @@ def test_an_unwritable_output_names_its_flag(flag: str, capsys: pytest.CaptureFi
     assert code == 2 and flag in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.parametrize("argv", [["simulate", SIM, "--quiet"], ["fly", THESIS]])
+def test_an_unwritable_json_output_names_its_flag_and_keeps_the_old_file(argv: list[str], tmp_path: Path,
+                                                                         capsys: pytest.CaptureFixture) -> None:
+    """--json goes through a temporary file: an unwritable path is exit 2 naming --json (no traceback),
+    and a good path replaced later is whole (the old bytes until the rename)."""
+    blocker = tmp_path / "a-file"
+    blocker.write_text("not a folder")
+    code, _, err = _run([*argv, "--json", str(blocker / "out.json")], capsys)
+    assert code == 2 and "--json" in err and "unwritable_output" in err and "Traceback" not in err
+    good = tmp_path / "out.json"
+    good.write_text("old")
+    assert _run([*argv, "--json", str(good)], capsys)[0] == 0
+    assert json.loads(good.read_text()) and not list(tmp_path.glob(".out.json.*"))
+
+
 @pytest.mark.parametrize("argv, flag", [
     (["forecast", "a.geojson", "b.geojson", "--dt-s", "-5", "--out", "x"], "--dt-s"),
     (["replay", THESIS, "--scans", "a.h5", "--start", "2018-08-24T18:30:00Z", "--speed-kt", "0"], "--speed-kt"),
