@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from wxavoid.codegen import codegen_version
-from wxavoid.spec.core import trig
+from wxavoid.spec.core import orient, trig
 from wxavoid.spec.core.constants import DEG2RAD, RAD2DEG, SQRT2, TWIST
 from wxavoid.spec.core.errors import FIELD_NAMES, STATUS_NAMES, STATUS_TEXT
 from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, PARAM_RANGES, PlannerSpec
@@ -95,6 +95,7 @@ def template_inputs(spec: PlannerSpec) -> dict[str, Any]:
         "deg2rad": DEG2RAD,
         "rad2deg": RAD2DEG,
         "trig": trig,                          # the trigonometry's constants (planner/trig.c.j2)
+        "orient": orient,                      # the orientation predicate's constants (planner/orient.c.j2)
         "c": c_double,
         "horner": horner,
         "trace": trace,

@@ -3,18 +3,17 @@ convex hull of its vertices in the leg frame, and the two obstacle predicates
 (WXA-REQ-005, -006, -015, -016).
 
 A cell is kept as a counter-clockwise ring with its area and bounding box.
-The predicates use one orientation formula; the C core repeats them operation
-by operation, so both decide every boundary case the same way."""
+The hull and the predicates compare points with lines by one orientation test,
+wxavoid.spec.core.orient.orient, whose sign is exact (WXA-REQ-037); the C core
+repeats them operation by operation, so both decide every boundary case the same
+way, and the right way."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
 
-
-def orient(ax: float, ay: float, bx: float, by: float, cx: float, cy: float) -> float:
-    """> 0 when c lies left of a->b, < 0 right, 0 on the line."""
-    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+from wxavoid.spec.core.orient import orient
 
 
 @dataclass(frozen=True)
@@ -96,7 +95,7 @@ def convex_hull(xs: list[float], ys: list[float]) -> tuple[list[float], list[flo
        its predecessor is greater (x greater, or x equal and y greater), so ties keep input order;
     2. lower chain over the sorted points, then upper chain over them from the second-last
        back to the first; before pushing p, pop the top b (below it a) while
-       orient(a, b, p) <= 0, so only strictly convex turns remain (collinear and repeated
+       orient(a, b, p) <= 0 (the exact sign), so only strictly convex turns remain (collinear and repeated
        points are dropped); the upper chain never pops the lower chain's last point;
     3. the hull is the chain without its last point (the first point again).
     Fewer than 3 hull points means every point lies on one line."""
@@ -122,7 +121,7 @@ def convex_hull(xs: list[float], ys: list[float]) -> tuple[list[float], list[flo
 def hull_push(hx: list[float], hy: list[float], k: int, floor_k: int, px: float, py: float) -> int:
     """Push p on the chain hx/hy[0 .. k-1] after popping the top while the chain holds at least
     `floor_k` (>= 2) points and its last two points and p make no strictly left turn; the new size."""
-    while k >= floor_k and orient(hx[k - 2], hy[k - 2], hx[k - 1], hy[k - 1], px, py) <= 0.0:
+    while k >= floor_k and orient(hx[k - 2], hy[k - 2], hx[k - 1], hy[k - 1], px, py) <= 0:
         k = k - 1
     hx[k] = px
     hy[k] = py
@@ -165,7 +164,7 @@ def point_in_cell(px: float, py: float, c: Cell) -> bool:
     n = len(c.xs)
     for i in range(n):
         j = (i + 1) % n
-        if orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], px, py) < 0.0:
+        if orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], px, py) < 0:
             return False
     return True
 
@@ -177,14 +176,14 @@ def segment_touches_cell(ax: float, ay: float, bx: float, by: float, c: Cell) ->
     n = len(c.xs)
     for i in range(n):
         j = (i + 1) % n
-        if (orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], ax, ay) < 0.0
-                and orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], bx, by) < 0.0):
+        if (orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], ax, ay) < 0
+                and orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], bx, by) < 0):
             return False                           # an edge line separates
     left = right = False
     for i in range(n):
         o = orient(ax, ay, bx, by, c.xs[i], c.ys[i])
-        if o >= 0.0:
+        if o >= 0:
             left = True
-        if o <= 0.0:
+        if o <= 0:
             right = True
     return left and right                          # else the segment's line separates

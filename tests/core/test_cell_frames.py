@@ -13,7 +13,7 @@ from shapely.geometry import MultiPoint
 
 import wxavoid.pywrap
 from wxavoid.spec import WxaError
-from wxavoid.spec.core.cells import Cell, convex_hull, hull_cell, make_cell, orient, point_in_cell, ring_shape
+from wxavoid.spec.core.cells import Cell, convex_hull, hull_cell, make_cell, point_in_cell, ring_shape
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.problem import frames_init, problem_of
 from wxavoid.spec.core.scenario import parse_scenario
@@ -55,27 +55,15 @@ def _projected(doc, spec):
     return out
 
 
-def _outside_by(px, py, c: Cell) -> float:
-    """How far (m) p lies outside the cell's worst edge line; <= 0 when inside or on it."""
-    worst = -math.inf
-    n = len(c.xs)
-    for i in range(n):
-        j = (i + 1) % n
-        e = math.hypot(c.xs[j] - c.xs[i], c.ys[j] - c.ys[i])
-        worst = max(worst, -orient(c.xs[i], c.ys[i], c.xs[j], c.ys[j], px, py) / e)
-    return worst
-
-
-def _assert_hull_holds_vertices(doc, spec, tol_m=0.0):
+def _assert_hull_holds_vertices(doc, spec):
+    """Every projected vertex is in its cell's hull: by the planner's node test and exactly (Fraction)."""
     p = problem_of(doc, SPECS[spec])
     for cells, rings in zip(p.forecasts, _projected(doc, spec)):
         for cell, ring in zip(cells, rings):
             assert len(cell.xs) <= len(ring)
             for x, y in ring:
-                if tol_m == 0.0:
-                    assert point_in_cell(x, y, cell)
-                else:
-                    assert _outside_by(x, y, cell) <= tol_m
+                assert point_in_cell(x, y, cell)
+                assert _outside_m(cell, x, y) == 0.0
 
 
 # ---- the hull rule itself -------------------------------------------------------------------
@@ -92,7 +80,7 @@ def test_hull_rule_sorted_start_ccw_collinear_and_repeats_dropped():
     assert isinstance(cell, Cell) and cell.xs == (0.0, 2.0, 2.0, 0.0) and cell.area == 4.0
 
 
-@pytest.mark.req("WXA-REQ-006")
+@pytest.mark.req("WXA-REQ-006", "WXA-REQ-037")
 @given(pts=st.lists(st.tuples(st.floats(-1e6, 1e6), st.floats(-1e6, 1e6)), min_size=3, max_size=40))
 def test_hull_starts_at_the_least_point_so_its_first_x_is_the_bounding_box_xmin(pts):
     """The hull starts at the least point in (x, y) order, which is why hull_cell (C and Python) takes
@@ -103,19 +91,10 @@ def test_hull_starts_at_the_least_point_so_its_first_x_is_the_bounding_box_xmin(
     assert hx[0] == min(xs) == min(hx)
     cell = hull_cell(xs, ys)
     if isinstance(cell, Cell):
-        box = (cell.xmin, cell.xmax, cell.ymin, cell.ymax)
-        if box != (min(xs), max(xs), min(ys), max(ys)):
-            # Known bug (issue 24): an orientation that rounds to 0 pops a strictly convex point. Only a
-            # loss within rounding is that bug (quarantined until the exact predicate lands); a point
-            # outside the hull by more fails here.
-            lost = max(_outside_m(cell, x, y) for x, y in pts)
-            assert lost <= ROUNDING_REL * max(1.0, *(abs(v) for v in xs + ys)), (lost, box)
-            pytest.xfail(f"issue 24: the hull loses a vertex by {lost:.3g} (orientation rounded to 0)")
-
-
-ROUNDING_REL = 1.0e-12
-"""How far outside its hull, relative to the coordinates' size, a point may be lost to the rounding
-of the orientation test (the bug of issue 24; exact distances, so a real loss is far above it)."""
+        # issue 24: an orientation rounded to 0 popped a strictly convex point; the exact sign
+        # (WXA-REQ-037) keeps every extreme point, so the box is the points' box, and no point is outside
+        assert (cell.xmin, cell.xmax, cell.ymin, cell.ymax) == (min(xs), max(xs), min(ys), max(ys))
+        assert max(_outside_m(cell, x, y) for x, y in pts) == 0.0
 
 
 def _outside_m(cell: Cell, px: float, py: float) -> float:
@@ -128,7 +107,7 @@ def _outside_m(cell: Cell, px: float, py: float) -> float:
         ax, ay, bx, by = (F(v) for v in (cell.xs[i], cell.ys[i], cell.xs[(i + 1) % n], cell.ys[(i + 1) % n]))
         det = (bx - ax) * (F(py) - ay) - (by - ay) * (F(px) - ax)
         if det < 0:
-            worst = max(worst, float(-det) / math.hypot(float(bx - ax), float(by - ay)))
+            worst = max(worst, float(-det) / math.hypot(float(bx - ax), float(by - ay)), math.ulp(0.0))   # > 0 however small
     return worst
 
 
@@ -202,7 +181,7 @@ def _check_geo_hulls(doc, spec):
     if res["status"] == "ok":
         legs = [ring_shape([x for x, _ in r], [y for _, y in r]) for r in _projected(doc, spec)[0]]
         event("some cell not convex in the leg frame (rejected before)" if any(legs) else "all convex in the leg frame")
-        _assert_hull_holds_vertices(doc, spec, tol_m=1.0e-6)   # dropped collinear vertices: rounding only
+        _assert_hull_holds_vertices(doc, spec)                 # exactly, dropped collinear vertices included
 
 
 @pytest.mark.req("WXA-REQ-005", "WXA-REQ-006", "WXA-REQ-008")
@@ -281,10 +260,12 @@ def test_collinear_vertices_are_dropped_and_plan_like_the_plain_polygon(spec_nam
 
 
 # Found by search (seeded): triangles with one coordinate one ulp off a line, positive area in their own
-# frame, whose projection to a diagonal leg rounds them onto a line (hull of 2 points) or to a hull of no
-# positive area. Both are cell_degenerate, decided after the projection.
+# frame, whose projection to a diagonal leg brings them within rounding of a line. The first stays a
+# (very thin) triangle in the leg frame: the exact orientation (WXA-REQ-037) keeps its three vertices,
+# where the rounded one saw a hull of 2 points, and the cell plans. The second is a triangle too, but its
+# rounded area is not positive: cell_degenerate, decided after the projection.
 _COLLAPSING = {
-    "hull of 2 points": ([31416.816438270223, 58980.63027663567],
+    "thin triangle": ([31416.816438270223, 58980.63027663567],
                          [25144.06082161081, -16455.761659007774, -58055.58413962636],
                          [-86894.2281520374, -42569.90182649951, 1754.4244990383595]),
     "hull without area": ([87218.29878524687, 97386.77222900842],
@@ -293,13 +274,21 @@ _COLLAPSING = {
 }
 
 
-@pytest.mark.req("WXA-REQ-006")
+@pytest.mark.req("WXA-REQ-006", "WXA-REQ-037")
 @pytest.mark.parametrize("case", sorted(_COLLAPSING))
-def test_a_ring_that_collapses_in_the_leg_frame_is_degenerate(spec_name, case):
+def test_a_ring_near_a_line_in_the_leg_frame_keeps_its_vertices(spec_name, case):
+    from fractions import Fraction as F
+
     target, xs, ys = _COLLAPSING[case]
     assert ring_shape(xs, ys) is None
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": target, "forecasts": [[{"x": xs, "y": ys}]]}
     (ring,), = _projected(doc, spec_name)
+    (ax, ay), (bx, by), (cx, cy) = ((F(x), F(y)) for x, y in ring)
+    assert (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) != 0          # not on a line, exactly
     hx, _ = convex_hull([x for x, _ in ring], [y for _, y in ring])
-    assert len(hx) == (2 if case == "hull of 2 points" else 3)
-    assert _both(doc, spec_name) == {"status": "cell_degenerate", "field": "forecasts[0][0]"}
+    assert len(hx) == 3
+    if case == "thin triangle":
+        assert _both(doc, spec_name)["status"] == "ok"
+        _assert_hull_holds_vertices(doc, spec_name)
+    else:
+        assert _both(doc, spec_name) == {"status": "cell_degenerate", "field": "forecasts[0][0]"}

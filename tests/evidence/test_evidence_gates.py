@@ -33,7 +33,7 @@ def test_misra_finding_needs_register_entry_and_tag():
     src = ROOT / "c_core" / "generated" / "default" / "wxa_planner.c"
     lines = src.read_text().splitlines()
     api = next(i for i, l in enumerate(lines, 1) if l.startswith("wxa_status_t wxa_plan("))
-    static = next(i for i, l in enumerate(lines, 1) if l.startswith("static double orient("))
+    static = next(i for i, l in enumerate(lines, 1) if l.startswith("static int32_t orient("))
     rel = str(src.relative_to(ROOT))
     assert misra.covered((rel, api, "misra-c2012-8.7", ""), devs) == "DEV-001"
     assert misra.covered((rel, api, "misra-c2012-10.4", ""), devs) is None      # tag, but not for this rule

@@ -1,4 +1,4 @@
-/* generated from spec e7623279e3b6261a by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec 85992458705e80de by codegen 1.0.0+ea33820b — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "e7623279e3b6261a"
+#define WXA_SPEC_DIGEST "85992458705e80de"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */

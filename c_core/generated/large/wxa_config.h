@@ -1,4 +1,4 @@
-/* generated from spec 976d1cc71093faed by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec 814c94892cbe3612 by codegen 1.0.0+ea33820b — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "large" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "large"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "976d1cc71093faed"
+#define WXA_SPEC_DIGEST "814c94892cbe3612"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 255u  /* nodes per grid side (odd) */

@@ -1,4 +1,4 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
 /* cffi cdef of the "small" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

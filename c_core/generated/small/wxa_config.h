@@ -1,4 +1,4 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "10dad40b43444b29"
+#define WXA_SPEC_DIGEST "c5c5c4ada31bdc41"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */

@@ -1,4 +1,4 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -557,6 +557,179 @@ static double trig_asin(double a)
     return r;
 }
 
+/* ---- Orientation, its sign exact (mirrors spec/core/orient.py, WXA-REQ-037) ----
+ * The sign of (bx - ax)(cy - ay) - (by - ay)(cx - ax): a filter (the plain determinant against its
+ * forward error bound, derived in the Python module's docstring), else the exact stage (the six
+ * products by Dekker's two_prod, summed exactly by grow-expansion, trig_two_sum / trig_two_prod
+ * written once). Exact for every finite input with |coordinates| <= 2^32, subnormals included. */
+
+#define ORIENT_FILTER_REL 5.551115123125783e-16   /* 5 * 2^-53 */
+#define ORIENT_FILTER_ABS 2e-323   /* 2^-1072 */
+#define ORIENT_LIFT_BELOW 1.0010415475915505e-146   /* 2^-485 */
+#define ORIENT_LIFT 4.4989137945431964e+161   /* 2^537 */
+#define ORIENT_SPLIT 6.879105134148699e-136   /* 2^-449 */
+#define ORIENT_TERMS 12u   /* terms of an expansion of the exact stage (EH: twice) */
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.magnitude */
+static double orient_magnitude(double v)
+{
+    return (v < 0.0) ? -v : v;
+}
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.lift */
+static double orient_lift(double v, uint32_t *lifted)
+{
+    double out = v;
+    *lifted = 0u;
+    if ((v > -ORIENT_LIFT_BELOW) && (v < ORIENT_LIFT_BELOW)) {
+        out = v * ORIENT_LIFT;        /* exact: a power of two, |out| < 2^52 */
+        *lifted = 1u;
+    }
+    return out;
+}
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.grow */
+static uint32_t orient_grow(double *e, uint32_t n, double b, uint32_t size)
+{
+    double q = b;
+    uint32_t i;
+    const uint32_t m = cap(n, size - 1u);        /* n < size: every caller; the cap never bites */
+    for (i = 0u; i < m; i++) {
+        double s;
+        double h;
+        trig_two_sum(q, e[i], &s, &h);
+        e[i] = h;
+        q = s;
+    }
+    e[m] = q;
+    return m + 1u;
+}
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.compress */
+static uint32_t orient_compress(const double *e, uint32_t n, double *h)
+{
+    double g[ORIENT_TERMS] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    const uint32_t m = cap(n, ORIENT_TERMS);     /* 1 <= n <= ORIENT_TERMS: the caller's */
+    uint32_t bottom = m - 1u;
+    uint32_t top = 0u;
+    double q = e[bottom];
+    uint32_t j;
+    for (j = 1u; j < m; j++) {                   /* the components m-2 .. 0, top down */
+        double s;
+        double t;
+        trig_two_sum(q, e[(m - 1u) - j], &s, &t);
+        if (t != 0.0) {
+            g[bottom] = s;                       /* bottom >= m - j >= 1 here */
+            bottom--;
+            q = t;
+        } else {
+            q = s;
+        }
+    }
+    g[bottom] = q;
+    for (j = bottom + 1u; j < m; j++) {          /* back up */
+        double s;
+        double t;
+        trig_two_sum(g[j], q, &s, &t);
+        if (t != 0.0) {
+            h[top] = t;                          /* top < j <= m - 1 */
+            top++;
+        }
+        q = s;
+    }
+    h[cap(top, ORIENT_TERMS - 1u)] = q;          /* top <= m - 1: the cap never bites */
+    return top + 1u;
+}
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.expansion_sign */
+static int32_t orient_expansion_sign(const double *e, uint32_t n)
+{
+    int32_t s = 0;
+    uint32_t i;
+    for (i = 0u; i < cap(n, 2u * ORIENT_TERMS); i++) {
+        if (e[i] > 0.0) {
+            s = 1;
+        } else if (e[i] < 0.0) {
+            s = -1;
+        } else {
+            /* zero: the sign so far stands */
+        }
+    }
+    return s;
+}
+
+/* Implements: WXA-REQ-037
+ * mirrors: wxavoid.spec.core.orient.orient_exact */
+static int32_t orient_exact(double ax, double ay, double bx, double by, double cx, double cy)
+{
+    const double xs[6] = { ax, ax, bx, bx, cx, cx };
+    const double ys[6] = { by, -cy, cy, -ay, ay, -by };
+    double e0[ORIENT_TERMS] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    double eh[2u * ORIENT_TERMS] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    double h[ORIENT_TERMS] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    uint32_t n0 = 0u;
+    uint32_t nh = 0u;
+    uint32_t m;
+    uint32_t k;
+    int32_t s;
+    for (k = 0u; k < 6u; k++) {
+        uint32_t kx;
+        uint32_t ky;
+        double p;
+        double err;
+        const double x = orient_lift(xs[k], &kx);
+        const double y = orient_lift(ys[k], &ky);
+        trig_two_prod(x, y, &p, &err);
+        {
+            const double w0 = ((kx + ky) == 0u) ? 1.0 : 0.0;                 /* the weight in E0: 1 or 0 */
+            const double wh = ((kx + ky) == 0u) ? 0.0 : (((kx + ky) == 1u) ? ORIENT_LIFT : 1.0);   /* in EH */
+            n0 = orient_grow(e0, n0, p * w0, ORIENT_TERMS);
+            n0 = orient_grow(e0, n0, err * w0, ORIENT_TERMS);
+            nh = orient_grow(eh, nh, p * wh, 2u * ORIENT_TERMS);
+            nh = orient_grow(eh, nh, err * wh, 2u * ORIENT_TERMS);
+        }
+    }
+    m = orient_compress(e0, n0, h);
+    if (orient_magnitude(h[cap(m, ORIENT_TERMS) - 1u]) >= ORIENT_SPLIT) {
+        s = orient_expansion_sign(h, m);         /* |V0| > 2^-450 > |VH| */
+    } else {
+        uint32_t i;
+        for (i = 0u; i < cap(m, ORIENT_TERMS); i++) {
+            double v = 0.0;
+            if ((h[i] > -ORIENT_SPLIT) && (h[i] < ORIENT_SPLIT)) {    /* always (the top is the largest): bounds the lift */
+                v = (h[i] * ORIENT_LIFT) * ORIENT_LIFT;
+            }
+            nh = orient_grow(eh, nh, v, 2u * ORIENT_TERMS);
+        }
+        s = orient_expansion_sign(eh, nh);
+    }
+    return s;
+}
+
+/* Implements: WXA-REQ-037, WXA-REQ-006, WXA-REQ-015
+ * mirrors: wxavoid.spec.core.orient.orient */
+static int32_t orient(double ax, double ay, double bx, double by, double cx, double cy)
+{
+    const double t1 = (bx - ax) * (cy - ay);
+    const double t2 = (by - ay) * (cx - ax);
+    const double d = t1 - t2;
+    const double bound = (ORIENT_FILTER_REL * (orient_magnitude(t1) + orient_magnitude(t2))) + ORIENT_FILTER_ABS;
+    int32_t s;
+    if (d > bound) {
+        s = 1;
+    } else if (d < -bound) {
+        s = -1;
+    } else {
+        s = orient_exact(ax, ay, bx, by, cx, cy);
+    }
+    return s;
+}
+
 /* ---- Projection and leg frame (mirrors spec/core/frame.py) ---- */
 
 /* Implements: WXA-REQ-008, WXA-REQ-036
@@ -958,14 +1131,7 @@ static wxa_status_t ring_shape(const double *xs, const double *ys, uint32_t n)
     return st;
 }
 
-/* Implements: WXA-REQ-015
- * mirrors: wxavoid.spec.core.cells.orient */
-static double orient(double ax, double ay, double bx, double by, double cx, double cy)
-{
-    return ((bx - ax) * (cy - ay)) - ((by - ay) * (cx - ax));
-}
-
-/* Implements: WXA-REQ-006, WXA-REQ-025
+/* Implements: WXA-REQ-006, WXA-REQ-025, WXA-REQ-037
  * mirrors: wxavoid.spec.core.cells.hull_push */
 static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, double px, double py)
 {
@@ -978,7 +1144,7 @@ static uint32_t hull_push(double *hx, double *hy, uint32_t k, uint32_t floor_k, 
     uint32_t at;
     for (step = 0u; (step < poppable) && (popping != 0u); step++) {
         const uint32_t a = cap(top - 2u, (2u * WXA_MAX_VERTICES) - 2u);   /* top - 2: the cap never bites */
-        if (orient(hx[a], hy[a], hx[a + 1u], hy[a + 1u], px, py) <= 0.0) {
+        if (orient(hx[a], hy[a], hx[a + 1u], hy[a + 1u], px, py) <= 0) {
             top--;
         } else {
             popping = 0u;
@@ -1115,7 +1281,7 @@ static wxa_status_t prepare_cells(const wxa_problem_t *pb, const frames_t *fr, w
     return st;
 }
 
-/* Implements: WXA-REQ-015
+/* Implements: WXA-REQ-015, WXA-REQ-037
  * mirrors: wxavoid.spec.core.cells.point_in_cell */
 static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
 {
@@ -1126,14 +1292,14 @@ static uint32_t point_in_cell(double px, double py, const wxa_pcell_t *c)
     }
     for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (inside != 0u); i++) {
         const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
-        if (orient(c->x[i], c->y[i], c->x[j], c->y[j], px, py) < 0.0) {
+        if (orient(c->x[i], c->y[i], c->x[j], c->y[j], px, py) < 0) {
             inside = 0u;
         }
     }
     return inside;
 }
 
-/* Implements: WXA-REQ-015
+/* Implements: WXA-REQ-015, WXA-REQ-037
  * mirrors: wxavoid.spec.core.cells.segment_touches_cell */
 static uint32_t segment_touches_cell(double ax, double ay, double bx, double by, const wxa_pcell_t *c)
 {
@@ -1148,17 +1314,17 @@ static uint32_t segment_touches_cell(double ax, double ay, double bx, double by,
     }
     for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
         const uint32_t j = ((i + 1u) < c->n_vertices) ? (i + 1u) : 0u;
-        if ((orient(c->x[i], c->y[i], c->x[j], c->y[j], ax, ay) < 0.0) &&
-            (orient(c->x[i], c->y[i], c->x[j], c->y[j], bx, by) < 0.0)) {
+        if ((orient(c->x[i], c->y[i], c->x[j], c->y[j], ax, ay) < 0) &&
+            (orient(c->x[i], c->y[i], c->x[j], c->y[j], bx, by) < 0)) {
             touch = 0u;
         }
     }
     for (i = 0u; (i < cap(c->n_vertices, WXA_MAX_VERTICES)) && (touch != 0u); i++) {
-        const double o = orient(ax, ay, bx, by, c->x[i], c->y[i]);
-        if (o >= 0.0) {
+        const int32_t o = orient(ax, ay, bx, by, c->x[i], c->y[i]);
+        if (o >= 0) {
             left = 1u;
         }
-        if (o <= 0.0) {
+        if (o <= 0) {
             right = 1u;
         }
     }

@@ -1,4 +1,4 @@
-/* generated from spec 10dad40b43444b29 by codegen 1.0.0+14b64d86 — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
@@ -319,7 +319,7 @@ const char *wxa_spec_digest(void);
  * A library built from another spec, or by a compiler with another layout, answers
  * WXA_E_ABI_MISMATCH and touches nothing, instead of writing past the caller's storage. Define
  * WXA_NO_ABI_CHECK before including this header to call the unchecked functions directly. */
-#define WXA_ABI_DIGEST 0x10dad40bu  /* wxa-deviation: DEV-004 (ABI check macro) */
+#define WXA_ABI_DIGEST 0xc5c5c4adu  /* wxa-deviation: DEV-004 (ABI check macro) */
 wxa_status_t wxa_params_default_abi(wxa_params_t *params, uint32_t digest, size_t size_params);
 wxa_status_t wxa_problem_init_abi(wxa_problem_t *problem, uint32_t digest, size_t size_problem);
 wxa_status_t wxa_plan_abi(const wxa_problem_t *problem, wxa_workspace_t *workspace, wxa_result_t *result,
