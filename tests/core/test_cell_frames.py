@@ -113,6 +113,12 @@ def _outside_m(cell: Cell, px: float, py: float) -> float:
 
 # ---- lon/lat hulls of random point clouds ---------------------------------------------------
 
+def _leg_length_m(src, dst, spec) -> float:
+    """The leg's length L as the planner measures it (great circle on the spec's sphere, m)."""
+    s = SPECS[spec]
+    return frames_init(parse_scenario({"source": src, "target": dst, "forecasts": [[]]}, s), s).leg.length
+
+
 @st.composite
 def geo_hull_scenario(draw, spec: str):
     """A leg at |lat| <= 70 and 1..3 cells, each the shapely convex hull (lon/lat) of a random point
@@ -127,6 +133,14 @@ def geo_hull_scenario(draw, spec: str):
     src = [lon0, lat0]
     dst = [lon0 + dlon, max(-70.0, min(70.0, lat0 + dlat))]
     assume(abs(dst[0]) <= 180.0)                              # a leg that crosses the antimeridian is out of range
+    # the degrees above are a flat-earth estimate: at high latitude the great circle can be longer than the
+    # grid allows (leg_too_long, seen in the deep profile); measured as the planner does, shortened to fit
+    limit = (s.max_grid_side - 2) * D_CORR * 0.95
+    real = _leg_length_m(src, dst, spec)
+    if real > limit:
+        f = 0.99 * limit / real
+        dst = [lon0 + f * dlon, max(-70.0, min(70.0, lat0 + f * dlat))]
+        assume(_leg_length_m(src, dst, spec) <= limit)
     ux, uy = dst[0] - src[0], dst[1] - src[1]
     nrm = math.hypot(ux, uy)
     nx, ny = -uy / nrm, ux / nrm

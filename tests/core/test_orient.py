@@ -155,7 +155,7 @@ def test_the_filter_bound_as_stated():
 
 # ---- C == Python (cffi probe of the static functions) -------------------------------------------
 
-PROBE_CDEF = f"""
+PROBE_CDEF = """
 int32_t probe_orient(double ax, double ay, double bx, double by, double cx, double cy);
 int32_t probe_orient_exact(double ax, double ay, double bx, double by, double cx, double cy);
 uint32_t probe_hull(double *xs, double *ys, uint32_t n, double *hx, double *hy);
