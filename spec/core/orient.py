@@ -130,10 +130,11 @@ def grow(e: list[float], n: int, b: float) -> int:
 
 
 def compress(e: list[float], n: int, h: list[float]) -> int:
-    """The expansion e[0 .. n-1] (n >= 1, nonoverlapping, increasing) as h[0 .. m-1], the same value, no
-    zero below the top, the top h[m-1] within one of its ulps of the value, every other component
-    smaller (COMPRESS: a TwoSum pass from the top down keeping the nonzero tails, then one back up,
-    TwoSum standing in for FastTwoSum, whose results it equals where that applies); m."""
+    """The expansion e[0 .. n-1] (n >= 1, nonoverlapping, increasing) as h[0 .. m-1], the same value, the
+    top h[m-1] within one of its ulps of the value, every other component smaller (Shewchuk's COMPRESS:
+    a TwoSum pass from the top down keeping the nonzero tails, then one back up; TwoSum stands in for
+    FastTwoSum, whose results it equals where that applies, and the second pass keeps its zero tails
+    in place, which changes no value, order or sign); m."""
     g = [0.0] * TERMS
     bottom = n - 1
     q = e[n - 1]
@@ -149,9 +150,8 @@ def compress(e: list[float], n: int, h: list[float]) -> int:
     top = 0
     for i in range(bottom + 1, n):
         s, t = two_sum(g[i], q)
-        if t != 0.0:
-            h[top] = t
-            top = top + 1
+        h[top] = t
+        top = top + 1
         q = s
     h[top] = q
     return top + 1

@@ -277,8 +277,12 @@ def test_collinear_vertices_are_dropped_and_plan_like_the_plain_polygon(spec_nam
 # frame, whose projection to a diagonal leg brings them within rounding of a line. The first stays a
 # (very thin) triangle in the leg frame: the exact orientation (WXA-REQ-037) keeps its three vertices,
 # where the rounded one saw a hull of 2 points, and the cell plans. The second is a triangle too, but its
-# rounded area is not positive: cell_degenerate, decided after the projection.
+# rounded area is not positive: cell_degenerate, decided after the projection. In the third, two vertices
+# one ulp apart are rounded onto one point: a hull of 2 points, cell_degenerate.
 _COLLAPSING = {
+    "two vertices rounded onto one": ([67662.76889134946, 61939.666023774276],
+                                      [-46062.628070012484, -46062.62807001248, 4535.370686061258],
+                                      [13396.267846560775, 13396.267846560775, 67524.74920321722]),
     "thin triangle": ([31416.816438270223, 58980.63027663567],
                          [25144.06082161081, -16455.761659007774, -58055.58413962636],
                          [-86894.2281520374, -42569.90182649951, 1754.4244990383595]),
@@ -297,6 +301,10 @@ def test_a_ring_near_a_line_in_the_leg_frame_keeps_its_vertices(spec_name, case)
     assert ring_shape(xs, ys) is None
     doc = {"frame": "local_m", "source": [0.0, 0.0], "target": target, "forecasts": [[{"x": xs, "y": ys}]]}
     (ring,), = _projected(doc, spec_name)
+    if case == "two vertices rounded onto one":
+        assert ring[0] == ring[1] and len(convex_hull([x for x, _ in ring], [y for _, y in ring])[0]) == 2
+        assert _both(doc, spec_name) == {"status": "cell_degenerate", "field": "forecasts[0][0]"}
+        return
     (ax, ay), (bx, by), (cx, cy) = ((F(x), F(y)) for x, y in ring)
     assert (bx - ax) * (cy - ay) - (by - ay) * (cx - ax) != 0          # not on a line, exactly
     hx, _ = convex_hull([x for x, _ in ring], [y for _, y in ring])

@@ -412,12 +412,13 @@ PLAN_CELLS = {
 @pytest.mark.req("WXA-REQ-006", "WXA-REQ-015", "WXA-REQ-037")
 @pytest.mark.parametrize("case", sorted(PLAN_CELLS))
 @pytest.mark.parametrize("test", ["segment", "node"])
-def test_near_degenerate_cells_plan_alike_and_keep_every_vertex(case, test):
+@pytest.mark.parametrize("spec", ["default", "small"])
+def test_near_degenerate_cells_plan_alike_and_keep_every_vertex(case, test, spec):
     scale, ring = PLAN_CELLS[case]
     doc = _scaled_doc(scale, ring)
     doc["params"]["obstacle_test"] = test
-    res = _both(doc)
+    res = _both(doc, spec)
     assert res["status"] == "ok"
-    cell = problem_of(doc, SPECS["default"]).forecasts[0][0]
+    cell = problem_of(doc, SPECS[spec]).forecasts[0][0]
     for x, y in zip(doc["forecasts"][0][0]["x"], doc["forecasts"][0][0]["y"]):
         assert _exact_inside(cell, x, y)

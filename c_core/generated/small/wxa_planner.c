@@ -1,4 +1,4 @@
-/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+a56e067e — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -623,25 +623,23 @@ static uint32_t orient_compress(const double *e, uint32_t n, double *h)
         double t;
         trig_two_sum(q, e[(m - 1u) - j], &s, &t);
         if (t != 0.0) {
-            g[bottom] = s;                       /* bottom >= m - j >= 1 here */
+            g[cap(bottom, ORIENT_TERMS - 1u)] = s;    /* bottom >= m - j >= 1 here: the cap never bites */
             bottom--;
             q = t;
         } else {
             q = s;
         }
     }
-    g[bottom] = q;
-    for (j = bottom + 1u; j < m; j++) {          /* back up */
+    g[cap(bottom, ORIENT_TERMS - 1u)] = q;       /* bottom <= m - 1 (never below 0: one step per j) */
+    for (j = bottom + 1u; j < m; j++) {          /* back up, each tail kept (zeros too) */
         double s;
         double t;
         trig_two_sum(g[j], q, &s, &t);
-        if (t != 0.0) {
-            h[top] = t;                          /* top < j <= m - 1 */
-            top++;
-        }
+        h[cap(top, ORIENT_TERMS - 1u)] = t;      /* top = j - bottom - 1 < m - 1: the cap never bites */
+        top++;
         q = s;
     }
-    h[cap(top, ORIENT_TERMS - 1u)] = q;          /* top <= m - 1: the cap never bites */
+    h[cap(top, ORIENT_TERMS - 1u)] = q;          /* top = m - bottom - 1 <= m - 1: the cap never bites */
     return top + 1u;
 }
 

@@ -1,4 +1,4 @@
-/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+ea33820b — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+a56e067e — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
