@@ -29,9 +29,10 @@ two_prod), written once.
    products of two unlifted coordinates go to the expansion E0 (value V0), the others, times 2^537
    when one factor was lifted, to EH (value 2^1074 VH, with |VH| <= 6 2^32 2^-485 < 2^-450), and
    D = V0 + VH. E0 is compressed (Shewchuk's COMPRESS: its top component approximates V0 to within
-   one of its own ulps, every other component is smaller). If the top is at least SPLIT = 2^-449,
-   |V0| > 2^-450 > |VH| and D has V0's sign; else every component of E0 is below 2^-449 and is
-   lifted twice more (below 2^625, exact) into EH, whose sign is then that of 2^1074 D.
+   one of its own ulps, every other component is smaller). Its components below SPLIT = 2^-449 in
+   magnitude are lifted twice more (below 2^625, exact) into EH. If one was not (at least 2^-449),
+   the top is not either, so |V0| > 2^-450 > |VH| and D has V0's sign; else all of E0 went into EH,
+   whose sign is then that of 2^1074 D.
    So the sign is exact for every finite input with |coordinates| <= 2^32 (subnormals included).
 
 Everything is a fixed number of operations: loops over the six products and the at most 2 TERMS
@@ -53,7 +54,7 @@ LIFT_BELOW = 2.0 ** -485
 LIFT = 2.0 ** 537
 """The lift: a power of two, exact; a lifted coordinate is below 2^52 and has its last bit at >= 2^-537."""
 SPLIT = 2.0 ** -449
-"""Above it, the compressed E0's top decides (|V0| > 2^-450 > |VH|); below, E0 joins EH."""
+"""A component of the compressed E0 this large means |V0| > 2^-450 > |VH|: E0 decides; else E0 joins EH."""
 TERMS = 12
 """Each expansion of the exact stage takes two terms of each of the six products (EH: and E0's TERMS)."""
 
@@ -106,16 +107,13 @@ def orient_exact(ax: float, ay: float, bx: float, by: float, cx: float, cy: floa
         nh = grow(eh, nh, err * wh)
     h = [0.0] * TERMS
     m = compress(e0, n0, h)
-    if magnitude(h[m - 1]) >= SPLIT:
-        s = expansion_sign(h, m)
-    else:
-        for i in range(m):
-            v = 0.0
-            if h[i] > -SPLIT and h[i] < SPLIT:     # always (the top is the largest): bounds the lift
-                v = (h[i] * LIFT) * LIFT
-            nh = grow(eh, nh, v)
-        s = expansion_sign(eh, nh)
-    return s
+    big = False
+    for i in range(m):
+        if h[i] > -SPLIT and h[i] < SPLIT:
+            nh = grow(eh, nh, (h[i] * LIFT) * LIFT)   # below 2^625: exact
+        else:
+            big = True                             # then the top, the largest, is >= SPLIT too
+    return expansion_sign(h, m) if big else expansion_sign(eh, nh)
 
 
 def grow(e: list[float], n: int, b: float) -> int:

@@ -1,4 +1,4 @@
-/* generated from spec 814c94892cbe3612 by codegen 1.0.0+a56e067e — do not edit */
+/* generated from spec 814c94892cbe3612 by codegen 1.0.0+45ae90f5 — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -674,6 +674,8 @@ static int32_t orient_exact(double ax, double ay, double bx, double by, double c
     uint32_t nh = 0u;
     uint32_t m;
     uint32_t k;
+    uint32_t i;
+    uint32_t big = 0u;
     int32_t s;
     for (k = 0u; k < 6u; k++) {
         uint32_t kx;
@@ -693,18 +695,17 @@ static int32_t orient_exact(double ax, double ay, double bx, double by, double c
         }
     }
     m = orient_compress(e0, n0, h);
-    if (orient_magnitude(h[cap(m, ORIENT_TERMS) - 1u]) >= ORIENT_SPLIT) {
+    for (i = 0u; i < cap(m, ORIENT_TERMS); i++) {
+        if ((h[i] > -ORIENT_SPLIT) && (h[i] < ORIENT_SPLIT)) {
+            nh = orient_grow(eh, nh, (h[i] * ORIENT_LIFT) * ORIENT_LIFT, 2u * ORIENT_TERMS);   /* below 2^625: exact */
+        } else {
+            big = 1u;                            /* then the top, the largest, is >= ORIENT_SPLIT too */
+        }
+    }
+    if (big != 0u) {
         s = orient_expansion_sign(h, m);         /* |V0| > 2^-450 > |VH| */
     } else {
-        uint32_t i;
-        for (i = 0u; i < cap(m, ORIENT_TERMS); i++) {
-            double v = 0.0;
-            if ((h[i] > -ORIENT_SPLIT) && (h[i] < ORIENT_SPLIT)) {    /* always (the top is the largest): bounds the lift */
-                v = (h[i] * ORIENT_LIFT) * ORIENT_LIFT;
-            }
-            nh = orient_grow(eh, nh, v, 2u * ORIENT_TERMS);
-        }
-        s = orient_expansion_sign(eh, nh);
+        s = orient_expansion_sign(eh, nh);       /* all of E0 in EH: the sign of 2^1074 D */
     }
     return s;
 }
