@@ -24,7 +24,7 @@ from wxavoid.spec.core.cells import Cell, convex_hull, hull_cell, point_in_cell,
 from wxavoid.spec.core.orient import LIFT_BELOW, MAX, orient, orient_exact
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.problem import problem_of
-from tests.evidence.common import FLAGS
+from evidence.common import FLAGS
 
 ROOT = Path(__file__).resolve().parents[2]
 NV = SPECS["default"].max_vertices

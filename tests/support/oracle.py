@@ -1,10 +1,14 @@
 """An independent cost model written from docs/design.md (grid, cost, time) with shapely and
-atan2 angles (no code shared with spec/core/astar.py), and a brute-force search."""
+atan2 angles (no code shared with spec/core/astar.py), and a brute-force search. Where shapely's
+answer is within rounding of the boundary (GEOS's double-double orientation is not exact when
+coordinates span more than ~100 bits, e.g. a vertex 1e-41 m from a node), the touch is decided in
+exact rational arithmetic instead (fractions), as WXA-REQ-037 promises the core decides it."""
 
 from __future__ import annotations
 
 import itertools
 import math
+from fractions import Fraction
 
 from shapely.geometry import LineString, Point, Polygon
 
@@ -15,6 +19,33 @@ def _polygons(p: Problem) -> list[list[Polygon]]:
     return [[Polygon(list(zip(c.xs, c.ys))) for c in ws if not c.area < p.params.a_wmin_m2] for ws in p.forecasts]
 
 
+def _orient(a: tuple[float, float], b: tuple[float, float], q: tuple[float, float]) -> Fraction:
+    fa = (Fraction(a[0]), Fraction(a[1]))
+    return (Fraction(b[0]) - fa[0]) * (Fraction(q[1]) - fa[1]) - (Fraction(b[1]) - fa[1]) * (Fraction(q[0]) - fa[0])
+
+
+def _touches_exactly(poly: Polygon, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """Closed segment a-b meets the closed convex polygon, in rationals (separating axes)."""
+    pts = list(poly.exterior.coords)[:-1]
+    if not poly.exterior.is_ccw:
+        pts.reverse()
+    for i in range(len(pts)):
+        e0, e1 = pts[i], pts[(i + 1) % len(pts)]
+        if _orient(e0, e1, a) < 0 and _orient(e0, e1, b) < 0:
+            return False
+    side = [_orient(a, b, q) for q in pts]
+    return any(o >= 0 for o in side) and any(o <= 0 for o in side)
+
+
+def _touches(poly: Polygon, a: tuple[float, float], b: tuple[float, float]) -> bool:
+    """shapely's answer, or the exact one when the segment is within rounding of the polygon."""
+    seg = LineString([a, b]) if a != b else Point(a)
+    scale = max(1.0, *(abs(v) for v in (*a, *b)), *(abs(v) for v in poly.bounds))
+    if poly.distance(seg) > 1e-9 * scale:
+        return False
+    return _touches_exactly(poly, a, b)
+
+
 def move_cost(p: Problem, polys: list[list[Polygon]], a: tuple[int, int], b: tuple[int, int],
               incoming: tuple[float, float] | None) -> tuple[float, bool]:
     """Cost of the move a -> b (col, row) and whether it carries W."""
@@ -22,9 +53,9 @@ def move_cost(p: Problem, polys: list[list[Polygon]], a: tuple[int, int], b: tup
     bx, by = p.node_xy(*b)
     k = min(b[0] - p.col0, len(p.forecasts))
     if p.params.obstacle_test == "node":
-        hit = any(poly.intersects(Point(bx, by)) for poly in polys[k - 1])
+        hit = any(_touches(poly, (bx, by), (bx, by)) for poly in polys[k - 1])
     else:
-        hit = any(poly.intersects(LineString([(ax, ay), (bx, by)])) for poly in polys[k - 1])
+        hit = any(_touches(poly, (ax, ay), (bx, by)) for poly in polys[k - 1])
     if p.radar and p.vh is not None:
         prev = (ax - p.vh[0], ay - p.vh[1]) if a == (p.col0, p.row0) else None
         px, py = p.node_xy(p.col0, p.row0)
