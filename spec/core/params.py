@@ -51,7 +51,7 @@ PARAM_RANGES: dict[str, Range] = {
 }
 OBSTACLE_TESTS: tuple[str, ...] = ("segment", "node")
 SEARCHES: tuple[str, ...] = ("astar", "sweep")
-"""The searches a spec may name (`search`): A* (WXA-REQ-020, -021) or the column sweep (WXA-REQ-037)."""
+"""The searches a spec may name (`search`): A* (WXA-REQ-020, -021) or the column sweep (WXA-REQ-038)."""
 LOCAL_COORD_LIMIT_M = 1.0e8
 
 # Generation-time size limits: field -> (min, max).

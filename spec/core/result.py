@@ -39,7 +39,7 @@ RESULT_FIELDS: dict[str, str] = {
              "w_obstacle in weather or the radar shadow, else 1 (WXA-REQ-019)"),
     "through_weather": "true when a move of the route meets a cell of the weather set that judges it (WXA-REQ-018)",
     "expanded": ("work of the search, count (at most 3n²+1, WXA-REQ-033): search astar, the states A* took off OPEN; "
-                 "search sweep, the states the sweep evaluated (gave a cost; the start state not counted, WXA-REQ-037)"),
+                 "search sweep, the states the sweep evaluated (gave a cost; the start state not counted, WXA-REQ-038)"),
     "search": ("the search that planned the route: \"astar\" or \"sweep\" (the spec's `search`, WXA-REQ-020); "
                "a Python-only planner's name (rrt-astar, nlp, dql) for theirs"),
     "grid": "the grid planned on: n (nodes per side), spacing_m (node spacing d, m), dt_s (column time ΔT, s, WXA-REQ-023)",

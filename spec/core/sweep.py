@@ -1,4 +1,4 @@
-"""The reference column sweep: the exact optimum of the layered search graph, column by column (WXA-REQ-037).
+"""The reference column sweep: the exact optimum of the layered search graph, column by column (WXA-REQ-038).
 
 Every move advances exactly one column (WXA-REQ-012), so the states (node, incoming heading) of column c
 are reached only from column c - 1. The sweep gives each state of column col0 + 1, col0 + 2, ..., n - 1
@@ -16,7 +16,7 @@ over every forward path from the active node to that state. The sweep's cost is 
 minimum, over all forward paths to the target, of the path cost as both engines sum it; A* (whose
 Euclidean heuristic is consistent in real arithmetic, not in floats) may stop an ulp above it.
 
-Tie rule (WXA-REQ-037; A*'s is WXA-REQ-021): a state's predecessors are taken in predecessor heading
+Tie rule (WXA-REQ-038; A*'s is WXA-REQ-021): a state's predecessors are taken in predecessor heading
 order 0, 1, 2, 3 (3 = the start state) and the best is replaced only by a strictly smaller sum, so among
 equal sums the lowest predecessor heading wins (the predecessor row is fixed by the state's heading); at
 the target the lowest incoming heading of equal cost wins.
@@ -71,7 +71,7 @@ def best_predecessor(p: Problem, g: dict[int, float], weather: dict[tuple[int, i
 
 
 def sweep(p: Problem) -> Plan:
-    """Minimum-cost forward path from the active node to the target, column by column (WXA-REQ-037)."""
+    """Minimum-cost forward path from the active node to the target, column by column (WXA-REQ-038)."""
     start = state_id(p, p.col0, p.row0, START)
     g: dict[int, float] = {start: 0.0}
     parent: dict[int, int] = {}           # state id -> predecessor heading

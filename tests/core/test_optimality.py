@@ -10,7 +10,6 @@ from hypothesis import assume, given, strategies as st
 
 import wxavoid.pywrap
 from wxavoid.spec.core.astar import astar, move_cost, weather_on_move, START
-from wxavoid.spec.core.constants import SQRT2
 from wxavoid.spec.core.params import SPECS
 from tests.support import oracle
 from tests.support.strategies import problem_or_none, scenarios
@@ -62,14 +61,14 @@ def test_reported_cost_matches_independent_cost_model(data):
     res = wxavoid.pywrap.plan(doc, engine="c")
     nodes = [tuple(n) for n in res["path_nodes"]]
     cost, hit = oracle.path_cost(p, nodes)
+    assert math.isclose(res["cost"], cost, rel_tol=1e-9, abs_tol=_twist_bound(p, nodes))
     assert res["through_weather"] == hit
-    if not math.isclose(res["cost"], cost, rel_tol=1e-9):
-        # The first move's twist is sqrt((1 - cos θ) / 2) (astar.twist, WXA-REQ-013): for a near-straight turn
-        # 1 - cos θ cancels, cos θ's few roundings (<= 8 ulp of 1) leave the twist off by <= sqrt(8·2⁻⁵³ / 2),
-        # and the move's cost by zeta_t · W · √2·d times that; the oracle takes θ from atan2. Measured: 6.3 m of
-        # 3.4e9 m (a previous waypoint 0.2 mm off the track line, W = 1e6, zeta_t = 2). Any larger gap fails.
-        assert p.vh is not None
-        bound = p.params.zeta_t * p.params.w_obstacle * SQRT2 * p.d * math.sqrt(4.0 * 2.0 ** -53)
-        gap = abs(res["cost"] - cost)
-        assert gap <= 1e-9 * cost + bound
-        pytest.xfail(f"known rounding of the cos-form first-move twist: {gap:.3g} m, within its bound {bound:.3g} m")
+
+
+def _twist_bound(p, nodes) -> float:
+    """How far the core's twist may be from the oracle's sin(θ/2) of atan2: the core takes sin(θ/2) as
+    sqrt((1 - c)/2) with c = cos θ from a dot product, two roots and a division (docs/design.md, Cost).
+    c carries at most ~4ε of rounding, so near θ = 0 the cancellation in 1 - c leaves sqrt(4ε/2) =
+    sqrt(2ε) ≈ 2.1e-8 absolute in the twist (3e-8 used); each move's cost carries it times ζt · W · length."""
+    per_move = 3e-8 * p.params.zeta_t * p.params.w_obstacle * math.sqrt(2.0) * p.d
+    return per_move * (len(nodes) - 1)

@@ -1,4 +1,4 @@
-"""The column sweep (spec search = "sweep", WXA-REQ-037): the exact float optimum, checked by brute force;
+"""The column sweep (spec search = "sweep", WXA-REQ-038): the exact float optimum, checked by brute force;
 its tie rule; beside A*; C == Python bit for bit for the shipped sweep specs (small_sweep, large).
 
 "Optimal to the bit": a path's cost is its left-to-right float sum fl(...fl(fl(c1 + c2) + c3)... + ck) of the
@@ -50,7 +50,7 @@ def small_grid_scenarios(draw):
     return doc
 
 
-@pytest.mark.req("WXA-REQ-012", "WXA-REQ-019", "WXA-REQ-020", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-012", "WXA-REQ-019", "WXA-REQ-020", "WXA-REQ-038")
 @given(small_grid_scenarios())
 def test_sweep_cost_is_the_brute_force_minimum_to_the_bit(doc):
     p = problem_or_none(doc, SPEC)
@@ -70,7 +70,7 @@ def test_sweep_cost_is_the_brute_force_minimum_to_the_bit(doc):
     assert math.isclose(a.cost, plan.cost, rel_tol=1e-12, abs_tol=0.0)
 
 
-@pytest.mark.req("WXA-REQ-019", "WXA-REQ-020", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-019", "WXA-REQ-020", "WXA-REQ-038")
 @given(st.data())
 def test_sweep_never_costs_more_than_astar(data):
     """The C cores on the same problem: default (A*) and large (the sweep; the same grid for any leg the
@@ -106,13 +106,13 @@ def _assert_c_equals_python(doc, spec):
     assert c == py and c["search"] == "sweep"
 
 
-@pytest.mark.req("WXA-REQ-020", "WXA-REQ-022", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-020", "WXA-REQ-022", "WXA-REQ-038")
 @given(st.data())
 def test_c_equals_python_small_sweep_spec(data):
     _assert_c_equals_python(data.draw(scenarios(SPECS["small_sweep"], max_cells=8)), "small_sweep")
 
 
-@pytest.mark.req("WXA-REQ-020", "WXA-REQ-022", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-020", "WXA-REQ-022", "WXA-REQ-038")
 @given(st.data())
 def test_c_equals_python_large_spec(data):
     _assert_c_equals_python(data.draw(scenarios(SPECS["large"], max_cells=6, max_length_m=30 * 18520.0)), "large")
@@ -127,7 +127,7 @@ def _symmetric_doc(n_cols: int = 9) -> dict:
             "forecasts": [[{"x": [-a, a, a, -a], "y": [y0, y0, y1, y1]}]], "params": {}}
 
 
-@pytest.mark.req("WXA-REQ-021", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-021", "WXA-REQ-038")
 @pytest.mark.parametrize("engine", ["python", "c"])
 def test_the_tie_rule_keeps_the_lowest_predecessor_heading(engine):
     """Two mirrored routes of equal cost, rejoining the track at one node: the state after it takes the
@@ -156,7 +156,7 @@ def test_the_spec_names_its_search():
         spec_from_dict({"name": "x", "search": 1})
 
 
-@pytest.mark.req("WXA-REQ-020", "WXA-REQ-025", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-020", "WXA-REQ-025", "WXA-REQ-038")
 def test_the_generated_core_holds_only_its_search():
     for name, spec in SPECS.items():
         files = render(spec)
@@ -169,7 +169,7 @@ def test_the_generated_core_holds_only_its_search():
         assert ("heap_f[" in files["wxa_planner.h"]) == (spec.search == "astar")
 
 
-@pytest.mark.req("WXA-REQ-011", "WXA-REQ-037")
+@pytest.mark.req("WXA-REQ-011", "WXA-REQ-038")
 @pytest.mark.parametrize("engine", ["python", "c"])
 def test_active_on_the_target_is_a_path_of_one_node(engine):
     """No column left to sweep: the route is the active node itself, cost 0, no state evaluated."""

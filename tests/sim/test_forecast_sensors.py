@@ -21,7 +21,8 @@ from wxavoid.spec.sim.loop import PlanRecord, SimResult
 from wxavoid.spec.sim.scenario import parse_sim_scenario
 from wxavoid.spec.sim.sensors import Radar
 from wxavoid.spec.sim.tracking import boundary_velocity
-from wxavoid.spec.sim.weather import circle_ring, clip_convex, snapshot
+from wxavoid.spec.sim.weather import snapshot
+from wxavoid.spec.geometry import circle_ring, clip_convex
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "sim_4_11.json"
 TOL_M = 1.0                  # rigid motion at constant velocity: the forecast is exact up to rounding
@@ -85,7 +86,7 @@ SMALL_CAMPAIGN = 12          # §4.11 directions (seed 411): about 50 runs in al
 
 @pytest.mark.parametrize("sensor", ["ground", "radar+ground"])
 def test_small_4_11_campaign_forecasts_cut_the_entries(sensor: str) -> None:
-    from tests.studies import campaign_4_11 as c411
+    from studies import campaign_4_11 as c411
 
     on = c411.totals(c411.campaign(SMALL_CAMPAIGN, 411, "c", sensor, True))
     off = c411.totals(c411.campaign(SMALL_CAMPAIGN, 411, "c", sensor, False))

@@ -1,4 +1,4 @@
-/* generated from spec c8da859cd6590a43 by codegen 1.0.0+20485570 — do not edit */
+/* generated from spec c34ba071b4648473 by codegen 1.0.0+770c9dd6 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "default"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "c8da859cd6590a43"
+#define WXA_SPEC_DIGEST "c34ba071b4648473"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 65u  /* nodes per grid side (odd) */
@@ -24,7 +24,7 @@
 
 /* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
 #define WXA_SEARCH_ASTAR 0u  /* wxa-deviation: DEV-002 (interface macro); A* with the Euclidean heuristic (WXA-REQ-021) */
-#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-038) */
 #define WXA_SEARCH WXA_SEARCH_ASTAR  /* this core's search */
 
 /* ---- parameter defaults ---- */

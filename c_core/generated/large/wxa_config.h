@@ -1,4 +1,4 @@
-/* generated from spec a496af715793afb4 by codegen 1.0.0+20485570 — do not edit */
+/* generated from spec 64294111ba4c30d5 by codegen 1.0.0+770c9dd6 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "large" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "large"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "a496af715793afb4"
+#define WXA_SPEC_DIGEST "64294111ba4c30d5"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 255u  /* nodes per grid side (odd) */
@@ -23,7 +23,7 @@
 
 /* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
 #define WXA_SEARCH_ASTAR 0u  /* wxa-deviation: DEV-002 (interface macro); A* with the Euclidean heuristic (WXA-REQ-021) */
-#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-038) */
 #define WXA_SEARCH WXA_SEARCH_SWEEP  /* this core's search */
 
 /* ---- parameter defaults ---- */

@@ -1,4 +1,4 @@
-/* generated from spec 8c736ca72598fb36 by codegen 1.0.0+20485570 — do not edit */
+/* generated from spec e9463e759f831e65 by codegen 1.0.0+770c9dd6 — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "small_sweep" planner spec.
@@ -10,7 +10,7 @@
 #define WXA_CONFIG_H
 
 #define WXA_SPEC_NAME "small_sweep"  /* wxa-deviation: DEV-002 (interface macro) */
-#define WXA_SPEC_DIGEST "8c736ca72598fb36"
+#define WXA_SPEC_DIGEST "e9463e759f831e65"
 
 /* ---- fixed sizes (WXA-REQ-004, WXA-REQ-010, WXA-REQ-025) ---- */
 #define WXA_MAX_GRID_SIDE 15u  /* nodes per grid side (odd) */
@@ -23,7 +23,7 @@
 
 /* ---- the search (WXA-REQ-020): the core holds only the one its spec names ---- */
 #define WXA_SEARCH_ASTAR 0u  /* wxa-deviation: DEV-002 (interface macro); A* with the Euclidean heuristic (WXA-REQ-021) */
-#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-037) */
+#define WXA_SEARCH_SWEEP 1u  /* wxa-deviation: DEV-002 (interface macro); the column sweep (WXA-REQ-038) */
 #define WXA_SEARCH WXA_SEARCH_SWEEP  /* this core's search */
 
 /* ---- parameter defaults ---- */
