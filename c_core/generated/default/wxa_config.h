@@ -1,4 +1,4 @@
-/* generated from spec 85992458705e80de by codegen 1.0.0+45ae90f5 — do not edit */
+/* generated from spec 85992458705e80de by codegen 1.0.0+6afc2ffb — do not edit */
 /**
  * @file wxa_config.h
  * @brief Sizes, defaults and constants of the "default" planner spec.

@@ -1,4 +1,4 @@
-/* generated from spec 85992458705e80de by codegen 1.0.0+45ae90f5 — do not edit */
+/* generated from spec 85992458705e80de by codegen 1.0.0+6afc2ffb — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid A* weather-avoidance planner (thesis Alg. 13 with the decisions and
@@ -695,6 +695,8 @@ static int32_t orient_exact(double ax, double ay, double bx, double by, double c
         }
     }
     m = orient_compress(e0, n0, h);
+    /* (ACSL) unrolled by the Eva analysis: each grow into EH bounded on its own, not widened over the loop */
+    /*@ loop unroll ORIENT_TERMS; */
     for (i = 0u; i < cap(m, ORIENT_TERMS); i++) {
         if ((h[i] > -ORIENT_SPLIT) && (h[i] < ORIENT_SPLIT)) {
             nh = orient_grow(eh, nh, (h[i] * ORIENT_LIFT) * ORIENT_LIFT, 2u * ORIENT_TERMS);   /* below 2^625: exact */

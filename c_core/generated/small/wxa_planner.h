@@ -1,4 +1,4 @@
-/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+45ae90f5 — do not edit */
+/* generated from spec c5c5c4ada31bdc41 by codegen 1.0.0+6afc2ffb — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid A* planner: types and API.
