@@ -1,4 +1,4 @@
-/* generated from spec c34ba071b4648473 by codegen 1.0.0+770c9dd6 — do not edit */
+/* generated from spec c34ba071b4648473 by codegen 1.0.0+35a2935f — do not edit */
 /**
  * @file wxa_planner.h
  * @brief Weather-avoidance grid planner (A*): types and API.

@@ -1,4 +1,4 @@
-/* generated from spec 64294111ba4c30d5 by codegen 1.0.0+770c9dd6 — do not edit */
+/* generated from spec 64294111ba4c30d5 by codegen 1.0.0+35a2935f — do not edit */
 /* cffi cdef of the "large" core: declarations only, checked by cffi
    against wxa_planner.h when the wrapper is compiled. */
 #define WXA_MAX_GRID_SIDE ...

@@ -1,4 +1,4 @@
-/* generated from spec 64294111ba4c30d5 by codegen 1.0.0+770c9dd6 — do not edit */
+/* generated from spec 64294111ba4c30d5 by codegen 1.0.0+35a2935f — do not edit */
 /**
  * @file wxa_planner.c
  * @brief Grid weather-avoidance planner, column sweep (WXA-REQ-038 with the decisions and
@@ -683,6 +683,8 @@ static int32_t orient_exact(double ax, double ay, double bx, double by, double c
         }
     }
     m = orient_compress(e0, n0, h);
+    /* (ACSL) unrolled by the Eva analysis: each grow into EH bounded on its own, not widened over the loop */
+    /*@ loop unroll ORIENT_TERMS; */
     for (i = 0u; i < cap(m, ORIENT_TERMS); i++) {
         if ((h[i] > -ORIENT_SPLIT) && (h[i] < ORIENT_SPLIT)) {
             nh = orient_grow(eh, nh, (h[i] * ORIENT_LIFT) * ORIENT_LIFT, 2u * ORIENT_TERMS);   /* below 2^625: exact */
