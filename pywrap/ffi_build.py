@@ -184,7 +184,11 @@ def build(spec: str, lib: Path, variant: str | None, cflags: list[str], ldflags:
     tmp.mkdir(parents=True, exist_ok=True)
     built = Path(ffi.compile(tmpdir=str(tmp), verbose=False))
     dest = ROOT / "pywrap" / built.name
-    shutil.copyfile(built, dest)
+    # a new file renamed into place: a process that has the old extension loaded keeps its mapping
+    # (copying over it in place changes the pages under that process and crashes it)
+    tmp = dest.with_name(f".{dest.name}.tmp")
+    shutil.copyfile(built, tmp)
+    os.replace(tmp, dest)
     return dest
 
 

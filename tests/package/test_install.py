@@ -130,10 +130,17 @@ SCANS = [ROOT / "tests" / "ingest" / "fixtures" / f"opera_20180824{t}_crop.h5" f
 
 
 def _extras_in_the_installed_cli(venv: Path, site: Path, work: Path) -> None:
-    """With the [ingest] modules, `plan --scans` plans from another directory; without them (hidden by an
+    """`--version`; with the [ingest] modules, `cells` and `plan --scans` run from another directory; without them (hidden by an
     import hook, as in a base install) --help, replay --help and a JSON plan still work and `plan --scans`
     names the extra to install, exit 2, no traceback."""
     wx = str(venv / "bin" / "wxavoid")
+    version = subprocess.run([wx, "--version"], cwd=work, capture_output=True, text=True)
+    assert version.returncode == 0 and tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["version"] \
+        in version.stdout, version
+    cells = subprocess.run([wx, "cells", str(SCANS[-1]), "--out", "cells.geojson"], cwd=work, capture_output=True,
+                           text=True)
+    assert cells.returncode == 0, cells.stderr
+    assert json.loads((work / "cells.geojson").read_text())["type"] == "FeatureCollection"
     (work / "leg.json").write_text(json.dumps({"source": [20.8, 51.1], "target": [23.2, 51.1], "speed_kt": 180}))
     scans = subprocess.run([wx, "plan", "leg.json", "--scans", *map(str, SCANS), "--quiet", "--plot", "m.png",
                             "--html", "m.html", "--kml", "m.kml"], cwd=work, capture_output=True, text=True)
