@@ -412,7 +412,7 @@ PLAN_CELLS = {
 @pytest.mark.req("WXA-REQ-006", "WXA-REQ-015", "WXA-REQ-037")
 @pytest.mark.parametrize("case", sorted(PLAN_CELLS))
 @pytest.mark.parametrize("test", ["segment", "node"])
-@pytest.mark.parametrize("spec", ["default", "small"])
+@pytest.mark.parametrize("spec", ["default", "small", "small_sweep"])
 def test_near_degenerate_cells_plan_alike_and_keep_every_vertex(case, test, spec):
     scale, ring = PLAN_CELLS[case]
     doc = _scaled_doc(scale, ring)

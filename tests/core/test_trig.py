@@ -213,7 +213,7 @@ def test_c_equals_python_on_the_edge_points_and_a_sweep(probe):
 
 
 @pytest.mark.req("WXA-REQ-036", "WXA-REQ-034")
-@pytest.mark.parametrize("spec", ["default", "small"])
+@pytest.mark.parametrize("spec", ["default", "small", "small_sweep"])
 def test_the_pole_unprojects_to_exactly_90_degrees_on_both_engines(spec):
     """asin(1): about a centre on the equator, the point a quarter of a great circle north has
     sin(c) = 1 and cos(lat0) = 1, so the inverse's argument is exactly 1 and its latitude exactly 90°
