@@ -7,13 +7,10 @@ and segment tests agree with an exact evaluation written independently here."""
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import sys
 from fractions import Fraction as F
 from pathlib import Path
 
-import cffi
 import pytest
 from hypothesis import event, given, strategies as st
 
@@ -24,7 +21,7 @@ from wxavoid.spec.core.cells import Cell, convex_hull, hull_cell, point_in_cell,
 from wxavoid.spec.core.orient import LIFT_BELOW, MAX, orient, orient_exact
 from wxavoid.spec.core.params import SPECS
 from wxavoid.spec.core.problem import problem_of
-from evidence.common import FLAGS
+from tests.support.probe import compile_probe
 
 ROOT = Path(__file__).resolve().parents[2]
 NV = SPECS["default"].max_vertices
@@ -198,17 +195,7 @@ uint32_t probe_segment_touches_cell(const double *x, const double *y, uint32_t n
 @pytest.fixture(scope="module")
 def probe(tmp_path_factory: pytest.TempPathFactory):
     """The generated default core's static orientation and cell functions, compiled with CFLAGS_BASE."""
-    ffi = cffi.FFI()
-    ffi.cdef(PROBE_CDEF)
-    ffi.set_source("_wxa_orient_probe", PROBE_SRC, include_dirs=[str(ROOT / "c_core" / "generated" / "default")],
-                   extra_compile_args=FLAGS["CFLAGS_BASE"], libraries=["m"])
-    so = ffi.compile(tmpdir=str(tmp_path_factory.mktemp("orient_probe")))
-    spec = importlib.util.spec_from_file_location("_wxa_orient_probe", so)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    sys.modules.pop("_wxa_orient_probe", None)
-    return mod
+    return compile_probe("_wxa_orient_probe", PROBE_CDEF, PROBE_SRC, tmp_path_factory.mktemp("orient_probe"))
 
 
 @pytest.mark.req("WXA-REQ-037")

@@ -5,14 +5,11 @@ through a cffi probe compiled from the generated default core with the core's fl
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 import math
 import re
 import struct
-import sys
 from pathlib import Path
 
-import cffi
 import mpmath as mp
 import pytest
 from hypothesis import given, strategies as st
@@ -21,8 +18,8 @@ import wxavoid.pywrap
 from wxavoid.codegen.generate import render
 from wxavoid.spec.core import trig
 from wxavoid.spec.core.params import LOCAL_COORD_LIMIT_M, SPECS
-from evidence.common import FLAGS
 from tests.support import trig_accuracy, trig_remez
+from tests.support.probe import compile_probe
 
 ROOT = Path(__file__).resolve().parents[2]
 BOUND_ULP = 1.0         # measured: <= 0.77 (python -m tests.support.trig_accuracy 200000)
@@ -155,17 +152,7 @@ double probe_asin(double a) { return trig_asin(a); }
 @pytest.fixture(scope="module")
 def probe(tmp_path_factory: pytest.TempPathFactory):
     """The generated default core's trig_* (static) behind three wrappers, compiled with CFLAGS_BASE."""
-    ffi = cffi.FFI()
-    ffi.cdef(PROBE_CDEF)
-    ffi.set_source("_wxa_trig_probe", PROBE_SRC, include_dirs=[str(ROOT / "c_core" / "generated" / "default")],
-                   extra_compile_args=FLAGS["CFLAGS_BASE"], libraries=["m"])
-    so = ffi.compile(tmpdir=str(tmp_path_factory.mktemp("probe")))
-    spec = importlib.util.spec_from_file_location("_wxa_trig_probe", so)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    sys.modules.pop("_wxa_trig_probe", None)
-    return mod
+    return compile_probe("_wxa_trig_probe", PROBE_CDEF, PROBE_SRC, tmp_path_factory.mktemp("probe"))
 
 
 def _c_sin_cos(probe, x: float) -> tuple[float, float]:
