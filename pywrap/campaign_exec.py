@@ -23,6 +23,7 @@ from __future__ import annotations
 import csv
 import json
 import logging
+import os
 import sys
 import traceback
 from collections.abc import Callable, Iterator
@@ -30,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from wxavoid.pywrap.campaign_run import run
+from wxavoid.spec.files import atomic_write_text, temporary_beside
 
 Record = dict[str, Any]
 
@@ -66,9 +68,7 @@ def repair_journal(path: Path) -> list[Record]:
     """read_journal, and rewrite the file without a torn line so that appending continues cleanly."""
     records = read_journal(path)
     if path.exists() and path.read_text() != "".join(json.dumps(r) + "\n" for r in records):
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text("".join(json.dumps(r) + "\n" for r in records))
-        tmp.replace(path)
+        atomic_write_text(path, "".join(json.dumps(r) + "\n" for r in records))
     return records
 
 
@@ -107,7 +107,7 @@ def write_table(out: Path, records: list[Record]) -> None:
         raise ValueError(f"--out: {out.name}: use .jsonl, .csv or .parquet")
     if out.suffix == ".jsonl":
         return
-    tmp = out.with_name(f".{out.name}.tmp")
+    tmp = temporary_beside(out, out.suffix)
     try:
         if out.suffix == ".csv":
             with tmp.open("w", newline="") as fh:
@@ -119,7 +119,7 @@ def write_table(out: Path, records: list[Record]) -> None:
             import pyarrow.parquet as pq
 
             pq.write_table(pa.Table.from_pylist([{c: r.get(c) for c in cols} for r in records]), tmp)
-        tmp.replace(out)
+        os.replace(tmp, out)
     finally:
         tmp.unlink(missing_ok=True)
 
