@@ -19,16 +19,12 @@ from typing import TYPE_CHECKING, Any
 
 # Where each exported name lives. The facade resolves them on first use (PEP 562), so importing a room
 # (`wxavoid.spec.core`, `wxavoid.codegen`) does not load the binding, numpy or the C engines.
-_HOME = {
-    **dict.fromkeys(("ENGINES", "ScenarioLike", "__version__", "forecast", "plan", "plan_arrays", "plan_many",
-                     "provenance", "simulate", "simulation_json", "warnings_of"), "wxavoid.pywrap.api"),
-    "WxaError": "wxavoid.spec.core.errors",
-    "SPECS": "wxavoid.spec.core.params",
-    "PlannerSpec": "wxavoid.spec.core.params",
-}
+_API, _ERRORS, _PARAMS = "wxavoid.pywrap.api", "wxavoid.spec.core.errors", "wxavoid.spec.core.params"
+_HOME = {"plan": _API, "plan_many": _API, "plan_arrays": _API, "forecast": _API, "simulate": _API,
+         "simulation_json": _API, "provenance": _API, "warnings_of": _API, "ENGINES": _API, "SPECS": _PARAMS,
+         "PlannerSpec": _PARAMS, "ScenarioLike": _API, "WxaError": _ERRORS, "__version__": _API}
 
-__all__ = ["plan", "plan_many", "plan_arrays", "forecast", "simulate", "simulation_json", "provenance", "warnings_of",
-           "ENGINES", "SPECS", "PlannerSpec", "ScenarioLike", "WxaError", "__version__"]
+__all__ = list(_HOME)
 
 if TYPE_CHECKING:
     from wxavoid.pywrap.api import (ENGINES, ScenarioLike, __version__, forecast, plan, plan_arrays, plan_many,
